@@ -11,5 +11,6 @@ Command add_plugins_command(CLI::App& app);
 Command add_bridge_command(CLI::App& app);
 Command add_verify_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
+Command add_sff_command(CLI::App& app);
 
 }  // namespace pendular::app

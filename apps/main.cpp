@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   add(&pendular::app::add_plugins_command);
   add(&pendular::app::add_bridge_command);
   add(&pendular::app::add_verify_command);
+  add(&pendular::app::add_sff_command);
 
   try {
     app.parse(argc, argv);

@@ -19,6 +19,8 @@ add_library(pendular SHARED
   checkpoint.cpp
   vtk_output.cpp
   measurements.cpp
+  interaction_state.cpp
+  statistics_set.cpp
   packing_generator.cpp
   scene.cpp
   cvode.cpp

@@ -19,6 +19,8 @@
 #include "pendular/registry.hpp"
 #include "pendular/scene.hpp"
 #include "pendular/stage.hpp"
+#include "pendular/statistics_set.hpp"
+#include "pendular/interaction_state.hpp"
 #include "pendular/vtk_output.hpp"
 
 namespace fs = std::filesystem;
@@ -79,7 +81,7 @@ std::vector<std::string> truncate_csv(const std::string& path, long rows) {
 
 }  // namespace
 
-std::vector<std::string> run_sections() { return {"stages", "output"}; }
+std::vector<std::string> run_sections() { return {"stages", "output", "statistics"}; }
 
 bool run_scene(const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -122,8 +124,12 @@ bool run_scene(const RunOptions& opt) {
   const ParameterSet out_p = parse_parameters(output_parameters(), file.has("output") ? file.section("output")
                                                                                        : YAML::Node(YAML::NodeType::Map),
                                               file.path(), "output");
+  // Statistics modules: only those the scene names are built (none: no cost at all).
+  YAML::Node statistics_resolved;
+  const StatisticsSet statistics = make_statistics_set(file.section("statistics"), file.path(), &statistics_resolved);
   YAML::Node resolved = scene.resolved;
   resolved["stages"] = stages_resolved;
+  if (!statistics.empty()) resolved["statistics"] = statistics_resolved;
   YAML::Emitter fp_emitter;
   fp_emitter << resolved;  // the fingerprint covers everything but the output settings
   const std::string fingerprint = config_fingerprint(fp_emitter.c_str());
@@ -187,6 +193,7 @@ bool run_scene(const RunOptions& opt) {
   } else {
     std::string header;
     for (size_t c = 0; c < kColumns.size(); ++c) header += (c ? "," : "") + kColumns[c];
+    for (const auto& h : statistics.headers()) header += "," + h;
     write_file_atomically(csv_path, header + "\n", true);
   }
   std::FILE* csv = std::fopen(csv_path.c_str(), "a");
@@ -222,8 +229,19 @@ bool run_scene(const RunOptions& opt) {
     const auto& recs = sim.interactions();
     char name[64];
     std::snprintf(name, sizeof name, "%s_%010ld", tag.c_str(), sim.step_count());
+    const fs::path base = fs::path(opt.out_dir) / "snapshots" / name;
+    // The saved state for `pendular sff`, and the modules' tensors beside it.
+    InteractionState state = interaction_state(sim);
+    state.source = base.string() + "_interactions.csv";
+    write_interactions_csv(state.source, state);
+    std::vector<NamedTensor> tensors;
+    if (!statistics.empty()) {
+      const auto results = statistics.compute(state);
+      write_file_atomically(base.string() + "_statistics.json", statistics.json(state, results) + "\n", false);
+      tensors = statistics.tensors(results);
+    }
     write_particles_vtu((fs::path(opt.out_dir) / "snapshots" / (std::string(name) + "_particles.vtu")).string(), sim,
-                        contact_coordination(recs, sim.particles().size()));
+                        contact_coordination(recs, sim.particles().size()), tensors);
     write_network_vtu((fs::path(opt.out_dir) / "snapshots" / (std::string(name) + "_network.vtu")).string(), sim, recs);
     pvd.add(sim.time(), "snapshots/" + std::string(name) + "_particles.vtu", 0);
     pvd.add(sim.time(), "snapshots/" + std::string(name) + "_network.vtu", 1);
@@ -287,6 +305,8 @@ bool run_scene(const RunOptions& opt) {
         cell(std::to_string(m.contacts));
         cell(std::to_string(m.bridges));
         for (double v : {inertial, m.unbalanced_force_ratio, m.kinetic_energy}) cell(fmt(v));
+        if (!statistics.empty())
+          for (double v : statistics.cells(statistics.compute(interaction_state(sim)))) cell(fmt(v));
         row.push_back('\n');
         std::fputs(row.c_str(), csv);
         ++rows;

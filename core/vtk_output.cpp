@@ -60,7 +60,8 @@ void vec3_array(std::string& out, const std::string& name, const Vec3Array& v) {
   });
 }
 
-void header(std::string& out, const Simulation& sim, size_t points, size_t cells) {
+void header(std::string& out, const Simulation& sim, size_t points, size_t cells,
+            const std::vector<NamedTensor>& field_data = {}) {
   out += "<?xml version=\"1.0\"?>\n";
   out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
   out += "  <UnstructuredGrid>\n";
@@ -71,6 +72,15 @@ void header(std::string& out, const Simulation& sim, size_t points, size_t cells
   out += "      <DataArray type=\"Int64\" Name=\"STEP\" NumberOfTuples=\"1\" format=\"ascii\">";
   append_int(out, sim.step_count());
   out += "</DataArray>\n";
+  for (const NamedTensor& t : field_data) {
+    out += "      <DataArray type=\"Float64\" Name=\"" + t.name + "\" NumberOfTuples=\"1\" NumberOfComponents=\"" +
+           std::to_string(t.values.size()) + "\" format=\"ascii\">";
+    for (size_t k = 0; k < t.values.size(); ++k) {
+      if (k) out += ' ';
+      append_double(out, t.values[k]);
+    }
+    out += "</DataArray>\n";
+  }
   out += "    </FieldData>\n";
   out += "    <Piece NumberOfPoints=\"" + std::to_string(points) + "\" NumberOfCells=\"" + std::to_string(cells) + "\">\n";
 }
@@ -132,7 +142,8 @@ std::vector<int> contact_coordination(const std::vector<Interaction>& interactio
   return z;
 }
 
-void write_particles_vtu(const std::string& path, const Simulation& sim, const std::vector<int>& coordination) {
+void write_particles_vtu(const std::string& path, const Simulation& sim, const std::vector<int>& coordination,
+                         const std::vector<NamedTensor>& field_data) {
   const Particles& p = sim.particles();
   const size_t n = p.size();
   if (!coordination.empty() && coordination.size() != n)
@@ -140,7 +151,7 @@ void write_particles_vtu(const std::string& path, const Simulation& sim, const s
                    std::to_string(n) + " particles");
   std::string out;
   out.reserve(n * 400 + 2048);
-  header(out, sim, n, n);
+  header(out, sim, n, n, field_data);
   out += "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
   data_array(out, "Int64", "id", 1, n, [&](std::string& o, size_t i, int) { append_int(o, p.id[i]); });
   data_array(out, "Float64", "radius", 1, n, [&](std::string& o, size_t i, int) { append_double(o, p.radius[i]); });

@@ -13,6 +13,13 @@ add_library(pendular_plugins SHARED
   stage/radius_expansion.cpp
   stage/isotropic_compression.cpp
   stage/triaxial_compression.cpp
+  statistics/directional_statistics.cpp
+  statistics/stress_decomposition.cpp
+  statistics/coordination.cpp
+  statistics/fabric.cpp
+  statistics/force_fabric.cpp
+  statistics/independence.cpp
+  statistics/sff.cpp
   builtin_anchor.cpp
 )
 target_include_directories(pendular_plugins PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

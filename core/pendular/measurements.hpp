@@ -7,10 +7,9 @@
 
 #include "pendular/interaction.hpp"
 #include "pendular/simulation.hpp"
+#include "pendular/tensor.hpp"
 
 namespace pendular {
-
-using Tensor3 = std::array<std::array<double, 3>, 3>;
 
 struct StateMeasures {
   double volume = 0.0;        // enclosed by the walls [m^3]

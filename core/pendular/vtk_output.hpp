@@ -10,6 +10,7 @@
 
 #include "pendular/interaction.hpp"
 #include "pendular/simulation.hpp"
+#include "pendular/statistics_module.hpp"
 
 namespace pendular {
 
@@ -17,7 +18,10 @@ namespace pendular {
 // angular_velocity, force, coordination (particle-particle contacts per particle;
 // `coordination` must have one entry per particle, or be empty to leave it out).
 // In ParaView: Glyph filter, "Sphere", scale array "radius", scale factor 2.
-void write_particles_vtu(const std::string& path, const Simulation& sim, const std::vector<int>& coordination);
+// `field_data`: the statistics modules' tensors, as FieldData arrays of one tuple
+// (components row-major), beside TIME and STEP.
+void write_particles_vtu(const std::string& path, const Simulation& sim, const std::vector<int>& coordination,
+                         const std::vector<NamedTensor>& field_data = {});
 
 // The force network: the particle centres as points (index = particle index) and one
 // line cell per particle-particle interaction (wall interactions are skipped). Cell

@@ -1,0 +1,134 @@
+// `pendular sff RUN_DIR_OR_SNAPSHOT [--json]`: every statistics module on one saved
+// state: a run directory (its latest snapshot), a snapshot file, or an interactions
+// CSV from any code (format: pendular/interaction_state.hpp, README).
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "pendular/error.hpp"
+#include "pendular/interaction_state.hpp"
+#include "pendular/statistics_set.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pendular::app {
+namespace {
+
+const std::string kSuffix = "_interactions.csv";
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// The step number in a snapshot name (tag_0000001234_interactions.csv).
+long snapshot_step(const std::string& name) {
+  const std::string stem = name.substr(0, name.size() - kSuffix.size());
+  const auto us = stem.rfind('_');
+  try {
+    return std::stol(stem.substr(us + 1));
+  } catch (...) {
+    return -1;
+  }
+}
+
+std::string resolve_state_file(const std::string& arg) {
+  const fs::path p(arg);
+  if (!fs::exists(p)) throw InputError("'" + arg + "' does not exist; expected a run directory, a snapshot or an interactions CSV.");
+  if (fs::is_directory(p)) {
+    const fs::path snaps = p / "snapshots";
+    std::string best;
+    long best_step = -2;
+    if (fs::is_directory(snaps))
+      for (const auto& e : fs::directory_iterator(snaps)) {
+        const std::string name = e.path().filename().string();
+        if (!ends_with(name, kSuffix)) continue;
+        const long s = snapshot_step(name);
+        // The latest step; of two at one step, the stage-end one (named after the stage).
+        if (s > best_step || (s == best_step && name.rfind("step_", 0) != 0)) {
+          best_step = s;
+          best = e.path().string();
+        }
+      }
+    if (best.empty())
+      throw InputError("'" + arg + "' holds no snapshots/*" + kSuffix +
+                       "; expected a run directory written by `pendular run`, a snapshot or an interactions CSV.");
+    return best;
+  }
+  const std::string s = p.string();
+  for (const std::string tail : {"_particles.vtu", "_network.vtu", "_statistics.json"})
+    if (ends_with(s, tail)) {
+      const std::string csv = s.substr(0, s.size() - tail.size()) + kSuffix;
+      if (!fs::exists(csv))
+        throw InputError("snapshot '" + arg + "' has no saved interactions beside it (" + csv + " is missing).");
+      return csv;
+    }
+  return s;
+}
+
+}  // namespace
+
+Command add_sff_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sff", "recompute the stress decomposition, directional statistics and SFF of a saved state");
+  struct Opts {
+    std::string path;
+    bool json = false;
+    int bands = 10, sectors = 20;
+    bool capillary_force_anisotropy = false;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("RUN_DIR_OR_SNAPSHOT", o->path,
+                  "a run directory (its latest snapshot), a snapshot (*_particles.vtu, *_interactions.csv) or an "
+                  "interactions CSV with '# V = <m^3>' and the columns i, j, xi..zj, ri, rj, in_contact, fcx..fwz")
+      ->required();
+  cmd->add_flag("--json", o->json, "print every scalar and tensor as JSON, under the names of timeseries.csv");
+  cmd->add_option("--bands", o->bands, "independence: bands of the equal-area partition (default 10)");
+  cmd->add_option("--sectors", o->sectors, "independence: azimuth sectors per band (default 20)");
+  cmd->add_flag("--capillary-force-anisotropy", o->capillary_force_anisotropy,
+                "sff: keep G^wf in the capillary part (the paper assumes it zero)");
+  return [o]() {
+    const std::string file = resolve_state_file(o->path);
+    InteractionState state = read_interactions_csv(file);
+    state.source = file;
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const std::string name : {"stress-decomposition", "coordination", "fabric", "force-fabric"}) list.push_back(name);
+    YAML::Node ind(YAML::NodeType::Map);
+    ind["type"] = "independence";
+    ind["bands"] = o->bands;
+    ind["sectors"] = o->sectors;
+    list.push_back(ind);
+    YAML::Node sff(YAML::NodeType::Map);
+    sff["type"] = "sff";
+    sff["capillary_force_anisotropy"] = o->capillary_force_anisotropy ? "true" : "false";
+    list.push_back(sff);
+    const StatisticsSet set = make_statistics_set(list, "(pendular sff options)", nullptr);
+    const auto results = set.compute(state);
+    if (o->json) {
+      std::cout << set.json(state, results) << "\n";
+      return 0;
+    }
+    std::printf("state: %s\nV = %.6g m^3, N = %ld, %zu interaction records\n", file.c_str(), state.volume,
+                state.particle_count, state.records.size());
+    for (size_t k = 0; k < set.modules.size(); ++k) {
+      std::printf("\n[%s]\n", set.names[k].c_str());
+      const auto cols = set.modules[k]->columns();
+      for (size_t c = 0; c < cols.size(); ++c)
+        std::printf("  %-28s % .6g %s\n", cols[c].name.c_str(), results[k].scalars[c], cols[c].unit.c_str());
+      for (const auto& t : results[k].tensors) {
+        if (t.shape != std::vector<int>{3, 3}) {
+          std::printf("  %-28s (%zu components: see --json)\n", t.name.c_str(), t.values.size());
+          continue;
+        }
+        for (int a = 0; a < 3; ++a)
+          std::printf("  %-28s [% .5g % .5g % .5g]\n", a == 0 ? t.name.c_str() : "", t.values[a * 3], t.values[a * 3 + 1],
+                      t.values[a * 3 + 2]);
+      }
+    }
+    return 0;
+  };
+}
+
+}  // namespace pendular::app

@@ -1,0 +1,57 @@
+#pragma once
+// One state as the statistics modules see it: the interacting pairs (and
+// particle-wall contacts) with their positions, radii and forces, the volume and the
+// number of particles. Built from a live simulation, or read from an interactions CSV
+// (Pendular's snapshots, or another code's pair dump converted to that format), so
+// that the same analysis runs on both.
+//
+// Interactions CSV: comment lines `# V = <m^3>` (required), `# N = <particles>`
+// (optional; else the number of distinct particle indices), optionally
+// `# boundary_stress = sxx syy szz` [Pa]; then a header naming at least
+//   i, j, xi, yi, zi, xj, yj, zj, ri, rj, in_contact, fcx, fcy, fcz, fwx, fwy, fwz
+// (fc, fw: contact and capillary force on i from j [N]); j < 0 marks a wall, whose
+// point of action is in the columns px, py, pz. Columns may come in any order.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pendular/tensor.hpp"
+
+namespace pendular {
+
+class Simulation;
+
+struct InteractionRecord {
+  long i = 0;
+  long j = 0;        // particle index, or < 0 for a wall
+  Vec3 xi{}, xj{};   // centres (xj unused for a wall)
+  double ri = 0.0, rj = 0.0;
+  Vec3 point{};      // point of action: contact point, or mid-point of the gap
+  bool in_contact = false;
+  bool bridge = false;
+  Vec3 fc{};         // contact force on i from j [N]
+  Vec3 fw{};         // capillary force on i from j [N]
+  bool wall() const { return j < 0; }
+};
+
+struct InteractionState {
+  double volume = 0.0;        // enclosed by the walls [m^3]
+  long particle_count = 0;
+  std::vector<InteractionRecord> records;
+  std::optional<Tensor3> boundary_stress;  // from the walls, where known (diagonal)
+  std::string source;         // where it came from, for messages
+};
+
+// The state of `sim` after a force evaluation that recorded interactions
+// (Simulation::request_interactions before step() or evaluate_forces()).
+InteractionState interaction_state(const Simulation& sim);
+
+// Point of action of a particle pair (DESIGN.md): R_i + D/2 from centre i along the
+// line of centres, for a contact (mid-point of the overlap) and a gap alike.
+Vec3 pair_point_of_action(const Vec3& xi, const Vec3& xj, double ri, double rj);
+
+void write_interactions_csv(const std::string& path, const InteractionState& state);
+// Throws InputError naming the file, the line and what is wrong.
+InteractionState read_interactions_csv(const std::string& path);
+
+}  // namespace pendular

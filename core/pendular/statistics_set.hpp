@@ -1,0 +1,44 @@
+#pragma once
+// The statistics modules a scene names (its `statistics:` list), and what they
+// produce for one state: timeseries cells, and a JSON report of every scalar and
+// tensor (snapshots' *_statistics.json and `pendular sff --json`).
+//
+//   statistics:
+//     - type: fabric
+//     - type: independence
+//       bands: 16
+//     - sff            # a bare name: default parameters
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pendular/statistics_module.hpp"
+
+namespace YAML {
+class Node;
+}
+
+namespace pendular {
+
+struct StatisticsSet {
+  std::vector<std::string> names;
+  std::vector<std::unique_ptr<StatisticsModule>> modules;
+  bool empty() const { return modules.empty(); }
+  // The timeseries.csv headers of the modules' columns ("name [unit]").
+  std::vector<std::string> headers() const;
+  std::vector<StatisticsResult> compute(const InteractionState& state) const;
+  // The cells of one timeseries row, aligned with headers().
+  std::vector<double> cells(const std::vector<StatisticsResult>& results) const;
+  // {"module": name, scalars by name, tensors by name (3x3: nested arrays)} merged
+  // into one object, plus "V", "N" and "source".
+  std::string json(const InteractionState& state, const std::vector<StatisticsResult>& results) const;
+  std::vector<NamedTensor> tensors(const std::vector<StatisticsResult>& results) const;
+};
+
+// From the `statistics` node of a scene (a list; absent: no modules). `resolved`
+// receives the list with every default filled in.
+StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& file, YAML::Node* resolved);
+// Every registered module with its defaults (for `pendular sff`).
+StatisticsSet all_statistics_modules();
+
+}  // namespace pendular

@@ -1,0 +1,19 @@
+#pragma once
+// Small fixed-size tensors for the stress and the directional statistics. Index
+// order is the paper's: T[a][b] is T_ab; axis 2 (z) is the loading axis ("1" in
+// the paper's notation).
+#include <array>
+
+namespace pendular {
+
+using Vec3 = std::array<double, 3>;
+using Tensor3 = std::array<std::array<double, 3>, 3>;
+
+// p = trace / 3 and the triaxial deviator q = T_zz - (T_xx + T_yy) / 2 (DESIGN.md).
+inline double mean_of(const Tensor3& t) { return (t[0][0] + t[1][1] + t[2][2]) / 3.0; }
+inline double deviator_of(const Tensor3& t) { return t[2][2] - 0.5 * (t[0][0] + t[1][1]); }
+// Degree of anisotropy along the loading axis, A11 - A33 in the paper's notation:
+// the axial component minus the mean of the two lateral ones.
+inline double anisotropy_of(const Tensor3& t) { return deviator_of(t); }
+
+}  // namespace pendular

@@ -1,0 +1,127 @@
+#include "pendular/statistics_set.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "pendular/error.hpp"
+#include "pendular/registry.hpp"
+
+namespace pendular {
+
+std::vector<std::string> StatisticsSet::headers() const {
+  std::vector<std::string> h;
+  for (const auto& m : modules)
+    for (const auto& c : m->columns())
+      if (c.timeseries) h.push_back(c.unit.empty() ? c.name : c.name + " [" + c.unit + "]");
+  return h;
+}
+
+std::vector<StatisticsResult> StatisticsSet::compute(const InteractionState& state) const {
+  std::vector<StatisticsResult> out;
+  out.reserve(modules.size());
+  for (const auto& m : modules) {
+    out.push_back(m->compute(state));
+    if (out.back().scalars.size() != m->columns().size())
+      throw RunError("statistics module gave " + std::to_string(out.back().scalars.size()) + " values for " +
+                     std::to_string(m->columns().size()) + " columns");
+  }
+  return out;
+}
+
+std::vector<double> StatisticsSet::cells(const std::vector<StatisticsResult>& results) const {
+  std::vector<double> v;
+  for (size_t k = 0; k < modules.size(); ++k) {
+    const auto cols = modules[k]->columns();
+    for (size_t c = 0; c < cols.size(); ++c)
+      if (cols[c].timeseries) v.push_back(results[k].scalars[c]);
+  }
+  return v;
+}
+
+std::vector<NamedTensor> StatisticsSet::tensors(const std::vector<StatisticsResult>& results) const {
+  std::vector<NamedTensor> t;
+  for (const auto& r : results) t.insert(t.end(), r.tensors.begin(), r.tensors.end());
+  return t;
+}
+
+namespace {
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json tensor_json(const NamedTensor& t) {
+  if (t.shape == std::vector<int>{3, 3}) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (int a = 0; a < 3; ++a) rows.push_back({number(t.values[a * 3]), number(t.values[a * 3 + 1]), number(t.values[a * 3 + 2])});
+    return rows;
+  }
+  nlohmann::json flat = nlohmann::json::array();
+  for (double v : t.values) flat.push_back(number(v));
+  return {{"shape", t.shape}, {"values", flat}};
+}
+}  // namespace
+
+std::string StatisticsSet::json(const InteractionState& state, const std::vector<StatisticsResult>& results) const {
+  nlohmann::json j;
+  j["source"] = state.source;
+  j["V"] = state.volume;
+  j["N"] = state.particle_count;
+  j["modules"] = names;
+  for (size_t k = 0; k < modules.size(); ++k) {
+    const auto cols = modules[k]->columns();
+    for (size_t c = 0; c < cols.size(); ++c) j[cols[c].name] = number(results[k].scalars[c]);
+    for (const auto& t : results[k].tensors) j[t.name] = tensor_json(t);
+  }
+  return j.dump(2);
+}
+
+StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& file, YAML::Node* resolved) {
+  StatisticsSet set;
+  YAML::Node res(YAML::NodeType::Sequence);
+  if (list) {
+    if (!list.IsSequence())
+      throw InputError(file + ":" + std::to_string(list.Mark().line + 1) +
+                       ": statistics must be a list of modules (a name, or a map with type: and its parameters); "
+                       "available: " + [] {
+                         std::string s;
+                         for (const auto& n : Registry::global().names("statistics")) s += (s.empty() ? "" : ", ") + n;
+                         return s;
+                       }() + ".");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string path = "statistics[" + std::to_string(i) + "]";
+      YAML::Node item = list[i];
+      if (item.IsScalar()) {
+        YAML::Node m(YAML::NodeType::Map);
+        m["type"] = item.Scalar();
+        item = m;
+      }
+      ParameterSet params;
+      set.modules.push_back(Registry::global().create_from_yaml<StatisticsModule>(item, file, path, "type", &params));
+      set.names.push_back(item["type"].as<std::string>());
+      for (const auto& other : std::vector<std::string>(set.names.begin(), set.names.end() - 1))
+        if (other == set.names.back())
+          throw InputError(file + ":" + std::to_string(list[i].Mark().line + 1) + ": " + path + ": the module '" +
+                           other + "' is named twice; allowed: each module once.");
+      YAML::Node n(YAML::NodeType::Map);
+      n["type"] = set.names.back();
+      for (const auto& [k, v] : params.values()) n[k] = params.to_text(k);
+      res.push_back(n);
+    }
+  }
+  if (resolved) *resolved = res;
+  return set;
+}
+
+StatisticsSet all_statistics_modules() {
+  // The paper's order first (each builds on the one before), then any others.
+  const std::vector<std::string> order = {"stress-decomposition", "coordination", "fabric", "force-fabric",
+                                          "independence", "sff"};
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const auto& n : order)
+    if (Registry::global().contains("statistics", n)) list.push_back(n);
+  for (const auto& n : Registry::global().names("statistics"))
+    if (std::find(order.begin(), order.end(), n) == order.end()) list.push_back(n);
+  return make_statistics_set(list, "(all statistics modules)", nullptr);
+}
+
+}  // namespace pendular

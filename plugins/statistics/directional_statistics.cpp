@@ -1,0 +1,293 @@
+#include "directional_statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace pendular::statistics {
+namespace {
+
+void add_sample(std::vector<DirectionalSample>& out, const Vec3& centre, const Vec3& point, const Vec3& force) {
+  DirectionalSample s;
+  Vec3 v{centre[0] - point[0], centre[1] - point[1], centre[2] - point[2]};
+  s.length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (!(s.length > 0)) return;  // a centre on its own point of action has no direction
+  for (int a = 0; a < 3; ++a) s.n[a] = v[a] / s.length;
+  s.force = force;
+  out.push_back(s);
+}
+
+Vec3 negated(const Vec3& f) { return {-f[0], -f[1], -f[2]}; }
+
+double quadratic_form(const Tensor3& D, const Vec3& n) {
+  double s = 0.0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) s += D[a][b] * n[a] * n[b];
+  return s;
+}
+
+}  // namespace
+
+SampleSets directional_samples(const InteractionState& state) {
+  SampleSets s;
+  for (const auto& r : state.records) {
+    if (r.wall()) continue;
+    if (r.in_contact) {
+      add_sample(s.contact, r.xi, r.point, r.fc);
+      add_sample(s.contact, r.xj, r.point, negated(r.fc));
+    }
+    if (r.bridge) {
+      add_sample(s.capillary, r.xi, r.point, r.fw);
+      add_sample(s.capillary, r.xj, r.point, negated(r.fw));
+    }
+  }
+  return s;
+}
+
+Tensor3 moment_tensor(const std::vector<DirectionalSample>& samples) {
+  Tensor3 N{};
+  for (const auto& s : samples)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) N[a][b] += s.n[a] * s.n[b];
+  if (!samples.empty())
+    for (auto& row : N)
+      for (double& v : row) v /= static_cast<double>(samples.size());
+  return N;
+}
+
+Tensor3 direction_tensor(const Tensor3& moment) {
+  Tensor3 D{};
+  double tr = moment[0][0] + moment[1][1] + moment[2][2];
+  if (tr == 0.0) return D;  // no samples: isotropic by convention
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) D[a][b] = 7.5 * (moment[a][b] - (a == b ? 1.0 / 3.0 : 0.0));
+  return D;
+}
+
+double inverse_density(const Tensor3& D, const Vec3& n) {
+  return 1.0 / std::max(1.0 + quadratic_form(D, n), kMinimumDensity);
+}
+
+DirectionalFit directional_fit(const std::vector<DirectionalSample>& samples, const Tensor3& D, Quantity q) {
+  DirectionalFit fit;
+  fit.samples = static_cast<long>(samples.size());
+  if (samples.empty()) return fit;
+  for (const auto& s : samples) {
+    if (1.0 + quadratic_form(D, s.n) < kMinimumDensity) ++fit.capped;
+    const double w = inverse_density(D, s.n);
+    Vec3 f = s.force;
+    if (q == Quantity::vector) f = {s.length * s.n[0], s.length * s.n[1], s.length * s.n[2]};
+    for (int j = 0; j < 3; ++j)
+      for (int a = 0; a < 3; ++a) {
+        const double fja = w * f[j] * s.n[a];
+        fit.K[j][a] += fja;
+        for (int b = 0; b < 3; ++b) {
+          const double fjab = fja * s.n[b];
+          for (int c = 0; c < 3; ++c) fit.K3[index4(j, a, b, c)] += fjab * s.n[c];
+        }
+      }
+  }
+  const double inv = 1.0 / static_cast<double>(samples.size());
+  for (auto& row : fit.K)
+    for (double& v : row) v *= inv;
+  for (double& v : fit.K3) v *= inv;
+  fit.mean = fit.K[0][0] + fit.K[1][1] + fit.K[2][2];  // Eq. (22)
+  if (fit.mean == 0.0) return fit;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) fit.G[j][i] = 3.0 * fit.K[j][i] / fit.mean - (i == j ? 1.0 : 0.0);  // Eq. (23)
+  // Eq. (25), with delta_(k i1 delta_i2 i3) the symmetrisation over the four indices.
+  auto d = [](int x, int y) { return x == y ? 1.0 : 0.0; };
+  for (int j = 0; j < 3; ++j)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int c = 0; c < 3; ++c) {
+          const double gd_a = fit.G[j][a] + d(j, a), gd_b = fit.G[j][b] + d(j, b), gd_c = fit.G[j][c] + d(j, c);
+          const double sym = (gd_a * d(b, c) + gd_b * d(a, c) + gd_c * d(a, b)) / 3.0;
+          fit.G3[index4(j, a, b, c)] = 17.5 * (fit.K3[index4(j, a, b, c)] / fit.mean - 0.2 * sym);
+        }
+  return fit;
+}
+
+Tensor3 times_transposed(const Tensor3& A, const Tensor3& B) {
+  Tensor3 C{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int m = 0; m < 3; ++m) C[i][j] += A[i][m] * B[j][m];
+  return C;
+}
+
+Tensor3 transposed(const Tensor3& A) {
+  Tensor3 T{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) T[i][j] = A[j][i];
+  return T;
+}
+
+double frobenius(const Tensor4& t) {
+  double s = 0.0;
+  for (double v : t) s += v * v;
+  return std::sqrt(s);
+}
+
+int SpherePartition::cell(const Vec3& n) const {
+  const double c = std::clamp(n[2], -1.0, 1.0);
+  int band = static_cast<int>((c + 1.0) * 0.5 * bands_);
+  band = std::clamp(band, 0, bands_ - 1);
+  double phi = std::atan2(n[1], n[0]) + std::numbers::pi;  // [0, 2 pi]
+  int sector = static_cast<int>(phi / (2.0 * std::numbers::pi) * sectors_);
+  sector = std::clamp(sector, 0, sectors_ - 1);
+  return band * sectors_ + sector;
+}
+
+double independence_coefficient(const std::vector<DirectionalSample>& samples, const SpherePartition& partition) {
+  struct Cell {
+    long n = 0;
+    double vf = 0.0;
+    Vec3 v{}, f{};
+  };
+  std::vector<Cell> cells(partition.size());
+  for (const auto& s : samples) {
+    Cell& c = cells[partition.cell(s.n)];
+    ++c.n;
+    for (int a = 0; a < 3; ++a) {
+      const double va = s.length * s.n[a];
+      c.vf += va * s.force[a];
+      c.v[a] += va;
+      c.f[a] += s.force[a];
+    }
+  }
+  double num = 0.0, den = 0.0;
+  for (const Cell& c : cells) {
+    if (c.n == 0) continue;
+    const double inv = 1.0 / static_cast<double>(c.n);
+    num += c.vf * inv;
+    for (int a = 0; a < 3; ++a) den += c.v[a] * inv * c.f[a] * inv;
+  }
+  return den != 0.0 ? num / den : std::nan("");
+}
+
+Coordination coordination(const InteractionState& state) {
+  Coordination c;
+  const long n = state.particle_count;
+  if (n <= 0) return c;
+  std::vector<int> contacts(static_cast<size_t>(n), 0);
+  for (const auto& r : state.records) {
+    if (r.wall()) continue;
+    if (r.in_contact) {
+      ++c.contacts;
+      if (r.i < n) ++contacts[r.i];
+      if (r.j < n) ++contacts[r.j];
+    }
+    if (r.bridge) ++c.bridges;
+  }
+  c.omega_s = 2.0 * static_cast<double>(c.contacts) / static_cast<double>(n);
+  c.omega_w = 2.0 * static_cast<double>(c.bridges) / static_cast<double>(n);
+  // Rattlers (DESIGN.md): fewer than 2 particle-particle contacts. One pass: the
+  // coordination of the others counts only their pairs with each other.
+  long rattlers = 0;
+  for (int k : contacts) rattlers += k < 2 ? 1 : 0;
+  auto active = [&](long k) { return k < n && contacts[k] >= 2; };
+  long s_pairs = 0, w_pairs = 0;
+  for (const auto& r : state.records) {
+    if (r.wall() || !active(r.i) || !active(r.j)) continue;
+    s_pairs += r.in_contact ? 1 : 0;
+    w_pairs += r.bridge ? 1 : 0;
+  }
+  const long kept = n - rattlers;
+  c.rattler_fraction = static_cast<double>(rattlers) / static_cast<double>(n);
+  if (kept > 0) {
+    c.omega_s_nonrattler = 2.0 * static_cast<double>(s_pairs) / static_cast<double>(kept);
+    c.omega_w_nonrattler = 2.0 * static_cast<double>(w_pairs) / static_cast<double>(kept);
+  }
+  return c;
+}
+
+namespace {
+void add_outer(Tensor3& t, const Vec3& centre, const Vec3& point, const Vec3& f) {
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) t[a][b] += (centre[a] - point[a]) * f[b];
+}
+Tensor3 sum(const Tensor3& a, const Tensor3& b) {
+  Tensor3 c{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) c[i][j] = a[i][j] + b[i][j];
+  return c;
+}
+Tensor3 scaled(const Tensor3& a, double s) {
+  Tensor3 c{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) c[i][j] = a[i][j] * s;
+  return c;
+}
+const Tensor3 kIdentity{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+}  // namespace
+
+Tensor3 StressParts::contact() const { return sum(contact_pairs, contact_walls); }
+Tensor3 StressParts::total() const { return sum(contact(), capillary); }
+Tensor3 StressParts::pairs() const { return sum(contact_pairs, capillary); }
+
+StressParts stress_parts(const InteractionState& state) {
+  StressParts s;
+  for (const auto& r : state.records) {
+    if (r.wall()) {
+      add_outer(s.contact_walls, r.xi, r.point, r.fc);
+      continue;
+    }
+    add_outer(s.contact_pairs, r.xi, r.point, r.fc);
+    add_outer(s.contact_pairs, r.xj, r.point, negated(r.fc));
+    add_outer(s.capillary, r.xi, r.point, r.fw);
+    add_outer(s.capillary, r.xj, r.point, negated(r.fw));
+  }
+  const double inv = state.volume > 0 ? 1.0 / state.volume : 0.0;
+  s.contact_pairs = scaled(s.contact_pairs, inv);
+  s.contact_walls = scaled(s.contact_walls, inv);
+  s.capillary = scaled(s.capillary, inv);
+  return s;
+}
+
+Tensor3 SffPrediction::total() const { return sum(contact, capillary); }
+
+SffPrediction sff_prediction(const SffInputs& in, bool capillary_force_anisotropy) {
+  SffPrediction out;
+  const double pref_s = in.volume > 0 ? in.contact_samples * in.v_cont0 * in.f_cont0 / (3.0 * in.volume) : 0.0;
+  const double pref_w = in.volume > 0 ? in.capillary_samples * in.v_cap0 * in.f_cap0 / (3.0 * in.volume) : 0.0;
+  // The directional integral of Eq. (5) under Eqs. (6)-(10): see the header.
+  auto part = [](const Tensor3& D, const Tensor3& G) {
+    const Tensor3 DG = times_transposed(D, G);
+    const Tensor3 Gt = transposed(G);
+    Tensor3 t{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) t[i][j] = kIdentity[i][j] + Gt[i][j] + 0.4 * D[i][j] + 0.4 * DG[i][j];
+    return t;
+  };
+  out.contact = scaled(part(in.D_s, in.G_sf), pref_s);
+  out.capillary = scaled(part(in.D_w, capillary_force_anisotropy ? in.G_wf : Tensor3{}), pref_w);
+  out.p_cont = pref_s;  // Eq. (12), higher-rank products dropped
+  out.p_cap = pref_w;   // Eq. (13)
+  out.q_cont = pref_s * (anisotropy_of(in.G_sf) + 0.4 * anisotropy_of(in.D_s));  // Eq. (14)
+  out.q_cap = pref_w * (0.4 * anisotropy_of(in.D_w) + (capillary_force_anisotropy ? anisotropy_of(in.G_wf) : 0.0));  // Eq. (15)
+  return out;
+}
+
+SffInputs sff_inputs(const InteractionState& state) {
+  SffInputs in;
+  const SampleSets s = directional_samples(state);
+  in.volume = state.volume;
+  in.contact_samples = static_cast<double>(s.contact.size());
+  in.capillary_samples = static_cast<double>(s.capillary.size());
+  in.D_s = direction_tensor(moment_tensor(s.contact));
+  in.D_w = direction_tensor(moment_tensor(s.capillary));
+  const DirectionalFit sf = directional_fit(s.contact, in.D_s, Quantity::force);
+  const DirectionalFit sv = directional_fit(s.contact, in.D_s, Quantity::vector);
+  const DirectionalFit wf = directional_fit(s.capillary, in.D_w, Quantity::force);
+  const DirectionalFit wv = directional_fit(s.capillary, in.D_w, Quantity::vector);
+  in.f_cont0 = sf.mean;
+  in.v_cont0 = sv.mean;
+  in.f_cap0 = wf.mean;
+  in.v_cap0 = wv.mean;
+  in.G_sf = sf.G;
+  in.G_wf = wf.G;
+  return in;
+}
+
+}  // namespace pendular::statistics

@@ -1,0 +1,123 @@
+#pragma once
+// The paper's directional statistics (Appendices 2 and 3) and the stress-force-fabric
+// relationship (Eqs. 4-15), shared by the statistics modules, `pendular sff` and the
+// verification suite.
+//
+// Samples: every particle-particle interaction gives two, one per particle, each a
+// unit direction n = v/|v| (v from the point of action to that particle's centre),
+// the length |v| and the force f on that particle (DESIGN.md). So N omega = number of
+// samples, the sample directions are centrosymmetric, f_cont0 > 0 and f_cap0 < 0.
+// Particle-wall contacts enter the stress (Eq. 4) but not the statistics.
+//
+// Index order: a vector-valued directional function is F_j(n) = f0 (n_j + G_ji n_i
+// + G_ji1i2i3 n_i1 n_i2 n_i3) (Eq. 9), so the first index of G (and of K, Eq. 21) is
+// the component of the force and the second the direction.
+#include <array>
+#include <vector>
+
+#include "pendular/interaction_state.hpp"
+#include "pendular/tensor.hpp"
+
+namespace pendular::statistics {
+
+struct DirectionalSample {
+  Vec3 n{};         // unit vector from the point of action to the particle centre
+  double length = 0.0;  // |v| [m]
+  Vec3 force{};     // on the particle [N]
+};
+
+struct SampleSets {
+  std::vector<DirectionalSample> contact;    // particle pairs in contact
+  std::vector<DirectionalSample> capillary;  // particle pairs with a bridge
+};
+SampleSets directional_samples(const InteractionState& state);
+
+// Eqs. (17)/(19): N = <n n>; Eqs. (18)/(20): D = 15/2 (N - I/3).
+Tensor3 moment_tensor(const std::vector<DirectionalSample>& samples);
+Tensor3 direction_tensor(const Tensor3& moment);
+
+// The weight 1 / (E0 E(n)) = 1 / (1 + D:nn) of Eqs. (21) and (24). Where a fitted
+// density is (nearly) negative the weight is capped at 1/kMinimumDensity.
+inline constexpr double kMinimumDensity = 0.05;
+double inverse_density(const Tensor3& D, const Vec3& n);
+
+using Tensor4 = std::array<double, 81>;  // T_jabc at j*27 + a*9 + b*3 + c
+inline int index4(int j, int a, int b, int c) { return ((j * 3 + a) * 3 + b) * 3 + c; }
+
+enum class Quantity { force, vector };  // the directional function of f, or of v = |v| n
+
+struct DirectionalFit {
+  Tensor3 K{};      // Eq. (21): K_ji = (1/E0)(1/N) sum f_j n_i / E(n)
+  double mean = 0.0;  // Eq. (22): f0 = K_ii (v0 for vectors)
+  Tensor3 G{};      // Eq. (23): G_ji = 3 K_ji / K_kk - delta_ij
+  Tensor4 K3{};     // Eq. (24)
+  Tensor4 G3{};     // Eq. (25)
+  long samples = 0;
+  long capped = 0;  // samples whose weight hit the density cap
+};
+DirectionalFit directional_fit(const std::vector<DirectionalSample>& samples, const Tensor3& D, Quantity q);
+
+// (A B^T)_ij = A_im B_jm: the joint tensor D_im G_jm of Eq. (11).
+Tensor3 times_transposed(const Tensor3& A, const Tensor3& B);
+Tensor3 transposed(const Tensor3& A);
+double frobenius(const Tensor4& t);
+
+// Equal-area partition of the unit sphere: `bands` bands equal in cos(polar angle
+// about z), each cut into `sectors` equal azimuth sectors.
+class SpherePartition {
+ public:
+  SpherePartition(int bands, int sectors) : bands_(bands), sectors_(sectors) {}
+  int size() const { return bands_ * sectors_; }
+  int cell(const Vec3& n) const;
+
+ private:
+  int bands_, sectors_;
+};
+
+// The independence coefficient zeta = int <v.f>|n dO / int <v>|n . <f>|n dO, the
+// directional averages taken per cell of the partition (empty cells left out).
+double independence_coefficient(const std::vector<DirectionalSample>& samples, const SpherePartition& partition);
+
+struct Coordination {
+  double omega_s = 0.0, omega_w = 0.0;  // 2 x pairs / N
+  double omega_s_nonrattler = 0.0, omega_w_nonrattler = 0.0;  // among non-rattlers
+  double rattler_fraction = 0.0;        // particles with fewer than 2 contacts / N
+  long contacts = 0, bridges = 0;
+};
+Coordination coordination(const InteractionState& state);
+
+// Eq. (4), not symmetrised, with the particle-wall terms held apart.
+struct StressParts {
+  Tensor3 contact_pairs{};  // particle-particle contact terms
+  Tensor3 contact_walls{};  // particle-wall contact terms
+  Tensor3 capillary{};      // capillary terms (particle pairs only)
+  Tensor3 contact() const;  // pairs + walls
+  Tensor3 total() const;    // contact + capillary
+  Tensor3 pairs() const;    // particle-particle part of the total
+};
+StressParts stress_parts(const InteractionState& state);
+
+// Eq. (11), derived from Eqs. (5)-(10) and (23) with G_ji as defined there:
+//   sigma_ij = N/(3V) [ w_s v_cont0 f_cont0 (d_ij + G_ji + 2/5 D_ij + 2/5 D_im G_jm)
+//                     + w_w v_cap0 f_cap0 (d_ij + 2/5 D^w_ij) ]
+// (the paper prints G_ij in the second term: the same only for a symmetric G).
+// With capillary_force_anisotropy the capillary part keeps its G^wf terms as well
+// (Eq. 10 not assumed).
+struct SffInputs {
+  double volume = 0.0;
+  double contact_samples = 0.0, capillary_samples = 0.0;  // N omega_s, N omega_w
+  double v_cont0 = 0.0, f_cont0 = 0.0, v_cap0 = 0.0, f_cap0 = 0.0;
+  Tensor3 D_s{}, G_sf{}, D_w{}, G_wf{};
+};
+struct SffPrediction {
+  Tensor3 contact{}, capillary{};
+  Tensor3 total() const;
+  double p_cont = 0.0, p_cap = 0.0;  // Eqs. (12), (13)
+  double q_cont = 0.0, q_cap = 0.0;  // from Eqs. (14), (15)
+};
+SffPrediction sff_prediction(const SffInputs& in, bool capillary_force_anisotropy);
+
+// The inputs of Eq. (11) measured from a state.
+SffInputs sff_inputs(const InteractionState& state);
+
+}  // namespace pendular::statistics

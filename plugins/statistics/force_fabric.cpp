@@ -1,0 +1,56 @@
+#include "force_fabric.hpp"
+
+#include <cmath>
+
+#include "directional_statistics.hpp"
+#include "pendular/registry.hpp"
+
+namespace pendular::statistics {
+
+PENDULAR_REGISTER_PLUGIN(StatisticsModule, ForceFabric, "force-fabric")
+
+namespace {
+double antisymmetric_norm(const Tensor3& G) {
+  double s = 0.0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) s += 0.25 * (G[a][b] - G[b][a]) * (G[a][b] - G[b][a]);
+  return std::sqrt(s);
+}
+}  // namespace
+
+std::vector<StatisticsColumn> ForceFabric::columns() const {
+  return {{"f_cont0", "N"},      {"f_cap0", "N"},      {"v_cont0", "m"},     {"v_cap0", "m"},
+          {"G_sf_aniso", ""},    {"G_wf_aniso", ""},   {"G_sv_aniso", ""},   {"G_wv_aniso", ""},
+          {"DG_s_aniso", ""},    {"DG_w_aniso", ""},   {"G_sf3_norm", ""},   {"G_sf_antisymmetric_norm", ""}};
+}
+
+StatisticsResult ForceFabric::compute(const InteractionState& state) const {
+  const SampleSets s = directional_samples(state);
+  const Tensor3 Ds = direction_tensor(moment_tensor(s.contact)), Dw = direction_tensor(moment_tensor(s.capillary));
+  const DirectionalFit sf = directional_fit(s.contact, Ds, Quantity::force);
+  const DirectionalFit sv = directional_fit(s.contact, Ds, Quantity::vector);
+  const DirectionalFit wf = directional_fit(s.capillary, Dw, Quantity::force);
+  const DirectionalFit wv = directional_fit(s.capillary, Dw, Quantity::vector);
+  // The joint tensors D_im G_jm of Eq. (11).
+  const Tensor3 DGs = times_transposed(Ds, sf.G), DGw = times_transposed(Dw, wf.G);
+  StatisticsResult r;
+  r.scalars = {sf.mean,
+               wf.mean,
+               sv.mean,
+               wv.mean,
+               anisotropy_of(sf.G),
+               anisotropy_of(wf.G),
+               anisotropy_of(sv.G),
+               anisotropy_of(wv.G),
+               anisotropy_of(DGs),
+               anisotropy_of(DGw),
+               frobenius(sf.G3),
+               antisymmetric_norm(sf.G)};
+  r.tensors = {named_tensor("K_sf", sf.K), named_tensor("G_sf", sf.G), named_tensor("G_wf", wf.G),
+               named_tensor("G_sv", sv.G), named_tensor("G_wv", wv.G), named_tensor("DG_s", DGs),
+               named_tensor("DG_w", DGw)};
+  r.tensors.push_back({"G_sf3", {3, 3, 3, 3}, std::vector<double>(sf.G3.begin(), sf.G3.end())});
+  return r;
+}
+
+}  // namespace pendular::statistics
