@@ -76,7 +76,7 @@ Command add_sff_command(CLI::App& app) {
   struct Opts {
     std::string path;
     bool json = false;
-    int bands = 10, sectors = 20;
+    int bands = 20, sectors = 40;
     bool capillary_force_anisotropy = false;
   };
   auto o = std::make_shared<Opts>();
@@ -85,8 +85,8 @@ Command add_sff_command(CLI::App& app) {
                   "interactions CSV with '# V = <m^3>' and the columns i, j, xi..zj, ri, rj, in_contact, fcx..fwz")
       ->required();
   cmd->add_flag("--json", o->json, "print every scalar and tensor as JSON, under the names of timeseries.csv");
-  cmd->add_option("--bands", o->bands, "independence: bands of the equal-area partition (default 10)");
-  cmd->add_option("--sectors", o->sectors, "independence: azimuth sectors per band (default 20)");
+  cmd->add_option("--bands", o->bands, "independence: bands of the equal-area partition (default 20)");
+  cmd->add_option("--sectors", o->sectors, "independence: azimuth sectors per band (default 40)");
   cmd->add_flag("--capillary-force-anisotropy", o->capillary_force_anisotropy,
                 "sff: keep G^wf in the capillary part (the paper assumes it zero)");
   return [o]() {

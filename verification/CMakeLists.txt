@@ -5,6 +5,9 @@ add_library(pendular_verification STATIC
   bridge_stability.cpp
   engine_checks.cpp
   contact_checks.cpp
+  synthetic_assembly.cpp
+  statistics_checks.cpp
+  sff_checks.cpp
 )
 target_include_directories(pendular_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pendular_verification PUBLIC pendular PRIVATE spdlog::spdlog nlohmann_json::nlohmann_json)
+target_link_libraries(pendular_verification PUBLIC pendular PRIVATE yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -18,5 +18,7 @@ void bridge_checks(Suite& suite);
 void contact_checks(Suite& suite);
 void integrator_checks(Suite& suite);
 void engine_checks(Suite& suite);
+void statistics_checks(Suite& suite);
+void sff_checks(Suite& suite);
 
 }  // namespace pendular::verification

@@ -8,6 +8,8 @@ const std::vector<CheckGroup>& check_groups() {
       {"contact", &contact_checks},
       {"integrator", &integrator_checks},
       {"engine", &engine_checks},
+      {"statistics", &statistics_checks},
+      {"sff", &sff_checks},
   };
   return groups;
 }

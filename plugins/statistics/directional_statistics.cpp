@@ -269,6 +269,57 @@ SffPrediction sff_prediction(const SffInputs& in, bool capillary_force_anisotrop
   return out;
 }
 
+namespace {
+// The 15 pairings of six index slots: (1/4pi) int n_1 ... n_6 = (1/105) sum of their deltas.
+const std::vector<std::array<int, 6>>& pairings6() {
+  static const std::vector<std::array<int, 6>> all = [] {
+    std::vector<std::array<int, 6>> out;
+    for (int b = 1; b < 6; ++b) {
+      std::vector<int> rest;
+      for (int k = 1; k < 6; ++k)
+        if (k != b) rest.push_back(k);
+      for (int d = 1; d < 4; ++d) {
+        std::vector<int> last;
+        for (int k = 1; k < 4; ++k)
+          if (k != d) last.push_back(rest[k]);
+        out.push_back({0, b, rest[0], rest[d], last[0], last[1]});
+      }
+    }
+    return out;
+  }();
+  return all;
+}
+}  // namespace
+
+Tensor3 third_rank_stress(const Tensor3& D, const Tensor4& G3, double contact_samples, double v_cont0, double f_cont0,
+                          double volume) {
+  Tensor3 I{};
+  const auto& pairs = pairings6();
+  int x[6];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double sum = 0.0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          for (int c = 0; c < 3; ++c) {
+            const double g = G3[index4(j, a, b, c)];
+            if (g == 0.0) continue;
+            // The isotropic part: (1/15)(d_ia d_bc + d_ib d_ac + d_ic d_ab).
+            sum += g * (((i == a) && (b == c)) + ((i == b) && (a == c)) + ((i == c) && (a == b))) / 15.0;
+            for (int k = 0; k < 3; ++k)
+              for (int l = 0; l < 3; ++l) {
+                if (D[k][l] == 0.0) continue;
+                x[0] = k, x[1] = l, x[2] = i, x[3] = a, x[4] = b, x[5] = c;
+                int matches = 0;
+                for (const auto& p : pairs) matches += x[p[0]] == x[p[1]] && x[p[2]] == x[p[3]] && x[p[4]] == x[p[5]];
+                sum += g * D[k][l] * matches / 105.0;
+              }
+          }
+      I[i][j] = sum;
+    }
+  return scaled(I, volume > 0 ? contact_samples * v_cont0 * f_cont0 / volume : 0.0);
+}
+
 SffInputs sff_inputs(const InteractionState& state) {
   SffInputs in;
   const SampleSets s = directional_samples(state);
@@ -287,6 +338,7 @@ SffInputs sff_inputs(const InteractionState& state) {
   in.v_cap0 = wv.mean;
   in.G_sf = sf.G;
   in.G_wf = wf.G;
+  in.G3_sf = sf.G3;
   return in;
 }
 

@@ -108,6 +108,7 @@ struct SffInputs {
   double contact_samples = 0.0, capillary_samples = 0.0;  // N omega_s, N omega_w
   double v_cont0 = 0.0, f_cont0 = 0.0, v_cap0 = 0.0, f_cap0 = 0.0;
   Tensor3 D_s{}, G_sf{}, D_w{}, G_wf{};
+  Tensor4 G3_sf{};
 };
 struct SffPrediction {
   Tensor3 contact{}, capillary{};
@@ -116,6 +117,12 @@ struct SffPrediction {
   double q_cont = 0.0, q_cap = 0.0;  // from Eqs. (14), (15)
 };
 SffPrediction sff_prediction(const SffInputs& in, bool capillary_force_anisotropy);
+
+// The 3rd-rank force term that Eq. (11) drops (assumption 5): its part of the contact
+// stress, sigma_ij = N/V w_s v_cont0 f_cont0 (1/E0) int (1 + D:nn) n_i G_jabc n_a n_b n_c dOmega,
+// by the isotropic moments of the sphere (4th and 6th rank).
+Tensor3 third_rank_stress(const Tensor3& D, const Tensor4& G3, double contact_samples, double v_cont0, double f_cont0,
+                          double volume);
 
 // The inputs of Eq. (11) measured from a state.
 SffInputs sff_inputs(const InteractionState& state);

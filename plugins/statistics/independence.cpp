@@ -11,9 +11,9 @@ Independence::Independence(const ParameterSet& p)
     : bands_(static_cast<int>(p.integer("bands"))), sectors_(static_cast<int>(p.integer("sectors"))) {}
 
 std::vector<ParameterSpec> Independence::parameters() {
-  return {ParameterSpec::integer("bands").defaults_to(10.0).at_least(1).at_most(1000).described(
+  return {ParameterSpec::integer("bands").defaults_to(20.0).at_least(1).at_most(1000).described(
               "bands of the equal-area partition, equal in cos(polar angle about z)"),
-          ParameterSpec::integer("sectors").defaults_to(20.0).at_least(1).at_most(2000).described(
+          ParameterSpec::integer("sectors").defaults_to(40.0).at_least(1).at_most(2000).described(
               "equal azimuth sectors per band")};
 }
 

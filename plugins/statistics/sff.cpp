@@ -22,7 +22,9 @@ std::vector<StatisticsColumn> Sff::columns() const {
           {"sff_p_error_pairs", ""}, {"sff_q_error_pairs", ""},
           {"sff_p_error_boundary", ""}, {"sff_q_error_boundary", ""},
           {"sff_p_cont_error", ""},  {"sff_q_cont_error", ""},
-          {"sff_p_cap_error", ""},   {"sff_q_cap_error", ""}};
+          {"sff_p_cap_error", ""},   {"sff_q_cap_error", ""},
+          {"sff_p_third_rank", "Pa"}, {"sff_q_third_rank", "Pa"},
+          {"sff3_p_error_pairs", ""}, {"sff3_q_error_pairs", ""}};
 }
 
 namespace {
@@ -33,7 +35,13 @@ double relative_error(double predicted, double measured) {
 }  // namespace
 
 StatisticsResult Sff::compute(const InteractionState& state) const {
-  const SffPrediction sff = sff_prediction(sff_inputs(state), capillary_force_anisotropy_);
+  const SffInputs in = sff_inputs(state);
+  const SffPrediction sff = sff_prediction(in, capillary_force_anisotropy_);
+  // Beyond Eq. (11): the 3rd-rank force term it drops, and the prediction with it.
+  const Tensor3 third = third_rank_stress(in.D_s, in.G3_sf, in.contact_samples, in.v_cont0, in.f_cont0, in.volume);
+  Tensor3 with_third = sff.total();
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) with_third[a][c] += third[a][c];
   const StressParts m = stress_parts(state);
   const Tensor3 total = sff.total(), measured = m.total(), pairs = m.pairs();
   const double nan = std::nan("");
@@ -55,9 +63,13 @@ StatisticsResult Sff::compute(const InteractionState& state) const {
                relative_error(sff.p_cont, mean_of(m.contact_pairs)),
                relative_error(sff.q_cont, deviator_of(m.contact_pairs)),
                relative_error(sff.p_cap, mean_of(m.capillary)),
-               relative_error(sff.q_cap, deviator_of(m.capillary))};
+               relative_error(sff.q_cap, deviator_of(m.capillary)),
+               mean_of(third),
+               deviator_of(third),
+               relative_error(mean_of(with_third), mean_of(pairs)),
+               relative_error(deviator_of(with_third), deviator_of(pairs))};
   r.tensors = {named_tensor("sff_stress", total), named_tensor("sff_stress_contact", sff.contact),
-               named_tensor("sff_stress_capillary", sff.capillary)};
+               named_tensor("sff_stress_capillary", sff.capillary), named_tensor("sff_stress_third_rank", third)};
   return r;
 }
 

@@ -3,7 +3,9 @@
 // order derived from Eqs. 5-10 and 23, see directional_statistics.hpp), its parts
 // p_cont, p_cap, q_cont, q_cap (Eqs. 12-15), and their relative errors against the
 // measured internal stress (Eq. 4: in total, and over particle pairs only, which is
-// what the SFF statistics see) and against the boundary stress.
+// what the SFF statistics see) and against the boundary stress. Beyond the paper: the
+// 3rd-rank force term that Eq. (11) drops (sff_p_third_rank, sff_q_third_rank), and
+// the errors of the prediction that keeps it (sff3_*).
 #include "pendular/parameters.hpp"
 #include "pendular/statistics_module.hpp"
 
