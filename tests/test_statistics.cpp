@@ -1,0 +1,297 @@
+// The statistics modules on small states whose answers are known exactly, the
+// interactions CSV format, and the modules in a run: columns present when named,
+// absent (and never computed) when not, and clear errors for bad lists.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "anchor.hpp"
+#include "cli_runner.hpp"
+#include "pendular/error.hpp"
+#include "pendular/interaction_state.hpp"
+#include "pendular/runner.hpp"
+#include "pendular/statistics_set.hpp"
+#include "statistics/directional_statistics.hpp"
+
+using namespace pendular;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path dir = fs::temp_directory_path() / ("pendular_statistics_" + std::to_string(::getpid()));
+
+InteractionRecord pair_record(long i, long j, Vec3 xi, Vec3 xj, double r, Vec3 fc, Vec3 fw, bool contact) {
+  InteractionRecord rec;
+  rec.i = i;
+  rec.j = j;
+  rec.xi = xi;
+  rec.xj = xj;
+  rec.ri = rec.rj = r;
+  rec.point = pair_point_of_action(xi, xj, r, r);
+  rec.fc = fc;
+  rec.fw = fw;
+  rec.in_contact = contact;
+  rec.bridge = fw[0] != 0 || fw[1] != 0 || fw[2] != 0;
+  return rec;
+}
+
+// Pairs along +-x, +-y, +-z around a centre particle 0: contacts with a repulsive
+// force f_n and bridges with an attractive force f_w on each.
+InteractionState star(double fn_x, double fn_y, double fn_z, double fw) {
+  InteractionState s;
+  s.volume = 1e-12;
+  s.particle_count = 7;
+  const double r = 1e-5, d = 2 * r - 1e-8;
+  const double fn[3] = {fn_x, fn_y, fn_z};
+  long k = 1;
+  for (int a = 0; a < 3; ++a)
+    for (int sign : {1, -1}) {
+      Vec3 xj{0, 0, 0};
+      xj[a] = sign * d;
+      Vec3 fc{0, 0, 0}, w{0, 0, 0};
+      fc[a] = -sign * fn[a];  // on 0, pushed away from j
+      w[a] = sign * fw;       // on 0, pulled toward j
+      s.records.push_back(pair_record(0, k++, {0, 0, 0}, xj, r, fc, w, true));
+    }
+  return s;
+}
+
+StatisticsSet modules(const std::string& yaml) {
+  return make_statistics_set(YAML::Load(yaml), "test.yaml", nullptr);
+}
+
+std::map<std::string, double> scalars(const InteractionState& s, const std::string& yaml) {
+  const StatisticsSet set = modules(yaml);
+  const auto res = set.compute(s);
+  std::map<std::string, double> out;
+  for (size_t k = 0; k < set.modules.size(); ++k) {
+    const auto cols = set.modules[k]->columns();
+    for (size_t c = 0; c < cols.size(); ++c) out[cols[c].name] = res[k].scalars[c];
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Statistics, IsotropicStarHasNoAnisotropyAndExactMeans) {
+  const InteractionState s = star(2.0, 2.0, 2.0, 0.5);
+  auto v = scalars(s, "[fabric, force-fabric, sff, independence]");
+  EXPECT_NEAR(v["D_s_aniso"], 0.0, 1e-14);
+  EXPECT_NEAR(v["G_sf_aniso"], 0.0, 1e-14);
+  EXPECT_NEAR(v["f_cont0"], 2.0, 1e-12);   // repulsive: positive (DESIGN.md)
+  EXPECT_NEAR(v["f_cap0"], -0.5, 1e-12);   // attractive: negative
+  EXPECT_NEAR(v["v_cont0"], 1e-5 - 0.5e-8, 1e-17);
+  EXPECT_NEAR(v["zeta_cont"], 1.0, 1e-12);
+  // Eq. (11) is exact for this state, and so is its agreement with Eq. (4).
+  EXPECT_NEAR(v["sff_p_error_pairs"], 0.0, 1e-12);
+  EXPECT_NEAR(v["sff_p_cap_error"], 0.0, 1e-12);
+}
+
+TEST(Statistics, ContactsAlongOneAxisGiveTheExtremeDirectionTensor) {
+  InteractionState s;
+  s.volume = 1e-12;
+  s.particle_count = 2;
+  s.records.push_back(pair_record(0, 1, {0, 0, 0}, {0, 0, 1.9e-5}, 1e-5, {0, 0, -1}, {0, 0, 0}, true));
+  const StatisticsSet set = modules("[fabric]");
+  const auto res = set.compute(s);
+  // N = e_z e_z, so D = 15/2 (N - I/3): D_zz = 5, D_xx = D_yy = -2.5 (Eq. 18).
+  const auto& D = res[0].tensors[2];
+  ASSERT_EQ(D.name, "D_s");
+  EXPECT_NEAR(D.values[8], 5.0, 1e-12);
+  EXPECT_NEAR(D.values[0], -2.5, 1e-12);
+  EXPECT_NEAR(res[0].scalars[0], 7.5, 1e-12);
+}
+
+TEST(Statistics, StressOfOneContactIsTheBranchVectorTimesTheForce) {
+  InteractionState s;
+  s.volume = 2e-15;
+  s.particle_count = 2;
+  const double r = 1e-5, d = 1.98e-5, f = 3e-3;
+  s.records.push_back(pair_record(0, 1, {0, 0, 0}, {d, 0, 0}, r, {-f, 0, 0}, {1e-4, 0, 0}, true));
+  const StatisticsSet set = modules("[stress-decomposition]");
+  const auto res = set.compute(s);
+  const auto& contact = res[0].tensors[0].values;
+  const auto& cap = res[0].tensors[1].values;
+  // v from the contact point to each centre is d/2 long: sum = d f / V (compression positive).
+  EXPECT_NEAR(contact[0], d * f / s.volume, 1e-9 * d * f / s.volume);
+  EXPECT_NEAR(cap[0], -d * 1e-4 / s.volume, 1e-9 * d * 1e-4 / s.volume);
+  EXPECT_EQ(contact[4], 0.0);
+}
+
+TEST(Statistics, CoordinationCountsRattlersWithFewerThanTwoContacts) {
+  // A triangle 0-1-2 in contact, particle 3 touching 0 only (a rattler), particle 4
+  // bridged to 1 without contact (a rattler with no contact at all).
+  InteractionState s;
+  s.volume = 1e-12;
+  s.particle_count = 5;
+  const double r = 1e-5;
+  auto add = [&](long i, long j, bool contact) {
+    s.records.push_back(pair_record(i, j, {0, 0, 0}, {1.99e-5, 0, 0}, r, {contact ? -1e-3 : 0, 0, 0}, {1e-5, 0, 0}, contact));
+  };
+  add(0, 1, true);
+  add(1, 2, true);
+  add(0, 2, true);
+  add(0, 3, true);
+  add(1, 4, false);
+  auto v = scalars(s, "[coordination]");
+  EXPECT_NEAR(v["omega_s"], 2.0 * 4 / 5, 1e-12);
+  EXPECT_NEAR(v["omega_w"], 2.0 * 5 / 5, 1e-12);
+  EXPECT_NEAR(v["rattler_fraction"], 2.0 / 5, 1e-12);
+  EXPECT_NEAR(v["omega_s_nonrattler"], 2.0 * 3 / 3, 1e-12);
+  EXPECT_NEAR(v["omega_w_nonrattler"], 2.0 * 3 / 3, 1e-12);
+}
+
+TEST(Statistics, ThirdRankTermVanishesWithoutFabricAnisotropy) {
+  statistics::Tensor4 g{};
+  // A symmetric traceless 3rd-rank part: its stress term needs D != 0 (Eq. 11 drops it).
+  g[statistics::index4(2, 2, 2, 2)] = 0.4;
+  g[statistics::index4(2, 2, 0, 0)] = g[statistics::index4(2, 0, 2, 0)] = g[statistics::index4(2, 0, 0, 2)] = -0.2;
+  g[statistics::index4(2, 2, 1, 1)] = g[statistics::index4(2, 1, 2, 1)] = g[statistics::index4(2, 1, 1, 2)] = -0.2;
+  const Tensor3 none = statistics::third_rank_stress(Tensor3{}, g, 100, 1e-5, 1.0, 1e-12);
+  for (const auto& row : none)
+    for (double x : row) EXPECT_NEAR(x, 0.0, 1e-6);
+  Tensor3 D{};
+  D[2][2] = 0.4;
+  D[0][0] = D[1][1] = -0.2;
+  const Tensor3 with = statistics::third_rank_stress(D, g, 100, 1e-5, 1.0, 1e-12);
+  EXPECT_GT(std::fabs(with[2][2]), 1.0);
+}
+
+TEST(Statistics, InteractionsCsvRoundTrips) {
+  InteractionState s = star(2.0, 1.0, 3.0, 0.25);
+  s.boundary_stress = Tensor3{{{1e4, 0, 0}, {0, 1.1e4, 0}, {0, 0, 1.2e4}}};
+  InteractionRecord wall;
+  wall.i = 3;
+  wall.j = -2;
+  wall.xi = {1, 2, 3};
+  wall.ri = 1e-5;
+  wall.point = {1, 2, 3 + 1e-5};
+  wall.fc = {0, 0, -1e-3};
+  wall.in_contact = true;
+  s.records.push_back(wall);
+  fs::create_directories(dir);
+  const std::string path = (dir / "state.csv").string();
+  write_interactions_csv(path, s);
+  const InteractionState back = read_interactions_csv(path);
+  EXPECT_EQ(back.volume, s.volume);
+  EXPECT_EQ(back.particle_count, 7);
+  ASSERT_TRUE(back.boundary_stress.has_value());
+  EXPECT_EQ((*back.boundary_stress)[2][2], 1.2e4);
+  ASSERT_EQ(back.records.size(), s.records.size());
+  for (size_t k = 0; k < s.records.size(); ++k) {
+    EXPECT_EQ(back.records[k].j, s.records[k].j);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(back.records[k].fc[a], s.records[k].fc[a]);
+      EXPECT_NEAR(back.records[k].point[a], s.records[k].point[a], 1e-20);
+    }
+  }
+}
+
+TEST(Statistics, InteractionsCsvErrorsNameTheFileAndWhatIsMissing) {
+  fs::create_directories(dir);
+  auto error_of = [&](const std::string& text) {
+    const std::string path = (dir / "bad.csv").string();
+    std::ofstream(path) << text;
+    try {
+      read_interactions_csv(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string header = "i,j,xi,yi,zi,xj,yj,zj,ri,rj,in_contact,fcx,fcy,fcz,fwx,fwy,fwz\n";
+  EXPECT_NE(error_of(header + "0,1,0,0,0,2e-5,0,0,1e-5,1e-5,1,0,0,0,0,0,0\n").find("# V = "), std::string::npos);
+  EXPECT_NE(error_of("# V = 1e-12\ni,j,xi\n").find("lacks the column 'yi'"), std::string::npos);
+  EXPECT_NE(error_of("# V = -1\n" + header).find("# V = '-1' is refused"), std::string::npos);
+  EXPECT_NE(error_of("# V = 1e-12\n" + header + "0,-1,0,0,0,0,0,0,1e-5,0,1,0,0,1,0,0,0\n").find("px, py, pz"),
+            std::string::npos);
+  EXPECT_NE(error_of("# V = 1e-12\n" + header + "0,1,0,0,0,2e-5,0,0,1e-5,1e-5,1,x,0,0,0,0,0\n").find("fcx = 'x'"),
+            std::string::npos);
+}
+
+TEST(Statistics, BadModuleListsAreRefusedNamingThePath) {
+  auto error_of = [](const std::string& yaml) {
+    try {
+      modules(yaml);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("[fabrik]").find("fabrik"), std::string::npos);
+  EXPECT_NE(error_of("[fabric, fabric]").find("named twice"), std::string::npos);
+  EXPECT_NE(error_of("[{type: independence, bands: 0}]").find("statistics[0].bands"), std::string::npos);
+  EXPECT_NE(error_of("fabric").find("must be a list"), std::string::npos);
+}
+
+namespace {
+std::string run_scene_text(const std::string& statistics) {
+  return "particles:\n  generate: {count: 200, solid_fraction: 0.45, initial_scale: 0.6, seed: 5}\n"
+         "bridge: {model: tabulated, points: 32}\ncapillary: {suction: 50 kPa}\nthreads: 1\n" +
+         statistics +
+         "stages:\n"
+         "  - {type: radius-expansion, growth_steps: 2000, relax_steps: 500}\n"
+         "  - {type: isotropic-compression, stress: 10 kPa, max_strain_rate: 3000, friction_after: 0.5,\n"
+         "     stress_tolerance: 0.1, unbalanced_force_tolerance: 0.3, kinetic_energy_tolerance: 1e-2,\n"
+         "     check_interval: 200, hold_samples: 1, max_steps: 10000}\n"
+         "  - {type: triaxial-compression, lateral_stress: 10 kPa, strain_rate: 400, max_axial_strain: 0.004}\n"
+         "output: {sample_interval: 500, checkpoint_seconds: 0}\n";
+}
+std::string first_line(const fs::path& p) {
+  std::ifstream in(p);
+  std::string l;
+  std::getline(in, l);
+  return l;
+}
+}  // namespace
+
+TEST(Statistics, NamedModulesWriteColumnsAndSnapshotsAndUnnamedOnesNothing) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "with.yaml") << run_scene_text("statistics: [fabric, {type: independence, bands: 8, sectors: 16}, sff]\n");
+  std::ofstream(dir / "without.yaml") << run_scene_text("");
+  RunOptions a;
+  a.config = (dir / "with.yaml").string();
+  a.out_dir = (dir / "with").string();
+  ASSERT_TRUE(run_scene(a));
+  RunOptions b = a;
+  b.config = (dir / "without.yaml").string();
+  b.out_dir = (dir / "without").string();
+  ASSERT_TRUE(run_scene(b));
+  const std::string with = first_line(dir / "with" / "timeseries.csv"), without = first_line(dir / "without" / "timeseries.csv");
+  for (const char* c : {"D_s_aniso", "D_w_aniso", "zeta_cont", "zeta_cap", "sff_p [Pa]", "sff_q [Pa]", "sff_p_error"})
+    EXPECT_NE(with.find(c), std::string::npos) << c;
+  EXPECT_EQ(without.find("zeta"), std::string::npos);
+  EXPECT_EQ(with.substr(0, without.size()), without);  // the base columns come first, unchanged
+  // Snapshots: the saved state for `pendular sff` always; the tensors only when named.
+  bool json = false, csv = false, json_without = false;
+  for (const auto& e : fs::directory_iterator(dir / "with" / "snapshots")) {
+    json = json || e.path().string().find("_statistics.json") != std::string::npos;
+    csv = csv || e.path().string().find("_interactions.csv") != std::string::npos;
+  }
+  for (const auto& e : fs::directory_iterator(dir / "without" / "snapshots"))
+    json_without = json_without || e.path().string().find("_statistics.json") != std::string::npos;
+  EXPECT_TRUE(json);
+  EXPECT_TRUE(csv);
+  EXPECT_FALSE(json_without);
+  const YAML::Node resolved = YAML::LoadFile((dir / "with" / "config.resolved.yaml").string());
+  EXPECT_EQ(resolved["statistics"][1]["bands"].as<int>(), 8);
+  EXPECT_FALSE(YAML::LoadFile((dir / "without" / "config.resolved.yaml").string())["statistics"]);
+
+  // `pendular sff` on the run directory: every name of the contract in --json.
+  const auto r = test_support::run_pendular("sff " + (dir / "without").string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const YAML::Node j = YAML::Load(r.out);
+  for (const char* k : {"stress_contact", "stress_capillary", "p", "q", "omega_s", "omega_w", "D_s", "D_w", "G_sf",
+                        "f_cont0", "f_cap0", "zeta_cont", "zeta_cap", "sff_p", "sff_q", "G_sf3", "sff_p_third_rank"})
+    EXPECT_TRUE(j[k]) << k;
+  EXPECT_GT(j["f_cont0"].as<double>(), 0.0);
+  EXPECT_LT(j["f_cap0"].as<double>(), 0.0);
+  EXPECT_EQ(j["stress_contact"].size(), 3u);
+  const auto bad = test_support::run_pendular("sff " + (dir / "nowhere").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("does not exist"), std::string::npos);
+}
