@@ -59,6 +59,12 @@ std::unique_ptr<Interface> create_plugin(const SceneFile& f, const std::string& 
   // missing key of a const yaml-cpp map is an invalid node that cannot be assigned).
   YAML::Node node = f.has(key) ? f.section(key) : YAML::Node(YAML::NodeType::Map);
   if (!f.has(key)) node["model"] = default_model;
+  if (node.IsScalar()) {
+    // `bridge: none`, `contact: linear`: the model by name, with default parameters.
+    YAML::Node m(YAML::NodeType::Map);
+    m["model"] = node.Scalar();
+    node = m;
+  }
   ParameterSet params;
   auto plugin = Registry::global().create_from_yaml<Interface>(node, f.path(), key, "model", &params);
   name = node["model"].template as<std::string>();

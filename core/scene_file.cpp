@@ -49,15 +49,33 @@ void SceneFile::set(const std::string& assignment) {
   keys.push_back(path.substr(start));
   for (const auto& k : keys)
     if (k.empty()) throw InputError("--set '" + assignment + "' is refused; expected path.to.key=value.");
-  // yaml-cpp nodes are handles: walk down, creating maps where a key is missing.
+  // yaml-cpp nodes are handles: walk down, creating maps where a key is missing. A
+  // key that is a number indexes a list (stages.2.max_axial_strain=0.1).
+  auto is_index = [](const std::string& k) { return k.find_first_not_of("0123456789") == std::string::npos; };
   std::vector<YAML::Node> chain{root_};
-  for (size_t i = 0; i + 1 < keys.size(); ++i) {
-    YAML::Node next = chain.back()[keys[i]];
-    if (next && !next.IsMap())
+  for (size_t i = 0; i < keys.size(); ++i) {
+    YAML::Node here = chain.back();
+    const bool last = i + 1 == keys.size();
+    if (here.IsSequence()) {
+      if (!is_index(keys[i]) || std::stoul(keys[i]) >= here.size())
+        throw InputError("--set '" + assignment + "' is refused: " + (i ? keys[i - 1] : std::string("the scene")) +
+                         " is a list of " + std::to_string(here.size()) + " in " + path_ + "; allowed: an index 0.." +
+                         std::to_string(here.size() ? here.size() - 1 : 0) + " in place of '" + keys[i] + "'.");
+      const size_t k = std::stoul(keys[i]);
+      if (last) {
+        here[k] = value;
+        return;
+      }
+      chain.push_back(here[k]);
+      continue;
+    }
+    if (last) break;
+    YAML::Node next = here[keys[i]];
+    if (next && !next.IsMap() && !next.IsSequence())
       throw InputError("--set '" + assignment + "' is refused: " + keys[i] + " is not a map in " + path_ + ".");
     if (!next) {
-      chain.back()[keys[i]] = YAML::Node(YAML::NodeType::Map);
-      next = chain.back()[keys[i]];
+      here[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      next = here[keys[i]];
     }
     chain.push_back(next);
   }

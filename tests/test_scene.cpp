@@ -65,6 +65,15 @@ TEST(SceneBuilder, BuildsAWetScene) {
   EXPECT_EQ(s.resolved["bridge"]["points"].as<std::string>(), "32");
 }
 
+TEST(SceneBuilder, AModelNameAloneChoosesItWithDefaults) {
+  write_packing();
+  auto s = build_scene(SceneFile::load(write("bare.yaml", "particles: {data_file: p.data}\nbridge: none\ncontact: linear\n")));
+  EXPECT_FALSE(s.simulation->wet());
+  EXPECT_EQ(s.bridge_model, "none");
+  EXPECT_EQ(s.contact_model, "linear");
+  EXPECT_NE(error_of("particles: {data_file: p.data}\nbridge: nonee\n").find("bridge.model = 'nonee'"), std::string::npos);
+}
+
 TEST(SceneBuilder, RefusesBadInputNamingWhere) {
   write_packing();
   EXPECT_NE(error_of("particles: {data_file: p.data}\ncontcat: {model: linear}\n").find("e.yaml:2: contcat is not a known section"),

@@ -93,3 +93,19 @@ TEST(SceneFile, CommandLineOverridesCreateOrReplaceKeys) {
   EXPECT_THROW(f.set("=1"), InputError);
   EXPECT_THROW(f.set("a..b=1"), InputError);
 }
+
+TEST(SceneFile, CommandLineOverridesIndexLists) {
+  auto f = SceneFile::load(write("l.yaml", "stages:\n  - {type: radius-expansion}\n  - {type: triaxial-compression, max_axial_strain: 0.35}\n"));
+  f.set("stages.1.max_axial_strain=0.1");
+  f.set("stages.0.friction=0.9");
+  EXPECT_EQ(f.section("stages")[1]["max_axial_strain"].as<double>(), 0.1);
+  EXPECT_EQ(f.section("stages")[0]["friction"].as<double>(), 0.9);
+  EXPECT_EQ(f.section("stages")[1]["type"].as<std::string>(), "triaxial-compression");
+  try {
+    f.set("stages.2.friction=0.5");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("index 0..1"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(f.set("stages.x.friction=0.5"), InputError);
+}

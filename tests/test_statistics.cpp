@@ -291,6 +291,16 @@ TEST(Statistics, NamedModulesWriteColumnsAndSnapshotsAndUnnamedOnesNothing) {
   EXPECT_GT(j["f_cont0"].as<double>(), 0.0);
   EXPECT_LT(j["f_cap0"].as<double>(), 0.0);
   EXPECT_EQ(j["stress_contact"].size(), 3u);
+  // The plots of Figs. 6-20 from the same run directory, by the documented command.
+  if (fs::exists("/usr/bin/python3")) {
+    const std::string cmd = std::string("/usr/bin/python3 ") + PENDULAR_SOURCE_DIR + "/scripts/plot_statistics.py " +
+                            (dir / "figs").string() + " " + (dir / "with").string() + " > /dev/null 2>&1";
+    if (std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") == 0) {
+      EXPECT_EQ(std::system(cmd.c_str()), 0);
+      for (const char* f : {"fig06_independence.png", "fig08_sff_stress.png", "fig16_fabric_anisotropy.png"})
+        EXPECT_TRUE(fs::exists(dir / "figs" / f)) << f;
+    }
+  }
   const auto bad = test_support::run_pendular("sff " + (dir / "nowhere").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("does not exist"), std::string::npos);

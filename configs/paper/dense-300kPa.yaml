@@ -34,6 +34,8 @@ integrator:
 time_step:
   rayleigh_fraction: 0.2
 threads: 2
+# The paper's analysis (Eqs. 4-25) on every row of timeseries.csv and in every snapshot.
+statistics: [stress-decomposition, coordination, fabric, force-fabric, independence, sff]
 stages:
   - type: radius-expansion
     friction: 0.0
