@@ -84,7 +84,7 @@ def read_run(run_dir, label):
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     names = [name_of(c) for c in rows[0]]
-    if "zeta_cont" not in names or "sff_p" not in names:
+    if not any(n in names for n in ("zeta_cont", "sff_p", "D_s_aniso", "f_cont0", "omega_s_nonrattler")):
         fail(f"{path} has no statistics columns: name the modules in the scene's `statistics:` list")
     stage = names.index("stage")
     data = {n: [] for n in names}
@@ -124,6 +124,21 @@ def panel(ax, runs, column, ylabel, scale=None, style="-", suffix=""):
     ax.grid(alpha=0.3)
 
 
+MODULE_OF = {"zeta": "independence", "sff": "sff", "D_": "fabric", "G_": "force-fabric", "DG_": "force-fabric",
+             "f_c": "force-fabric", "omega_s_n": "coordination", "omega_w_n": "coordination"}
+
+
+def have(runs, columns, figure, skipped):
+    """Whether every run has these columns; otherwise note which module is missing."""
+    for c in columns:
+        for r in runs:
+            if c not in r["data"]:
+                module = next((m for k, m in MODULE_OF.items() if c.startswith(k)), "?")
+                skipped.append(f"{figure}: {r['label']} lacks {c} (statistics module {module})")
+                return False
+    return True
+
+
 def save(plt, fig, out_dir, name, made):
     fig.tight_layout()
     path = os.path.join(out_dir, name)
@@ -141,33 +156,17 @@ def at_peak_and_critical(run, column):
     return peak, (sum(vals) / len(vals) if vals else math.nan)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("out_dir")
-    parser.add_argument("runs", nargs="+")
-    parser.add_argument("--labels", default="")
-    args = parser.parse_args()
-    labels = args.labels.split(",") if args.labels else [os.path.basename(os.path.normpath(r)) for r in args.runs]
-    if len(labels) != len(args.runs):
-        fail(f"--labels has {len(labels)} names for {len(args.runs)} runs")
-    runs = [read_run(r, l) for r, l in zip(args.runs, labels)]
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    os.makedirs(args.out_dir, exist_ok=True)
-    made = []
-    wet = [r for r in runs if r["suction"]]
-
-    # Fig. 6: independence.
+def figure_fig_6(plt, runs, wet, out_dir, made):
+    """Fig. 6: independence."""
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
     panel(axes[0], runs, "zeta_cont", "zeta_cont")
     panel(axes[1], wet or runs, "zeta_cap", "zeta_cap")
     axes[0].legend(fontsize=8)
-    save(plt, fig, args.out_dir, "fig06_independence.png", made)
+    save(plt, fig, out_dir, "fig06_independence.png", made)
 
-    # Fig. 7: the degrees of anisotropy of one run (each run its own panel).
+
+def figure_fig_7(plt, runs, wet, out_dir, made):
+    """Fig. 7: the degrees of anisotropy of one run (each run its own panel)."""
     keys = [("D_s_aniso", "D^s"), ("G_sf_aniso", "G^sf"), ("D_w_aniso", "D^w"), ("DG_s_aniso", "D^s G^sf"),
             ("G_sv_aniso", "G^sv"), ("G_wv_aniso", "G^wv"), ("G_wf_aniso", "G^wf"), ("DG_w_aniso", "D^w G^wf")]
     fig, axes = plt.subplots(1, len(runs), figsize=(4.6 * len(runs), 3.8), squeeze=False)
@@ -179,9 +178,11 @@ def main():
         ax.set_ylabel("A11 - A33")
         ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=7, ncol=2)
-    save(plt, fig, args.out_dir, "fig07_anisotropy.png", made)
+    save(plt, fig, out_dir, "fig07_anisotropy.png", made)
 
-    # Fig. 8: SFF against the measured stress.
+
+def figure_fig_8(plt, runs, wet, out_dir, made):
+    """Fig. 8: SFF against the measured stress."""
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     for k, run in enumerate(runs):
         e = strain_pct(run)
@@ -203,25 +204,31 @@ def main():
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
     axes[2].legend(fontsize=6)
-    save(plt, fig, args.out_dir, "fig08_sff_stress.png", made)
+    save(plt, fig, out_dir, "fig08_sff_stress.png", made)
 
-    # Figs. 9-10: coordination numbers.
+
+def figure_figs_9_10(plt, runs, wet, out_dir, made):
+    """Figs. 9-10: coordination numbers."""
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
     panel(axes[0], runs, "omega_s", "omega_s")
     panel(axes[0], runs, "omega_s_nonrattler", "omega_s", style=":", suffix=" (no rattlers)")
     panel(axes[1], wet or runs, "omega_w", "omega_w")
     panel(axes[1], wet or runs, "omega_w_nonrattler", "omega_w", style=":", suffix=" (no rattlers)")
     axes[0].legend(fontsize=7)
-    save(plt, fig, args.out_dir, "fig09_10_coordination.png", made)
+    save(plt, fig, out_dir, "fig09_10_coordination.png", made)
 
-    # Figs. 11-12: directional mean forces.
+
+def figure_figs_11_12(plt, runs, wet, out_dir, made):
+    """Figs. 11-12: directional mean forces."""
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
     panel(axes[0], runs, "f_cont0", "f_cont0 [uN]", scale=lambda v: [x * 1e6 for x in v])
     panel(axes[1], wet or runs, "f_cap0", "f_cap0 [uN]", scale=lambda v: [x * 1e6 for x in v])
     axes[0].legend(fontsize=8)
-    save(plt, fig, args.out_dir, "fig11_12_mean_forces.png", made)
+    save(plt, fig, out_dir, "fig11_12_mean_forces.png", made)
 
-    # Figs. 13 and 15: the contact and capillary parts, Eq. (4) against SFF.
+
+def figure_figs_13_and_15(plt, runs, wet, out_dir, made):
+    """Figs. 13 and 15: the contact and capillary parts, Eq. (4) against SFF."""
     for name, cols, text in [("fig13_mean_stress_parts.png", ("p_contact", "sff_p_cont", "p_capillary", "sff_p_cap"), "p"),
                              ("fig15_shear_stress_parts.png", ("q_contact", "sff_q_cont", "q_capillary", "sff_q_cap"), "q")]:
         fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
@@ -230,18 +237,24 @@ def main():
         panel(axes[1], wet or runs, cols[2], f"{text}_cap [kPa]", scale=kpa, suffix=" Eq. (4)")
         panel(axes[1], wet or runs, cols[3], f"{text}_cap [kPa]", scale=kpa, style="--", suffix=" SFF")
         axes[0].legend(fontsize=7)
-        save(plt, fig, args.out_dir, name, made)
+        save(plt, fig, out_dir, name, made)
 
-    # Figs. 16, 17, 19.
+
+def figure_figs_16_17_19(plt, runs, wet, out_dir, made):
+    """Figs. 16, 17, 19."""
     for name, col, text, sel in [("fig16_fabric_anisotropy.png", "D_s_aniso", "D^s_11 - D^s_33", runs),
                                  ("fig17_force_anisotropy.png", "G_sf_aniso", "G^sf_11 - G^sf_33", runs),
                                  ("fig19_bridge_anisotropy.png", "D_w_aniso", "D^w_11 - D^w_33", wet or runs)]:
+        if any(col not in r["data"] for r in sel):
+            continue  # G^sf: the force-fabric module
         fig, ax = plt.subplots(figsize=(5, 3.6))
         panel(ax, sel, col, text)
         ax.legend(fontsize=8)
-        save(plt, fig, args.out_dir, name, made)
+        save(plt, fig, out_dir, name, made)
 
-    # Figs. 14, 18, 20: values at the peak and at the critical state against suction.
+
+def figure_figs_14_18_20(plt, runs, wet, out_dir, made):
+    """Figs. 14, 18, 20: values at the peak and at the critical state against suction."""
     if len(wet) >= 2:
         dry = [r for r in runs if not r["suction"]]
         for name, cols in [("fig14_mean_stress_vs_suction.png", [("p_contact", "p_cont [kPa]", True), ("p_capillary", "p_cap [kPa]", True)]),
@@ -263,7 +276,47 @@ def main():
                 ax.set_ylabel(text)
                 ax.grid(alpha=0.3, which="both")
             axes[0][0].legend(fontsize=8)
-            save(plt, fig, args.out_dir, name, made)
+            save(plt, fig, out_dir, name, made)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out_dir")
+    parser.add_argument("runs", nargs="+")
+    parser.add_argument("--labels", default="")
+    args = parser.parse_args()
+    labels = args.labels.split(",") if args.labels else [os.path.basename(os.path.normpath(r)) for r in args.runs]
+    if len(labels) != len(args.runs):
+        fail(f"--labels has {len(labels)} names for {len(args.runs)} runs")
+    runs = [read_run(r, l) for r, l in zip(args.runs, labels)]
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    os.makedirs(args.out_dir, exist_ok=True)
+    made = []
+    wet = [r for r in runs if r["suction"]]
+
+    skipped = []
+    if have(runs, ['zeta_cont', 'zeta_cap'], "Fig. 6", skipped):
+        figure_fig_6(plt, runs, wet, args.out_dir, made)
+    if have(runs, ['D_s_aniso', 'G_sf_aniso', 'DG_s_aniso', 'G_sv_aniso', 'G_wv_aniso', 'G_wf_aniso', 'DG_w_aniso', 'D_w_aniso'], "Fig. 7", skipped):
+        figure_fig_7(plt, runs, wet, args.out_dir, made)
+    if have(runs, ['sff_p', 'sff_q'], "Fig. 8", skipped):
+        figure_fig_8(plt, runs, wet, args.out_dir, made)
+    if have(runs, ['omega_s_nonrattler', 'omega_w_nonrattler'], "Figs. 9-10", skipped):
+        figure_figs_9_10(plt, runs, wet, args.out_dir, made)
+    if have(runs, ['f_cont0', 'f_cap0'], "Figs. 11-12", skipped):
+        figure_figs_11_12(plt, runs, wet, args.out_dir, made)
+    if have(runs, ['sff_p_cont', 'sff_q_cont', 'sff_p_cap', 'sff_q_cap'], "Figs. 13 and 15", skipped):
+        figure_figs_13_and_15(plt, runs, wet, args.out_dir, made)
+    if have(runs, ['D_s_aniso', 'D_w_aniso'], "Figs. 16, 17, 19", skipped):
+        figure_figs_16_17_19(plt, runs, wet, args.out_dir, made)
+    if have(runs, ['D_w_aniso'], "Figs. 14, 18, 20", skipped):
+        figure_figs_14_18_20(plt, runs, wet, args.out_dir, made)
+    for line in skipped:
+        print(f"plot_statistics.py: skipped {line}", file=sys.stderr)
     for path in made:
         print(path)
 
