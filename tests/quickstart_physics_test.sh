@@ -2,7 +2,9 @@
 # Long integration test (ctest label `long`): the quickstart pair end to end.
 # Checks: consolidation reached 10 kPa on every wall within 2 %; the lateral stress
 # stayed within 10 % of 10 kPa during shearing; the wet sample is stronger than the dry
-# one; the dense samples peak and then soften.
+# one; the dense samples peak and then soften; a loose twin of the dry sample (prepared
+# with friction 0.9) ends consolidation looser and hardens instead; the SFF prediction
+# of the wet run stays within a few per cent of Eq. (4) along shearing.
 #   tests/quickstart_physics_test.sh PENDULAR_BIN SOURCE_DIR WORK_DIR
 set -euo pipefail
 bin=$1; src=$2; work=$3
@@ -10,6 +12,7 @@ rm -rf "$work"; mkdir -p "$work"
 for scene in quickstart quickstart-dry; do
   "$bin" run "$src/configs/$scene.yaml" --out "$work/$scene" > "$work/$scene.log" 2>&1
 done
+"$bin" run "$src/configs/quickstart-dry.yaml" --out "$work/loose-dry" --set stages.0.friction=0.9 > "$work/loose-dry.log" 2>&1
 /usr/bin/python3 - "$work" <<'PY'
 import csv, json, sys
 work = sys.argv[1]
@@ -29,6 +32,19 @@ for run in ("quickstart", "quickstart-dry"):
     check(dev < 0.10, f"{run}: lateral stress within 10 % of 10 kPa in shearing (largest deviation {dev:.3f})")
     check(s["peak_q"] > 1.05 * s["critical_q"], f"{run}: dense sample peaks then softens (peak {s['peak_q']:.0f} Pa, end {s['critical_q']:.0f} Pa)")
     peaks[run] = s["peak_q"]
+loose = json.load(open(f"{work}/loose-dry/summary.json"))
+dense = json.load(open(f"{work}/quickstart-dry/summary.json"))
+check(loose["stages"][1]["void_ratio"] > dense["stages"][1]["void_ratio"] + 0.02,
+      f"loose prep ends consolidation looser: e = {loose['stages'][1]['void_ratio']:.3f} vs dense {dense['stages'][1]['void_ratio']:.3f}")
+rows = [r for r in csv.DictReader(open(f"{work}/loose-dry/timeseries.csv")) if r["stage"] == "triaxial-compression"]
+q = [float(r["q [Pa]"]) for r in rows]
+late = q[int(0.8 * len(q)):]
+check(sum(late) / len(late) > 0.95 * max(q), f"loose sample hardens: q over the last 20 % of strain {sum(late)/len(late):.0f} Pa, peak {max(q):.0f} Pa")
+wet = [r for r in csv.DictReader(open(f"{work}/quickstart/timeseries.csv")) if r["stage"] == "triaxial-compression"
+       and float(r["axial_strain"]) >= 0.01]
+ep = max(abs(float(r["sff_p_error_pairs"])) for r in wet)
+eq = max(abs(float(r["sff_q_error_pairs"])) for r in wet)
+check(ep < 0.08 and eq < 0.10, f"wet run: SFF (Eq. 11) against Eq. (4) over pairs within a few per cent along shearing (p {ep:.3f}, q {eq:.3f})")
 check(peaks["quickstart"] > 1.2 * peaks["quickstart-dry"],
       f"wet stronger than dry: peak q {peaks['quickstart']:.0f} vs {peaks['quickstart-dry']:.0f} Pa")
 sys.exit(0 if ok else 1)
