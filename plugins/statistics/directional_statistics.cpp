@@ -320,25 +320,33 @@ Tensor3 third_rank_stress(const Tensor3& D, const Tensor4& G3, double contact_sa
   return scaled(I, volume > 0 ? contact_samples * v_cont0 * f_cont0 / volume : 0.0);
 }
 
+DirectionalSummary directional_summary(const InteractionState& state) {
+  DirectionalSummary d;
+  d.samples = directional_samples(state);
+  d.D_s = direction_tensor(moment_tensor(d.samples.contact));
+  d.D_w = direction_tensor(moment_tensor(d.samples.capillary));
+  d.sf = directional_fit(d.samples.contact, d.D_s, Quantity::force);
+  d.sv = directional_fit(d.samples.contact, d.D_s, Quantity::vector);
+  d.wf = directional_fit(d.samples.capillary, d.D_w, Quantity::force);
+  d.wv = directional_fit(d.samples.capillary, d.D_w, Quantity::vector);
+  return d;
+}
+
 SffInputs sff_inputs(const InteractionState& state) {
+  const DirectionalSummary d = directional_summary(state);
   SffInputs in;
-  const SampleSets s = directional_samples(state);
   in.volume = state.volume;
-  in.contact_samples = static_cast<double>(s.contact.size());
-  in.capillary_samples = static_cast<double>(s.capillary.size());
-  in.D_s = direction_tensor(moment_tensor(s.contact));
-  in.D_w = direction_tensor(moment_tensor(s.capillary));
-  const DirectionalFit sf = directional_fit(s.contact, in.D_s, Quantity::force);
-  const DirectionalFit sv = directional_fit(s.contact, in.D_s, Quantity::vector);
-  const DirectionalFit wf = directional_fit(s.capillary, in.D_w, Quantity::force);
-  const DirectionalFit wv = directional_fit(s.capillary, in.D_w, Quantity::vector);
-  in.f_cont0 = sf.mean;
-  in.v_cont0 = sv.mean;
-  in.f_cap0 = wf.mean;
-  in.v_cap0 = wv.mean;
-  in.G_sf = sf.G;
-  in.G_wf = wf.G;
-  in.G3_sf = sf.G3;
+  in.contact_samples = static_cast<double>(d.samples.contact.size());
+  in.capillary_samples = static_cast<double>(d.samples.capillary.size());
+  in.D_s = d.D_s;
+  in.D_w = d.D_w;
+  in.f_cont0 = d.sf.mean;
+  in.v_cont0 = d.sv.mean;
+  in.f_cap0 = d.wf.mean;
+  in.v_cap0 = d.wv.mean;
+  in.G_sf = d.sf.G;
+  in.G_wf = d.wf.G;
+  in.G3_sf = d.sf.G3;
   return in;
 }
 

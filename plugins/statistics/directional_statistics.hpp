@@ -57,6 +57,16 @@ struct DirectionalFit {
 };
 DirectionalFit directional_fit(const std::vector<DirectionalSample>& samples, const Tensor3& D, Quantity q);
 
+// Everything Appendices 2 and 3 fit for one state: the sample sets, D^s and D^w, and
+// the directional fits of the contact forces (sf), contact vectors (sv), capillary
+// forces (wf) and capillary vectors (wv), each weighted by its own density.
+struct DirectionalSummary {
+  SampleSets samples;
+  Tensor3 D_s{}, D_w{};
+  DirectionalFit sf, sv, wf, wv;
+};
+DirectionalSummary directional_summary(const InteractionState& state);
+
 // (A B^T)_ij = A_im B_jm: the joint tensor D_im G_jm of Eq. (11).
 Tensor3 times_transposed(const Tensor3& A, const Tensor3& B);
 Tensor3 transposed(const Tensor3& A);

@@ -25,12 +25,9 @@ std::vector<StatisticsColumn> ForceFabric::columns() const {
 }
 
 StatisticsResult ForceFabric::compute(const InteractionState& state) const {
-  const SampleSets s = directional_samples(state);
-  const Tensor3 Ds = direction_tensor(moment_tensor(s.contact)), Dw = direction_tensor(moment_tensor(s.capillary));
-  const DirectionalFit sf = directional_fit(s.contact, Ds, Quantity::force);
-  const DirectionalFit sv = directional_fit(s.contact, Ds, Quantity::vector);
-  const DirectionalFit wf = directional_fit(s.capillary, Dw, Quantity::force);
-  const DirectionalFit wv = directional_fit(s.capillary, Dw, Quantity::vector);
+  const DirectionalSummary d = directional_summary(state);
+  const Tensor3 &Ds = d.D_s, &Dw = d.D_w;
+  const DirectionalFit &sf = d.sf, &sv = d.sv, &wf = d.wf, &wv = d.wv;
   // The joint tensors D_im G_jm of Eq. (11).
   const Tensor3 DGs = times_transposed(Ds, sf.G), DGw = times_transposed(Dw, wf.G);
   StatisticsResult r;
