@@ -24,6 +24,7 @@ std::string scene(const std::string& bridge) {
          "bridge: " + bridge + "\n" +
          (bridge.find("none") == std::string::npos ? "capillary: {suction: 20 kPa}\n" : "") +
          "threads: 1\n"
+         "statistics: [coordination, fabric, force-fabric, sff]\n"
          "stages:\n"
          "  - {type: radius-expansion, growth_steps: 3000, relax_steps: 1000}\n"
          "  - {type: isotropic-compression, stress: 10 kPa, max_strain_rate: 3000, friction_after: 0.5,\n"

@@ -30,6 +30,10 @@ std::vector<ParameterSpec> IsotropicCompression::parameters() {
           "friction during compression; -1: keep the current one"),
       ParameterSpec::real("friction_after", "1").defaults_to(-1.0).at_least(-1).described(
           "friction set after the first equilibrium, then re-equilibrated (paper: 0.5); -1: none"),
+      ParameterSpec::choice("friction_change_at", {"equilibrium", "stress"}).defaults_to("equilibrium").described(
+          "when friction_after is applied: at the first full equilibrium, or as soon as the stress is within "
+          "tolerance on every axis (a frictionless packing creeps until it jams near solid fraction 0.64, so its "
+          "full equilibrium lies far denser than a sample at the target stress)"),
       ParameterSpec::integer("check_interval").defaults_to(200.0).at_least(1).described("steps between equilibrium checks"),
       ParameterSpec::integer("hold_samples").defaults_to(5.0).at_least(1).described(
           "consecutive checks that must pass"),
@@ -52,6 +56,7 @@ IsotropicCompression::IsotropicCompression(const ParameterSet& p)
       ke_tol_(p.real("kinetic_energy_tolerance")),
       friction_(p.real("friction")),
       friction_after_(p.real("friction_after")),
+      change_at_stress_(p.choice("friction_change_at") == "stress"),
       check_interval_(p.integer("check_interval")),
       hold_samples_(p.integer("hold_samples")),
       max_steps_(p.integer("max_steps")),
@@ -74,6 +79,8 @@ void IsotropicCompression::begin(StageContext& ctx) {
 bool IsotropicCompression::in_equilibrium(const StageContext& ctx) const {
   for (int a = 0; a < 3; ++a)
     if (std::fabs(ctx.now.sigma[a] - stress_) > stress_tol_ * stress_) return false;
+  // Before a friction change made "at stress", the stress alone decides.
+  if (phase_ == 0 && friction_after_ >= 0.0 && change_at_stress_) return true;
   return ctx.now.unbalanced_force_ratio < ufr_tol_ && ctx.now.kinetic_energy < ke_tol_ * stress_ * ctx.now.volume;
 }
 
