@@ -3,7 +3,8 @@
 # Checks: consolidation reached 10 kPa on every wall within 2 %; the lateral stress
 # stayed within 10 % of 10 kPa during shearing; the wet sample is stronger than the dry
 # one; the dense samples peak and then soften; a loose twin of the dry sample (prepared
-# with friction 0.9) ends consolidation looser and hardens instead; the SFF prediction
+# with friction 0.9) ends consolidation looser, contracts and hardens instead, while
+# the dense one dilates; the SFF prediction
 # of the wet run stays within a few per cent of Eq. (4) along shearing.
 #   tests/quickstart_physics_test.sh PENDULAR_BIN SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -36,10 +37,20 @@ loose = json.load(open(f"{work}/loose-dry/summary.json"))
 dense = json.load(open(f"{work}/quickstart-dry/summary.json"))
 check(loose["stages"][1]["void_ratio"] > dense["stages"][1]["void_ratio"] + 0.02,
       f"loose prep ends consolidation looser: e = {loose['stages'][1]['void_ratio']:.3f} vs dense {dense['stages'][1]['void_ratio']:.3f}")
-rows = [r for r in csv.DictReader(open(f"{work}/loose-dry/timeseries.csv")) if r["stage"] == "triaxial-compression"]
-q = [float(r["q [Pa]"]) for r in rows]
-late = q[int(0.8 * len(q)):]
-check(sum(late) / len(late) > 0.95 * max(q), f"loose sample hardens: q over the last 20 % of strain {sum(late)/len(late):.0f} Pa, peak {max(q):.0f} Pa")
+def shear(run):
+    rows = [r for r in csv.DictReader(open(f"{work}/{run}/timeseries.csv")) if r["stage"] == "triaxial-compression"]
+    return [float(r["q [Pa]"]) for r in rows], [float(r["volumetric_strain"]) for r in rows]
+def mean(v):
+    return sum(v) / len(v)
+for run, loose_run in (("loose-dry", True), ("quickstart-dry", False)):
+    q, ev = shear(run)
+    first, last = mean(q[: len(q) // 10]), mean(q[int(0.8 * len(q)):])
+    if loose_run:
+        check(first < 0.6 * last, f"loose sample hardens: mean q over the first tenth of shearing {first:.0f} Pa, over the last fifth {last:.0f} Pa")
+        check(max(ev) > 0.002, f"loose sample contracts at first (largest volumetric strain {max(ev):.4f}, compression > 0)")
+    else:
+        check(first > 0.8 * last, f"dense sample is near its strength at once: first tenth {first:.0f} Pa, last fifth {last:.0f} Pa")
+        check(ev[-1] < -0.02, f"dense sample dilates (volumetric strain at the end {ev[-1]:.4f})")
 wet = [r for r in csv.DictReader(open(f"{work}/quickstart/timeseries.csv")) if r["stage"] == "triaxial-compression"
        and float(r["axial_strain"]) >= 0.01]
 ep = max(abs(float(r["sff_p_error_pairs"])) for r in wet)
