@@ -154,12 +154,13 @@ InteractionState synthetic(const DirectionalModel& contact, long contact_pairs, 
 std::vector<double> batch_standard_error(const InteractionState& s, int batches,
                                          const std::function<std::vector<double>(const InteractionState&)>& estimate) {
   std::vector<std::vector<double>> est;
-  const size_t per = s.records.size() / batches;
   for (int b = 0; b < batches; ++b) {
+    // Every batch-th record, so that each batch holds the same mix of contacts and
+    // bridges as the whole state.
     InteractionState part;
     part.volume = s.volume;
     part.particle_count = s.particle_count / batches;
-    part.records.assign(s.records.begin() + b * per, s.records.begin() + (b + 1) * per);
+    for (size_t k = b; k < s.records.size(); k += batches) part.records.push_back(s.records[k]);
     est.push_back(estimate(part));
   }
   std::vector<double> se(est[0].size(), 0.0);

@@ -46,7 +46,7 @@ Tensor3 axial_D(double anisotropy);  // D11 - D33 = anisotropy along z, traceles
 Tensor3 test_G();                    // deviatoric, with an antisymmetric part
 T4 test_G3(double g, int j_axis);    // g e_j (x) H(e_z): symmetric, traceless in a, b, c
 
-// Standard errors by batches: the records split into `batches` groups, the estimate
+// Standard errors by batches: the records dealt into `batches` groups, the estimate
 // on each; sigma(full) ~ std(batch estimates) / sqrt(batches).
 std::vector<double> batch_standard_error(const InteractionState& s, int batches,
                                          const std::function<std::vector<double>(const InteractionState&)>& estimate);

@@ -34,6 +34,9 @@ std::vector<ParameterSpec> IsotropicCompression::parameters() {
           "when friction_after is applied: at the first full equilibrium, or as soon as the stress is within "
           "tolerance on every axis (a frictionless packing creeps until it jams near solid fraction 0.64, so its "
           "full equilibrium lies far denser than a sample at the target stress)"),
+      ParameterSpec::real("friction_change_tolerance", "1").defaults_to(-1.0).at_least(-1).described(
+          "with friction_change_at: stress, |sigma - target| / target on every axis that triggers the change; -1: "
+          "stress_tolerance (a frictionless sample that creeps under the servo lags its target by a few per cent)"),
       ParameterSpec::integer("check_interval").defaults_to(200.0).at_least(1).described("steps between equilibrium checks"),
       ParameterSpec::integer("hold_samples").defaults_to(5.0).at_least(1).described(
           "consecutive checks that must pass"),
@@ -57,6 +60,7 @@ IsotropicCompression::IsotropicCompression(const ParameterSet& p)
       friction_(p.real("friction")),
       friction_after_(p.real("friction_after")),
       change_at_stress_(p.choice("friction_change_at") == "stress"),
+      change_tol_(p.real("friction_change_tolerance") >= 0 ? p.real("friction_change_tolerance") : p.real("stress_tolerance")),
       check_interval_(p.integer("check_interval")),
       hold_samples_(p.integer("hold_samples")),
       max_steps_(p.integer("max_steps")),
@@ -77,10 +81,12 @@ void IsotropicCompression::begin(StageContext& ctx) {
 }
 
 bool IsotropicCompression::in_equilibrium(const StageContext& ctx) const {
-  for (int a = 0; a < 3; ++a)
-    if (std::fabs(ctx.now.sigma[a] - stress_) > stress_tol_ * stress_) return false;
   // Before a friction change made "at stress", the stress alone decides.
-  if (phase_ == 0 && friction_after_ >= 0.0 && change_at_stress_) return true;
+  const bool by_stress = phase_ == 0 && friction_after_ >= 0.0 && change_at_stress_;
+  const double tol = by_stress ? change_tol_ : stress_tol_;
+  for (int a = 0; a < 3; ++a)
+    if (std::fabs(ctx.now.sigma[a] - stress_) > tol * stress_) return false;
+  if (by_stress) return true;
   return ctx.now.unbalanced_force_ratio < ufr_tol_ && ctx.now.kinetic_energy < ke_tol_ * stress_ * ctx.now.volume;
 }
 

@@ -30,6 +30,7 @@ class IsotropicCompression : public Stage {
   double stress_, rate_max_, stress_tol_, ufr_tol_, ke_tol_;
   double friction_, friction_after_;
   bool change_at_stress_;
+  double change_tol_;
   long check_interval_, hold_samples_, max_steps_;
   double smoothing_;
   double gain_;
