@@ -45,11 +45,11 @@ stages:
     stress: 10 kPa
     max_strain_rate: 50
     friction_after: 0.5
-    # Friction to 0.5 once the stress is at 10 kPa (within 3 %): a frictionless sample
-    # held at 10 kPa creeps on until it jams near solid fraction 0.64, far denser than
-    # the paper's, and while it creeps the servo lags the target by ~2 %.
+    # Friction to 0.5 once the stress is at 10 kPa: a frictionless sample held at 10 kPa
+    # creeps on until it jams near solid fraction 0.64, far denser than the paper's;
+    # integral action keeps the servo on target while the sample creeps.
     friction_change_at: stress
-    friction_change_tolerance: 0.03
+    servo_integral_steps: 20000
     stress_tolerance: 0.01
     unbalanced_force_tolerance: 0.01
     kinetic_energy_tolerance: 1e-5

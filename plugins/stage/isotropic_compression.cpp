@@ -45,6 +45,9 @@ std::vector<ParameterSpec> IsotropicCompression::parameters() {
       ParameterSpec::real("servo_gain", "1").defaults_to(4.0).above(0).at_most(100).described(
           "proportional gain: wall speed = gain x max speed x relative stress error (saturated at the max speed); "
           "higher: smaller steady error, less stable"),
+      ParameterSpec::integer("servo_integral_steps").defaults_to(0.0).at_least(0).described(
+          "integral action: steps over which the relative stress error accumulates into the wall speed; 0: "
+          "proportional only (a creeping sample then lags its target)"),
       ParameterSpec::real("servo_smoothing", "1").defaults_to(100.0).at_least(1).described(
           "steps of the moving average of wall stresses the servo acts on"),
       ParameterSpec::boolean("bridges").defaults_to(true).described("capillary bridges act during this stage"),
@@ -65,6 +68,7 @@ IsotropicCompression::IsotropicCompression(const ParameterSet& p)
       hold_samples_(p.integer("hold_samples")),
       max_steps_(p.integer("max_steps")),
       smoothing_(p.real("servo_smoothing")),
+      integral_steps_(static_cast<double>(p.integer("servo_integral_steps"))),
       gain_(p.real("servo_gain")),
       bridges_(p.boolean("bridges")) {}
 
@@ -78,6 +82,7 @@ void IsotropicCompression::begin(StageContext& ctx) {
   held_ = 0;
   start_step_ = ctx.sim.step_count();
   filter_ = StressFilter{};
+  integral_[0] = integral_[1] = integral_[2] = 0.0;
 }
 
 bool IsotropicCompression::in_equilibrium(const StageContext& ctx) const {
@@ -93,7 +98,8 @@ bool IsotropicCompression::in_equilibrium(const StageContext& ctx) const {
 void IsotropicCompression::control(StageContext& ctx) {
   WallBox& w = ctx.sim.walls();
   filter_.update(ctx.now.sigma, smoothing_);
-  for (int a = 0; a < 3; ++a) servo_axis(w, a, filter_.value[a], stress_, rate_max_, gain_);
+  for (int a = 0; a < 3; ++a)
+    servo_axis_pi(w, a, filter_.value[a], stress_, rate_max_, gain_, integral_steps_, integral_[a]);
   const long k = ctx.sim.step_count() - start_step_;
   if (k % check_interval_ != 0 || phase_ == 2) return;
   double err = 0;
@@ -136,7 +142,8 @@ std::string IsotropicCompression::save_state() const {
   return encode_state({{"phase", static_cast<double>(phase_)}, {"held", static_cast<double>(held_)},
                        {"start_step", static_cast<double>(start_step_)}, {"best_error", best_error_},
                        {"f0", filter_.value[0]}, {"f1", filter_.value[1]}, {"f2", filter_.value[2]},
-                       {"primed", filter_.primed ? 1.0 : 0.0}});
+                       {"primed", filter_.primed ? 1.0 : 0.0}, {"i0", integral_[0]}, {"i1", integral_[1]},
+                       {"i2", integral_[2]}});
 }
 
 void IsotropicCompression::load_state(const std::string& s) {
@@ -148,6 +155,9 @@ void IsotropicCompression::load_state(const std::string& s) {
   const char* keys[3] = {"f0", "f1", "f2"};
   for (int a = 0; a < 3; ++a) filter_.value[a] = kv[keys[a]];
   filter_.primed = kv["primed"] != 0.0;
+  integral_[0] = kv["i0"];
+  integral_[1] = kv["i1"];
+  integral_[2] = kv["i2"];
 }
 
 }  // namespace pendular::stage

@@ -33,6 +33,8 @@ class IsotropicCompression : public Stage {
   double change_tol_;
   long check_interval_, hold_samples_, max_steps_;
   double smoothing_;
+  double integral_steps_;
+  double integral_[3] = {0, 0, 0};
   double gain_;
   bool bridges_;
   // State.

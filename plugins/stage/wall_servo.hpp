@@ -33,6 +33,21 @@ inline void servo_axis(WallBox& w, int axis, double sigma, double target, double
   w.lower(axis).velocity = -v;
 }
 
+// The same with integral action: a sample that creeps under its walls (a frictionless
+// packing held at its target) needs a steady wall speed, which a proportional servo
+// only gives with a steady stress error. The integral of the relative error over
+// `integral_steps` steps supplies it; it is limited to what saturates the walls by
+// itself (no wind-up).
+inline void servo_axis_pi(WallBox& w, int axis, double sigma, double target, double rate_max, double gain,
+                          double integral_steps, double& integral) {
+  const double err = (sigma - target) / target;
+  if (integral_steps > 0) integral = std::clamp(integral + err / integral_steps, -1.0 / gain, 1.0 / gain);
+  const double vmax = rate_max * 0.5 * w.length(axis);
+  const double v = std::clamp(gain * vmax * (err + (integral_steps > 0 ? integral : 0.0)), -vmax, vmax);
+  w.upper(axis).velocity = v;
+  w.lower(axis).velocity = -v;
+}
+
 inline void stop_walls(WallBox& w) {
   for (auto& wall : w.walls) wall.velocity = 0.0;
 }
