@@ -5,6 +5,7 @@
 // -v_max, v_max), outward when the stress is too high. With v_max = rate_max * L / 2
 // the strain rate never exceeds rate_max, which keeps the inertial number bounded.
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <string>
@@ -36,12 +37,14 @@ inline void servo_axis(WallBox& w, int axis, double sigma, double target, double
 // The same with integral action: a sample that creeps under its walls (a frictionless
 // packing held at its target) needs a steady wall speed, which a proportional servo
 // only gives with a steady stress error. The integral of the relative error over
-// `integral_steps` steps supplies it; it is limited to what saturates the walls by
-// itself (no wind-up).
+// `integral_steps` steps supplies it. It accumulates only while the proportional part
+// alone does not saturate the walls (no wind-up during the approach at full speed),
+// and is limited to what saturates them by itself.
 inline void servo_axis_pi(WallBox& w, int axis, double sigma, double target, double rate_max, double gain,
                           double integral_steps, double& integral) {
   const double err = (sigma - target) / target;
-  if (integral_steps > 0) integral = std::clamp(integral + err / integral_steps, -1.0 / gain, 1.0 / gain);
+  if (integral_steps > 0 && std::fabs(gain * err) < 1.0)
+    integral = std::clamp(integral + err / integral_steps, -1.0 / gain, 1.0 / gain);
   const double vmax = rate_max * 0.5 * w.length(axis);
   const double v = std::clamp(gain * vmax * (err + (integral_steps > 0 ? integral : 0.0)), -vmax, vmax);
   w.upper(axis).velocity = v;
