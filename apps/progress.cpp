@@ -48,17 +48,17 @@ std::string ProgressReporter::render(const std::string& stage, double stage_frac
   std::string bar(static_cast<size_t>(filled), '#');
   bar.append(static_cast<size_t>(bar_width - filled), '-');
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%s %3.0f%% | strain %6.2f %% | [%s] %s | ETA %s | %.3g steps/s", stage.c_str(),
+  std::snprintf(buf, sizeof buf, "%s %3.0f%% | strain %6.2f %% | [%s] %s | stage ETA %s | %.3g steps/s", stage.c_str(),
                 100.0 * clamp01(stage_fraction), std::isfinite(strain) ? 100.0 * strain : 0.0, bar.c_str(),
                 percent(f, 1).c_str(), format_duration(eta_s).c_str(), std::isfinite(steps_per_s) ? steps_per_s : 0.0);
   return buf;
 }
 
-double ProgressReporter::eta(double overall_fraction, Clock::time_point now) const {
-  const double done = clamp01(overall_fraction) - start_fraction_;
+double ProgressReporter::eta(double stage_fraction, Clock::time_point now) const {
+  const double done = clamp01(stage_fraction) - start_fraction_;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   if (done <= 1e-6 || elapsed <= 0.0) return -1.0;
-  return elapsed * (1.0 - clamp01(overall_fraction)) / done;
+  return elapsed * (1.0 - clamp01(stage_fraction)) / done;
 }
 
 int ProgressReporter::columns() const {
@@ -83,15 +83,16 @@ void ProgressReporter::draw(const std::string& text) {
 void ProgressReporter::update(const std::string& stage, double stage_fraction, double overall_fraction, double strain,
                               double steps_per_s) {
   const Clock::time_point now = Clock::now();
-  if (!started_) {
+  if (!started_ || stage != eta_stage_) {
     started_ = true;
+    eta_stage_ = stage;
     start_ = now;
-    start_fraction_ = clamp01(overall_fraction);
+    start_fraction_ = clamp01(stage_fraction);
   }
   const bool new_stage = stage != last_stage_;
   const double since = std::chrono::duration<double>(now - last_output_).count();
   const double interval = terminal_ ? options_.redraw_interval_s : options_.log_interval_s;
-  const double eta_s = eta(overall_fraction, now);
+  const double eta_s = eta(stage_fraction, now);
   if (terminal_) last_line_ = render(stage, stage_fraction, overall_fraction, strain, steps_per_s, eta_s);
   if (!new_stage && last_output_ != Clock::time_point{} && since < interval) return;
   last_output_ = now;
@@ -99,7 +100,7 @@ void ProgressReporter::update(const std::string& stage, double stage_fraction, d
   if (terminal_) {
     draw(last_line_);
   } else {
-    spdlog::info("progress: {} {:.1f} % of the stage, {:.1f} % of the run, axial strain {:.3f} %, {:.3g} steps/s, ETA {}",
+    spdlog::info("progress: {} {:.1f} % of the stage, {:.1f} % of the run, axial strain {:.3f} %, {:.3g} steps/s, stage ETA {}",
                  stage, 100.0 * clamp01(stage_fraction), 100.0 * clamp01(overall_fraction),
                  std::isfinite(strain) ? 100.0 * strain : 0.0, steps_per_s, format_duration(eta_s));
   }

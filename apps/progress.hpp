@@ -1,9 +1,11 @@
 #pragma once
 // Progress of `pendular run`: on a terminal, one status line redrawn in place (\r) at
 // most 10 times a second:
-//   triaxial-compression  62% | strain 12.34 % | [#########-------]  58.1 % | ETA 1h02m | 3.41e+05 steps/s
-// (stage and its own % done, axial strain, a bar and % done of the whole run, ETA,
-// steps per second). Otherwise (a log file, a pipe, a batch job) a plain spdlog::info
+//   triaxial-compression  62% | strain 12.34 % | [#########-------]  58.1 % | stage ETA 1h02m | 3.41e+05 steps/s
+// (stage and its own % done, axial strain, a bar and % done of the whole run, the time
+// left in the current stage, steps per second). Stages differ in cost by orders of
+// magnitude (a paper run spends ~10 % of its time preparing and ~90 % shearing), so
+// the ETA is the current stage's, from its own progress. Otherwise (a log file, a pipe, a batch job) a plain spdlog::info
 // line at most every 10 seconds, and at each change of stage.
 #include <chrono>
 #include <cstdio>
@@ -27,8 +29,8 @@ class ProgressReporter {
 
   // stage_fraction, overall_fraction in [0, 1]; strain: axial strain as a fraction
   // (shown in %); steps_per_s: the current rate. Cheap when nothing is due: call it
-  // every few hundred steps. The ETA comes from the progress of overall_fraction since
-  // the first call and the wall time since then (so a resumed run estimates right).
+  // every few hundred steps. The ETA comes from the progress of stage_fraction since
+  // the stage began (or, for a resumed run, since the first call) and the wall time since.
   void update(const std::string& stage, double stage_fraction, double overall_fraction, double strain,
               double steps_per_s);
   // Clears the bar so that a log line can be written; the next update redraws it.
@@ -44,7 +46,7 @@ class ProgressReporter {
 
  private:
   using Clock = std::chrono::steady_clock;
-  double eta(double overall_fraction, Clock::time_point now) const;
+  double eta(double stage_fraction, Clock::time_point now) const;
   void draw(const std::string& line);
   int columns() const;
 
@@ -53,7 +55,8 @@ class ProgressReporter {
   bool started_ = false;
   bool drawn_ = false;  // a bar line is on screen and not ended
   Clock::time_point start_, last_output_;
-  double start_fraction_ = 0.0;
+  double start_fraction_ = 0.0;       // of the stage, when its timing began
+  std::string eta_stage_;
   std::string last_stage_;
   std::string last_line_;
   size_t last_width_ = 0;
