@@ -305,3 +305,32 @@ TEST(Statistics, NamedModulesWriteColumnsAndSnapshotsAndUnnamedOnesNothing) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("does not exist"), std::string::npos);
 }
+
+TEST(Statistics, LiggghtsPairDumpConvertsToAnInteractionsCsv) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  fs::create_directories(dir);
+  // Two touching spheres along x (ids 7 and 3), in a 1e-4 m box; the force on 7 from 3.
+  std::ofstream(dir / "two.data") << "LAMMPS data file\n\n2 atoms\n1 atom types\n\n0 1e-4 xlo xhi\n0 1e-4 ylo yhi\n"
+                                     "0 1e-4 zlo zhi\n\nAtoms\n\n7 1 2e-5 2500 3e-5 5e-5 5e-5 0 0 0\n"
+                                     "3 1 2e-5 2500 4.99e-5 5e-5 5e-5 0 0 0\n\nVelocities\n\n7 0 0 0 0 0 0\n3 0 0 0 0 0 0\n";
+  std::ofstream(dir / "two.dump") << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS ff ff ff\n0 1e-4\n0 1e-4\n"
+                                     "0 1e-4\nITEM: ENTRIES c_fc[1] c_fc[2] c_fc[3] c_fc[4] c_fc[5] c_fc[6] c_fc[7] c_fc[8] "
+                                     "c_fc[9] c_fc[10] c_fc[11] c_fc[12]\n"
+                                     "3e-5 5e-5 5e-5 4.99e-5 5e-5 5e-5 7 3 0 -2e-3 0 0\n";
+  const std::string cmd = std::string("/usr/bin/python3 ") + PENDULAR_SOURCE_DIR +
+                          "/scripts/liggghts_pair_dump_to_interactions.py " + (dir / "two.dump").string() + " " +
+                          (dir / "two.data").string() + " " + (dir / "two.csv").string() + " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const InteractionState s = read_interactions_csv((dir / "two.csv").string());
+  EXPECT_EQ(s.particle_count, 2);
+  EXPECT_NEAR(s.volume, 1e-12, 1e-24);
+  ASSERT_EQ(s.records.size(), 1u);
+  EXPECT_EQ(s.records[0].i, 0);  // ids become indices in the data file's order
+  EXPECT_EQ(s.records[0].j, 1);
+  EXPECT_DOUBLE_EQ(s.records[0].ri, 1e-5);
+  EXPECT_TRUE(s.records[0].in_contact);
+  EXPECT_FALSE(s.records[0].bridge);
+  // sigma_xx = (x_i - x_j) f_x / V = (-1.99e-5)(-2e-3) / 1e-12 Pa.
+  const StatisticsSet set = modules("[stress-decomposition]");
+  EXPECT_NEAR(set.compute(s)[0].tensors[2].values[0], 1.99e-5 * 2e-3 / 1e-12, 1e-6);
+}
