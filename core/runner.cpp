@@ -306,7 +306,7 @@ bool run_scene(const RunOptions& opt) {
         cell(std::to_string(m.bridges));
         for (double v : {inertial, m.unbalanced_force_ratio, m.kinetic_energy}) cell(fmt(v));
         if (!statistics.empty())
-          for (double v : statistics.cells(statistics.compute(interaction_state(sim)))) cell(fmt(v));
+          for (const auto& v : statistics.row_cells(interaction_state(sim), rows)) cell(v);
         row.push_back('\n');
         std::fputs(row.c_str(), csv);
         ++rows;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "pendular/error.hpp"
@@ -31,14 +33,24 @@ std::vector<StatisticsResult> StatisticsSet::compute(const InteractionState& sta
   return out;
 }
 
-std::vector<double> StatisticsSet::cells(const std::vector<StatisticsResult>& results) const {
-  std::vector<double> v;
+std::vector<std::string> StatisticsSet::row_cells(const InteractionState& state, long row) const {
+  std::vector<std::string> out;
   for (size_t k = 0; k < modules.size(); ++k) {
     const auto cols = modules[k]->columns();
-    for (size_t c = 0; c < cols.size(); ++c)
-      if (cols[c].timeseries) v.push_back(results[k].scalars[c]);
+    const bool due = row % every[k] == 0;
+    StatisticsResult r;
+    if (due) r = modules[k]->compute(state);
+    if (due && r.scalars.size() != cols.size())
+      throw RunError("statistics module " + names[k] + " gave " + std::to_string(r.scalars.size()) + " values for " +
+                     std::to_string(cols.size()) + " columns");
+    for (size_t c = 0; c < cols.size(); ++c) {
+      if (!cols[c].timeseries) continue;
+      char buf[32] = "";
+      if (due) std::snprintf(buf, sizeof buf, "%.10g", r.scalars[c]);
+      out.emplace_back(buf);
+    }
   }
-  return v;
+  return out;
 }
 
 std::vector<NamedTensor> StatisticsSet::tensors(const std::vector<StatisticsResult>& results) const {
@@ -95,8 +107,23 @@ StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& fil
         m["type"] = item.Scalar();
         item = m;
       }
+      // `every` belongs to the schedule, not to the module's own table.
+      long every = 1;
+      if (item.IsMap() && item["every"]) {
+        const std::string text = item["every"].Scalar();
+        char* end = nullptr;
+        every = std::strtol(text.c_str(), &end, 10);
+        if (text.empty() || *end != '\0' || every < 1)
+          throw InputError(file + ":" + std::to_string(item["every"].Mark().line + 1) + ": " + path + ".every = '" +
+                           text + "' is refused; allowed: a whole number of rows >= 1.");
+        YAML::Node copy(YAML::NodeType::Map);
+        for (const auto& kv : item)
+          if (kv.first.Scalar() != "every") copy[kv.first.Scalar()] = kv.second;
+        item = copy;
+      }
       ParameterSet params;
       set.modules.push_back(Registry::global().create_from_yaml<StatisticsModule>(item, file, path, "type", &params));
+      set.every.push_back(every);
       set.names.push_back(item["type"].as<std::string>());
       for (const auto& other : std::vector<std::string>(set.names.begin(), set.names.end() - 1))
         if (other == set.names.back())
@@ -105,6 +132,7 @@ StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& fil
       YAML::Node n(YAML::NodeType::Map);
       n["type"] = set.names.back();
       for (const auto& [k, v] : params.values()) n[k] = params.to_text(k);
+      n["every"] = every;
       res.push_back(n);
     }
   }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -226,6 +227,7 @@ TEST(Statistics, BadModuleListsAreRefusedNamingThePath) {
   EXPECT_NE(error_of("[fabric, fabric]").find("named twice"), std::string::npos);
   EXPECT_NE(error_of("[{type: independence, bands: 0}]").find("statistics[0].bands"), std::string::npos);
   EXPECT_NE(error_of("fabric").find("must be a list"), std::string::npos);
+  EXPECT_NE(error_of("[{type: sff, every: 0}]").find("statistics[0].every = '0' is refused"), std::string::npos);
 }
 
 namespace {
@@ -251,7 +253,7 @@ std::string first_line(const fs::path& p) {
 
 TEST(Statistics, NamedModulesWriteColumnsAndSnapshotsAndUnnamedOnesNothing) {
   fs::create_directories(dir);
-  std::ofstream(dir / "with.yaml") << run_scene_text("statistics: [fabric, {type: independence, bands: 8, sectors: 16}, sff]\n");
+  std::ofstream(dir / "with.yaml") << run_scene_text("statistics: [fabric, {type: independence, bands: 8, sectors: 16, every: 2}, sff]\n");
   std::ofstream(dir / "without.yaml") << run_scene_text("");
   RunOptions a;
   a.config = (dir / "with.yaml").string();
@@ -279,6 +281,27 @@ TEST(Statistics, NamedModulesWriteColumnsAndSnapshotsAndUnnamedOnesNothing) {
   EXPECT_FALSE(json_without);
   const YAML::Node resolved = YAML::LoadFile((dir / "with" / "config.resolved.yaml").string());
   EXPECT_EQ(resolved["statistics"][1]["bands"].as<int>(), 8);
+  EXPECT_EQ(resolved["statistics"][1]["every"].as<int>(), 2);
+  // `every: 2`: zeta on rows 0, 2, 4, ... only; fabric on every row.
+  {
+    std::ifstream in(dir / "with" / "timeseries.csv");
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> h;
+    std::stringstream hs(line);
+    for (std::string c; std::getline(hs, c, ',');) h.push_back(c);
+    const size_t zeta = std::find(h.begin(), h.end(), "zeta_cont") - h.begin();
+    const size_t ds = std::find(h.begin(), h.end(), "D_s_aniso") - h.begin();
+    ASSERT_LT(zeta, h.size());
+    for (int row = 0; row < 6 && std::getline(in, line); ++row) {
+      std::vector<std::string> c;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+      c.resize(h.size());
+      EXPECT_EQ(c[zeta].empty(), row % 2 == 1) << "row " << row;
+      EXPECT_FALSE(c[ds].empty());
+    }
+  }
   EXPECT_FALSE(YAML::LoadFile((dir / "without" / "config.resolved.yaml").string())["statistics"]);
 
   // `pendular sff` on the run directory: every name of the contract in --json.

@@ -8,6 +8,7 @@
 //     - type: independence
 //       bands: 16
 //     - sff            # a bare name: default parameters
+//     - {type: force-fabric, every: 10}   # on every 10th row only (empty cells between)
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,12 +24,14 @@ namespace pendular {
 struct StatisticsSet {
   std::vector<std::string> names;
   std::vector<std::unique_ptr<StatisticsModule>> modules;
+  std::vector<long> every;  // rows of timeseries.csv between a module's samples
   bool empty() const { return modules.empty(); }
   // The timeseries.csv headers of the modules' columns ("name [unit]").
   std::vector<std::string> headers() const;
   std::vector<StatisticsResult> compute(const InteractionState& state) const;
-  // The cells of one timeseries row, aligned with headers().
-  std::vector<double> cells(const std::vector<StatisticsResult>& results) const;
+  // The cells of row `row` (0-based) of timeseries.csv, aligned with headers(),
+  // computing only the modules due on it; the cells of the others are empty.
+  std::vector<std::string> row_cells(const InteractionState& state, long row) const;
   // {"module": name, scalars by name, tensors by name (3x3: nested arrays)} merged
   // into one object, plus "V", "N" and "source".
   std::string json(const InteractionState& state, const std::vector<StatisticsResult>& results) const;
