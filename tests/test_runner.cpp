@@ -3,6 +3,7 @@
 // uninterrupted one.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -141,4 +142,37 @@ TEST(Runner, BadStageListsAreRefused) {
             std::string::npos);
   o.resume = true;
   EXPECT_NE(err(base + "stages:\n  - {type: triaxial-compression}\n").find("--resume"), std::string::npos);
+}
+
+TEST(Runner, IntegralActionHoldsTheLateralStressOnTarget) {
+  // A dense dry sample dilates while sheared: the proportional lateral servo holds the
+  // lateral stress a few per cent high; its integral term removes the offset.
+  const std::string text =
+      "particles:\n  generate: {count: 300, solid_fraction: 0.45, initial_scale: 0.6, seed: 3}\nbridge: none\n"
+      "threads: 1\nstages:\n"
+      "  - {type: radius-expansion, friction: 0.0, growth_steps: 3000, relax_steps: 1000}\n"
+      "  - {type: isotropic-compression, stress: 10 kPa, max_strain_rate: 3000, friction_after: 0.5,\n"
+      "     stress_tolerance: 0.08, unbalanced_force_tolerance: 0.2, kinetic_energy_tolerance: 1e-3,\n"
+      "     check_interval: 200, hold_samples: 2, max_steps: 20000}\n"
+      "  - {type: triaxial-compression, lateral_stress: 10 kPa, strain_rate: 200, max_axial_strain: 0.05}\n"
+      "output: {sample_interval: 500, checkpoint_seconds: 0}\n";
+  auto offset = [&](const std::string& name, const std::vector<std::string>& sets) {
+    RunOptions o;
+    o.config = write(name + ".yaml", text);
+    o.out_dir = (dir / name).string();
+    o.sets = sets;
+    EXPECT_TRUE(run_scene(o));
+    const auto rows = csv(dir / name / "timeseries.csv");
+    const int st = column(rows[0], "stage"), sr = column(rows[0], "sigma_r [Pa]");
+    std::vector<double> s;
+    for (size_t k = 1; k < rows.size(); ++k)
+      if (rows[k][st] == "triaxial-compression") s.push_back(std::stod(rows[k][sr]));
+    double mean = 0;
+    for (size_t k = s.size() / 2; k < s.size(); ++k) mean += s[k];
+    return mean / static_cast<double>(s.size() - s.size() / 2) / 10e3 - 1.0;
+  };
+  const double p_only = offset("lateral_p", {});
+  const double pi = offset("lateral_pi", {"stages.2.servo_integral_steps=2000"});
+  EXPECT_GT(p_only, 0.01);  // the proportional servo's offset (2.9 % when measured)
+  EXPECT_LT(std::fabs(pi), 0.01);
 }

@@ -58,6 +58,8 @@ stages:
     max_steps: 3000000
   - type: triaxial-compression
     lateral_stress: 10 kPa
+    # Integral action: the dilating sample would otherwise hold sigma_r ~5 % high.
+    servo_integral_steps: 20000
     strain_rate: 50
     max_axial_strain: 0.35
 output:

@@ -27,6 +27,9 @@ std::vector<ParameterSpec> TriaxialCompression::parameters() {
           "higher: smaller steady error, less stable"),
       ParameterSpec::real("servo_smoothing", "1").defaults_to(100.0).at_least(1).described(
           "steps of the moving average of wall stresses the lateral servo acts on"),
+      ParameterSpec::integer("servo_integral_steps").defaults_to(0.0).at_least(0).described(
+          "integral action of the lateral servo: steps over which the relative stress error accumulates into the "
+          "wall speed; 0: proportional only (a dilating sample then holds the lateral stress a few per cent high)"),
       ParameterSpec::boolean("bridges").defaults_to(true).described("capillary bridges act during this stage"),
   };
 }
@@ -38,12 +41,14 @@ TriaxialCompression::TriaxialCompression(const ParameterSet& p)
       lateral_rate_max_(p.real("lateral_max_strain_rate") > 0 ? p.real("lateral_max_strain_rate") : 4.0 * p.real("strain_rate")),
       bridges_(p.boolean("bridges")),
       smoothing_(p.real("servo_smoothing")),
-      gain_(p.real("servo_gain")) {}
+      gain_(p.real("servo_gain")),
+      integral_steps_(static_cast<double>(p.integer("servo_integral_steps"))) {}
 
 void TriaxialCompression::begin(StageContext& ctx) {
   l0_ = ctx.sim.walls().length(2);
   v0_ = ctx.sim.walls().volume();
   filter_ = StressFilter{};
+  integral_[0] = integral_[1] = 0.0;
 }
 
 void TriaxialCompression::control(StageContext& ctx) {
@@ -52,7 +57,8 @@ void TriaxialCompression::control(StageContext& ctx) {
   w.upper(2).velocity = -0.5 * rate_ * l0_;
   w.lower(2).velocity = 0.5 * rate_ * l0_;
   filter_.update(ctx.now.sigma, smoothing_);
-  for (int a = 0; a < 2; ++a) servo_axis(w, a, filter_.value[a], lateral_stress_, lateral_rate_max_, gain_);
+  for (int a = 0; a < 2; ++a)
+    servo_axis_pi(w, a, filter_.value[a], lateral_stress_, lateral_rate_max_, gain_, integral_steps_, integral_[a]);
 }
 
 double TriaxialCompression::axial_strain(const StageContext& ctx) const {
@@ -71,13 +77,16 @@ double TriaxialCompression::progress(const StageContext& ctx) const {
 
 std::string TriaxialCompression::save_state() const {
   return encode_state({{"l0", l0_}, {"v0", v0_}, {"f0", filter_.value[0]}, {"f1", filter_.value[1]},
-                       {"f2", filter_.value[2]}, {"primed", filter_.primed ? 1.0 : 0.0}});
+                       {"f2", filter_.value[2]}, {"primed", filter_.primed ? 1.0 : 0.0},
+                       {"i0", integral_[0]}, {"i1", integral_[1]}});
 }
 
 void TriaxialCompression::load_state(const std::string& s) {
   auto kv = decode_state(s);
   l0_ = kv["l0"];
   v0_ = kv["v0"];
+  integral_[0] = kv["i0"];
+  integral_[1] = kv["i1"];
   const char* keys[3] = {"f0", "f1", "f2"};
   for (int a = 0; a < 3; ++a) filter_.value[a] = kv[keys[a]];
   filter_.primed = kv["primed"] != 0.0;

@@ -33,6 +33,8 @@ class TriaxialCompression : public Stage {
   bool bridges_;
   double smoothing_;
   double gain_;
+  double integral_steps_;
+  double integral_[2] = {0, 0};
   double l0_ = 0.0, v0_ = 0.0;
   StressFilter filter_;
 };

@@ -1,9 +1,10 @@
 #pragma once
-// The stress servo shared by the stages: a proportional controller with saturation
-// that moves a pair of opposite walls symmetrically so that the boundary stress on
-// that axis approaches its target. v = clamp(v_max * (sigma - target) / target,
-// -v_max, v_max), outward when the stress is too high. With v_max = rate_max * L / 2
-// the strain rate never exceeds rate_max, which keeps the inertial number bounded.
+// The stress servo shared by the stages: a proportional(-integral) controller with
+// saturation that moves a pair of opposite walls symmetrically so that the boundary
+// stress on that axis approaches its target. v = clamp(gain v_max (e + I), -v_max,
+// v_max) with e = (sigma - target) / target, outward when the stress is too high, and
+// I the optional integral term. With v_max = rate_max * L / 2 the strain rate never
+// exceeds rate_max, which keeps the inertial number bounded.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -27,14 +28,7 @@ struct StressFilter {
   }
 };
 
-inline void servo_axis(WallBox& w, int axis, double sigma, double target, double rate_max, double gain = 0.5) {
-  const double vmax = rate_max * 0.5 * w.length(axis);
-  const double v = std::clamp(gain * vmax * (sigma - target) / target, -vmax, vmax);
-  w.upper(axis).velocity = v;
-  w.lower(axis).velocity = -v;
-}
-
-// The same with integral action: a sample that creeps under its walls (a frictionless
+// With integral action: a sample that creeps under its walls (a frictionless
 // packing held at its target) needs a steady wall speed, which a proportional servo
 // only gives with a steady stress error. The integral of the relative error over
 // `integral_steps` steps supplies it. It accumulates only while the proportional part
