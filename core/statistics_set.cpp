@@ -21,15 +21,19 @@ std::vector<std::string> StatisticsSet::headers() const {
   return h;
 }
 
+StatisticsResult StatisticsSet::compute_one(size_t k, const InteractionState& state) const {
+  StatisticsResult r = modules[k]->compute(state);
+  const size_t n = modules[k]->columns().size();
+  if (r.scalars.size() != n)
+    throw RunError("statistics module " + names[k] + " gave " + std::to_string(r.scalars.size()) + " values for " +
+                   std::to_string(n) + " columns");
+  return r;
+}
+
 std::vector<StatisticsResult> StatisticsSet::compute(const InteractionState& state) const {
   std::vector<StatisticsResult> out;
   out.reserve(modules.size());
-  for (const auto& m : modules) {
-    out.push_back(m->compute(state));
-    if (out.back().scalars.size() != m->columns().size())
-      throw RunError("statistics module gave " + std::to_string(out.back().scalars.size()) + " values for " +
-                     std::to_string(m->columns().size()) + " columns");
-  }
+  for (size_t k = 0; k < modules.size(); ++k) out.push_back(compute_one(k, state));
   return out;
 }
 
@@ -38,11 +42,7 @@ std::vector<std::string> StatisticsSet::row_cells(const InteractionState& state,
   for (size_t k = 0; k < modules.size(); ++k) {
     const auto cols = modules[k]->columns();
     const bool due = row % every[k] == 0;
-    StatisticsResult r;
-    if (due) r = modules[k]->compute(state);
-    if (due && r.scalars.size() != cols.size())
-      throw RunError("statistics module " + names[k] + " gave " + std::to_string(r.scalars.size()) + " values for " +
-                     std::to_string(cols.size()) + " columns");
+    const StatisticsResult r = due ? compute_one(k, state) : StatisticsResult{};
     for (size_t c = 0; c < cols.size(); ++c) {
       if (!cols[c].timeseries) continue;
       char buf[32] = "";

@@ -36,6 +36,10 @@ struct StatisticsSet {
   // into one object, plus "V", "N" and "source".
   std::string json(const InteractionState& state, const std::vector<StatisticsResult>& results) const;
   std::vector<NamedTensor> tensors(const std::vector<StatisticsResult>& results) const;
+
+ private:
+  // One module's result, checked against its columns.
+  StatisticsResult compute_one(size_t k, const InteractionState& state) const;
 };
 
 // From the `statistics` node of a scene (a list; absent: no modules). `resolved`
