@@ -20,6 +20,7 @@ add_library(pendular SHARED
   vtk_output.cpp
   measurements.cpp
   interaction_state.cpp
+  internal_stress.cpp
   statistics_set.cpp
   packing_generator.cpp
   scene.cpp

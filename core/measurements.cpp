@@ -33,28 +33,4 @@ StateMeasures measure_state(const Simulation& sim) {
   return m;
 }
 
-InternalStress internal_stress(const Particles& p, const std::vector<Interaction>& interactions, double volume) {
-  InternalStress s;
-  const double* X[3] = {p.position.x.data(), p.position.y.data(), p.position.z.data()};
-  for (const Interaction& it : interactions) {
-    double vi[3], vj[3];
-    for (int a = 0; a < 3; ++a) vi[a] = X[a][it.i] - it.point[a];
-    const bool wall = it.j < 0;
-    if (!wall)
-      for (int a = 0; a < 3; ++a) vj[a] = X[a][it.j] - it.point[a];
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        // Particle i feels f, particle j feels -f.
-        s.contact[a][b] += vi[a] * it.contact_force[b] - (wall ? 0.0 : vj[a] * it.contact_force[b]);
-        s.capillary[a][b] += vi[a] * it.capillary_force[b] - (wall ? 0.0 : vj[a] * it.capillary_force[b]);
-      }
-  }
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) {
-      s.contact[a][b] /= volume;
-      s.capillary[a][b] /= volume;
-    }
-  return s;
-}
-
 }  // namespace pendular

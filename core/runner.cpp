@@ -21,6 +21,7 @@
 #include "pendular/stage.hpp"
 #include "pendular/statistics_set.hpp"
 #include "pendular/interaction_state.hpp"
+#include "pendular/internal_stress.hpp"
 #include "pendular/vtk_output.hpp"
 
 namespace fs = std::filesystem;
@@ -274,20 +275,16 @@ bool run_scene(const RunOptions& opt) {
       ctx.now = measure_state(sim);
       if (sample) {
         const StateMeasures& m = ctx.now;
-        const InternalStress st = internal_stress(sim.particles(), sim.interactions(), m.volume);
+        // One copy of the interactions serves Eq. (4) and the statistics modules.
+        const InteractionState state = interaction_state(sim);
+        const StressParts parts = stress_parts(state);
+        const Tensor3 contact = parts.contact(), capillary = parts.capillary;
         const double rate = stage.strain_rate();
         const double inertial = rate > 0 && m.p > 0 ? rate * d_mean * std::sqrt(density / m.p) : 0.0;
         if (inertial > 1e-3 && inertial > 2 * inertial_warned) {
           spdlog::warn("inertial number {:.3g} exceeds 1e-3 in {} (not quasi-static): lower the strain rate", inertial, sname);
           inertial_warned = inertial;
         }
-        auto pq = [](const Tensor3& s, double& p, double& q) {
-          p = (s[0][0] + s[1][1] + s[2][2]) / 3.0;
-          q = s[2][2] - 0.5 * (s[0][0] + s[1][1]);
-        };
-        double pc, qc, pw, qw;
-        pq(st.contact, pc, qc);
-        pq(st.capillary, pw, qw);
         const double ea = stage.axial_strain(ctx), ev = stage.volumetric_strain(ctx);
         // Appended cell by cell (GCC 12 warns falsely on long operator+ chains at -O3).
         std::string row;
@@ -299,14 +296,15 @@ bool run_scene(const RunOptions& opt) {
         cell(std::to_string(sim.step_count()));
         cell(sname);
         for (double v : {ea, ev, m.void_ratio, m.sigma_a, m.sigma_r, m.p, m.q, m.sigma[0], m.sigma[1], m.sigma[2]}) cell(fmt(v));
-        for (const Tensor3* t : {&st.contact, &st.capillary})
+        for (const Tensor3* t : {&contact, &capillary})
           for (auto [a, b] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}) cell(fmt((*t)[a][b]));
-        for (double v : {pc, qc, pw, qw, m.omega_s, m.omega_w}) cell(fmt(v));
+        for (double v : {mean_of(contact), deviator_of(contact), mean_of(capillary), deviator_of(capillary), m.omega_s, m.omega_w})
+          cell(fmt(v));
         cell(std::to_string(m.contacts));
         cell(std::to_string(m.bridges));
         for (double v : {inertial, m.unbalanced_force_ratio, m.kinetic_energy}) cell(fmt(v));
         if (!statistics.empty())
-          for (const auto& v : statistics.row_cells(interaction_state(sim), rows)) cell(v);
+          for (const auto& v : statistics.row_cells(state, rows)) cell(v);
         row.push_back('\n');
         std::fputs(row.c_str(), csv);
         ++rows;

@@ -1,7 +1,7 @@
 #pragma once
 // Macroscopic measures of a simulation state: boundary stress from the walls, void
-// ratio, coordination, unbalanced force ratio, and the internal stress split into its
-// contact and capillary parts (paper Eq. 4) from the interaction records.
+// ratio, coordination, unbalanced force ratio. The internal stress (Eq. 4) is in
+// internal_stress.hpp.
 #include <array>
 #include <vector>
 
@@ -27,13 +27,6 @@ struct StateMeasures {
 
 StateMeasures measure_state(const Simulation& sim);
 
-// Eq. (4): sigma_ij = (1/V) sum v_i f_j over each interaction and each of its
-// particles, v from the point of action to the centre, f the force on that particle;
-// particle-wall contacts contribute their particle's term. Not symmetrised.
-struct InternalStress {
-  Tensor3 contact{};
-  Tensor3 capillary{};
-};
-InternalStress internal_stress(const Particles& p, const std::vector<Interaction>& interactions, double volume);
+// Eq. (4), the internal stress: pendular/internal_stress.hpp.
 
 }  // namespace pendular

@@ -16,4 +16,17 @@ inline double deviator_of(const Tensor3& t) { return t[2][2] - 0.5 * (t[0][0] + 
 // the axial component minus the mean of the two lateral ones.
 inline double anisotropy_of(const Tensor3& t) { return deviator_of(t); }
 
+inline Tensor3 sum(const Tensor3& a, const Tensor3& b) {
+  Tensor3 c{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) c[i][j] = a[i][j] + b[i][j];
+  return c;
+}
+inline Tensor3 scaled(const Tensor3& a, double s) {
+  Tensor3 c{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) c[i][j] = a[i][j] * s;
+  return c;
+}
+
 }  // namespace pendular

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "pendular/interaction_state.hpp"
+#include "pendular/internal_stress.hpp"
 #include "pendular/tensor.hpp"
 
 namespace pendular::statistics {
@@ -96,16 +97,7 @@ struct Coordination {
 };
 Coordination coordination(const InteractionState& state);
 
-// Eq. (4), not symmetrised, with the particle-wall terms held apart.
-struct StressParts {
-  Tensor3 contact_pairs{};  // particle-particle contact terms
-  Tensor3 contact_walls{};  // particle-wall contact terms
-  Tensor3 capillary{};      // capillary terms (particle pairs only)
-  Tensor3 contact() const;  // pairs + walls
-  Tensor3 total() const;    // contact + capillary
-  Tensor3 pairs() const;    // particle-particle part of the total
-};
-StressParts stress_parts(const InteractionState& state);
+// Eq. (4) (StressParts, stress_parts) is in core: pendular/internal_stress.hpp.
 
 // Eq. (11), derived from Eqs. (5)-(10) and (23) with G_ji as defined there:
 //   sigma_ij = N/(3V) [ w_s v_cont0 f_cont0 (d_ij + G_ji + 2/5 D_ij + 2/5 D_im G_jm)

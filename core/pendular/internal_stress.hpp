@@ -1,0 +1,24 @@
+#pragma once
+// Eq. (4): the stress inside the walls from the interaction forces,
+//   sigma_ij = (1/V) sum over interactions, over each of its particles, v_i f_j,
+// v from the point of action to the particle's centre and f the force on that
+// particle. Not symmetrised. The one implementation: the runner's timeseries columns
+// and the statistics modules both call it.
+#include "pendular/interaction_state.hpp"
+#include "pendular/tensor.hpp"
+
+namespace pendular {
+
+// Eq. (4) with the particle-wall terms held apart: the pair statistics (and so the
+// SFF relationship) describe the pair terms only.
+struct StressParts {
+  Tensor3 contact_pairs{};  // particle-particle contact terms
+  Tensor3 contact_walls{};  // particle-wall contact terms
+  Tensor3 capillary{};      // capillary terms (particle pairs only: walls carry no bridge)
+  Tensor3 contact() const;  // pairs + walls
+  Tensor3 total() const;    // contact + capillary
+  Tensor3 pairs() const;    // particle-particle part of the total
+};
+StressParts stress_parts(const InteractionState& state);
+
+}  // namespace pendular
