@@ -1,4 +1,4 @@
-// `pendular run CONFIG.yaml [--out DIR] [--set path.to.key=value ...] [--resume]`
+// `pendular run CONFIG.yaml [--out DIR] [--set path.to.key=value ...] [--resume] [--check]`
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
@@ -14,6 +14,8 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--out", o->out_dir, "output folder (default: out)");
   cmd->add_option("--set", o->sets, "override a config value: path.to.key=value (repeatable)");
   cmd->add_flag("--resume", o->resume, "continue from the last checkpoint in the output folder");
+  cmd->add_flag("--check", o->check_only,
+                "validate only: build the scene, stages and statistics, print the resolved config, write nothing");
   return [o]() {
     auto reporter = std::make_shared<ProgressReporter>();
     RunOptions opt = *o;

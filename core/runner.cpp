@@ -88,14 +88,18 @@ bool run_scene(const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   SceneFile file = SceneFile::load(opt.config);
   for (const auto& s : opt.sets) file.set(s);
-  fs::create_directories(opt.out_dir);
-  // The log of the run, beside its outputs.
-  auto file_sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>((fs::path(opt.out_dir) / "log.txt").string(), false);
-  file_sink->set_level(spdlog::level::debug);
-  spdlog::default_logger()->sinks().push_back(file_sink);
+  // The log of the run, beside its outputs (a check writes nothing).
+  std::shared_ptr<spdlog::sinks::sink> file_sink;
+  if (!opt.check_only) {
+    fs::create_directories(opt.out_dir);
+    file_sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>((fs::path(opt.out_dir) / "log.txt").string(), false);
+    file_sink->set_level(spdlog::level::debug);
+    spdlog::default_logger()->sinks().push_back(file_sink);
+  }
   struct SinkGuard {
     std::shared_ptr<spdlog::sinks::sink> sink;
     ~SinkGuard() {
+      if (!sink) return;
       auto& v = spdlog::default_logger()->sinks();
       v.erase(std::remove(v.begin(), v.end(), sink), v.end());
     }
@@ -137,6 +141,16 @@ bool run_scene(const RunOptions& opt) {
   YAML::Node out_node(YAML::NodeType::Map);
   for (const auto& [k, v] : out_p.values()) out_node[k] = out_p.to_text(k);
   resolved["output"] = out_node;
+  if (opt.check_only) {
+    YAML::Emitter e;
+    e << resolved;
+    std::fwrite(e.c_str(), 1, e.size(), stdout);
+    std::fputc('\n', stdout);
+    std::string names;
+    for (const auto& n : stage_names) names += (names.empty() ? "" : ", ") + n;
+    spdlog::info("{}: valid ({} particles; stages: {})", file.path(), sim.particles().size(), names);
+    return true;
+  }
   {
     YAML::Emitter e;
     e << resolved;

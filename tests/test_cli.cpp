@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -79,4 +81,37 @@ TEST(Cli, PluginsListsEveryKindAndParameter) {
   bool found = false;
   for (const auto& p : j) found = found || p["name"] == "toroidal";
   EXPECT_TRUE(found);
+}
+
+// Every config the project ships (the quickstart and the paper's 14 runs) is valid:
+// scene, models (bridge tables built), stages and statistics modules, as a run would
+// build them at its start. --check prints the resolved config and writes nothing.
+TEST(Cli, EveryShippedConfigPassesCheckAndCheckWritesNothing) {
+  namespace fs = std::filesystem;
+  const fs::path configs = fs::path(PENDULAR_SOURCE_DIR) / "configs";
+  const fs::path out = fs::temp_directory_path() / ("pendular_check_" + std::to_string(::getpid()));
+  int checked = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(configs)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto r = run_pendular("run " + entry.path().string() + " --check --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << ": " << r.err;
+    EXPECT_NE(r.out.find("stages:"), std::string::npos) << entry.path() << ": no resolved config printed";
+    ++checked;
+  }
+  EXPECT_GE(checked, 16);  // quickstart, quickstart-dry, 14 paper runs
+  EXPECT_FALSE(fs::exists(out)) << "--check wrote " << out;
+}
+
+TEST(Cli, CheckRefusesABadStageParameterLikeTheRunWould) {
+  namespace fs = std::filesystem;
+  const fs::path cfg = fs::temp_directory_path() / ("pendular_check_bad_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ifstream in(fs::path(PENDULAR_SOURCE_DIR) / "configs" / "quickstart-dry.yaml");
+    std::ofstream o(cfg);
+    o << in.rdbuf();
+  }
+  const auto r = run_pendular("run " + cfg.string() + " --check --set stages.2.strain_rate=-1");
+  fs::remove(cfg);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("strain_rate"), std::string::npos) << r.err;
 }

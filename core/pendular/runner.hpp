@@ -25,6 +25,10 @@ struct RunOptions {
   std::string out_dir = "out";
   std::vector<std::string> sets;  // --set path.to.key=value
   bool resume = false;
+  // Validate only: read the config, build the scene (particles, models, bridge tables),
+  // the stages and the statistics modules, print the resolved config to stdout and
+  // write nothing. Any error is the one the run would have met at its start.
+  bool check_only = false;
   std::function<void(const ProgressInfo&)> progress;  // called a few times per second at most
   // Stop after this many steps (tests of resume); 0: run to the end.
   long stop_after_steps = 0;
