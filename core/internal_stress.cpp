@@ -7,7 +7,6 @@ void add_outer(Tensor3& t, const Vec3& centre, const Vec3& point, const Vec3& f)
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) t[a][b] += (centre[a] - point[a]) * f[b];
 }
-Vec3 negated(const Vec3& f) { return {-f[0], -f[1], -f[2]}; }
 }  // namespace
 
 Tensor3 StressParts::contact() const { return sum(contact_pairs, contact_walls); }

@@ -141,21 +141,17 @@ bool run_scene(const RunOptions& opt) {
   YAML::Node out_node(YAML::NodeType::Map);
   for (const auto& [k, v] : out_p.values()) out_node[k] = out_p.to_text(k);
   resolved["output"] = out_node;
+  YAML::Emitter resolved_emitter;
+  resolved_emitter << resolved;
+  const std::string resolved_text = std::string(resolved_emitter.c_str()) + "\n";
   if (opt.check_only) {
-    YAML::Emitter e;
-    e << resolved;
-    std::fwrite(e.c_str(), 1, e.size(), stdout);
-    std::fputc('\n', stdout);
+    std::fwrite(resolved_text.data(), 1, resolved_text.size(), stdout);
     std::string names;
     for (const auto& n : stage_names) names += (names.empty() ? "" : ", ") + n;
     spdlog::info("{}: valid ({} particles; stages: {})", file.path(), sim.particles().size(), names);
     return true;
   }
-  {
-    YAML::Emitter e;
-    e << resolved;
-    write_file_atomically((fs::path(opt.out_dir) / "config.resolved.yaml").string(), std::string(e.c_str()) + "\n", false);
-  }
+  write_file_atomically((fs::path(opt.out_dir) / "config.resolved.yaml").string(), resolved_text, false);
 
   const long sample_interval = out_p.integer("sample_interval");
   const long snapshot_interval = out_p.integer("snapshot_interval");

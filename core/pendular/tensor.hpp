@@ -16,6 +16,8 @@ inline double deviator_of(const Tensor3& t) { return t[2][2] - 0.5 * (t[0][0] + 
 // the axial component minus the mean of the two lateral ones.
 inline double anisotropy_of(const Tensor3& t) { return deviator_of(t); }
 
+inline Vec3 negated(const Vec3& v) { return {-v[0], -v[1], -v[2]}; }
+
 inline Tensor3 sum(const Tensor3& a, const Tensor3& b) {
   Tensor3 c{};
   for (int i = 0; i < 3; ++i)

@@ -17,8 +17,6 @@ void add_sample(std::vector<DirectionalSample>& out, const Vec3& centre, const V
   out.push_back(s);
 }
 
-Vec3 negated(const Vec3& f) { return {-f[0], -f[1], -f[2]}; }
-
 double quadratic_form(const Tensor3& D, const Vec3& n) {
   double s = 0.0;
   for (int a = 0; a < 3; ++a)
