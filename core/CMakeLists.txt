@@ -21,6 +21,7 @@ add_library(pendular SHARED
   measurements.cpp
   interaction_state.cpp
   internal_stress.cpp
+  tensor.cpp
   statistics_set.cpp
   packing_generator.cpp
   scene.cpp
@@ -32,5 +33,5 @@ target_include_directories(pendular PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pendular
   PUBLIC yaml-cpp OpenMP::OpenMP_CXX
-  PRIVATE spdlog::spdlog GSL::gsl pendular_sundials nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE spdlog::spdlog GSL::gsl pendular_sundials nlohmann_json::nlohmann_json Eigen3::Eigen ${CMAKE_DL_LIBS})
 set_target_properties(pendular PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -1,11 +1,14 @@
 #include "pendular/interaction_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "pendular/error.hpp"
 #include "pendular/simulation.hpp"
@@ -111,17 +114,61 @@ void write_interactions_csv(const std::string& path, const InteractionState& s) 
   std::rename(tmp.c_str(), path.c_str());
 }
 
+namespace {
+
+// The cells of one CSV line, trimmed. Unlike getline on ',', a trailing empty cell
+// ("...,1e-5,") is kept: the format allows empty px, py, pz on a pair row.
+std::vector<std::string> split_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  size_t from = 0;
+  for (;;) {
+    const size_t comma = line.find(',', from);
+    cells.push_back(trim(line.substr(from, comma == std::string::npos ? std::string::npos : comma - from)));
+    if (comma == std::string::npos) return cells;
+    from = comma + 1;
+  }
+}
+
+// The whole text as one finite number (no trailing characters: '1e-13abc' is not one).
+bool parse_finite(const std::string& text, double& v) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  v = std::strtod(text.c_str(), &end);
+  return *end == '\0' && std::isfinite(v);
+}
+
+// A particle index or count: a whole number of magnitude at most kMaxParticles (the
+// packing generator's maximum count). Written as an integer or as a whole float
+// ("3", "3.0", "1e2"); never cast from 1e30 to a wrapped long.
+constexpr double kMaxParticles = 1e8;
+bool parse_whole(const std::string& text, long& v) {
+  double d = 0.0;
+  if (!parse_finite(text, d) || d != std::floor(d) || std::fabs(d) > kMaxParticles) return false;
+  v = static_cast<long>(d);
+  return true;
+}
+
+}  // namespace
+
 InteractionState read_interactions_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + " cannot be read; expected an interactions CSV (see `pendular sff --help`).");
   InteractionState s;
   s.source = path;
-  bool have_v = false, have_n = false;
+  long v_line = 0, n_line = 0, b_line = 0;
   std::map<std::string, size_t> col;
   std::string line;
   long lineno = 0;
   std::set<long> seen;
+  long max_index = -1, max_index_line = 0;
+  std::map<std::pair<long, long>, long> pairs;  // (min, max) or (i, wall) -> first line
   auto fail = [&](const std::string& why) { throw InputError(path + ":" + std::to_string(lineno) + ": " + why); };
+  auto once = [&](long& where, const std::string& key) {
+    if (where)
+      fail("'# " + key + " = ' is given again (first at line " + std::to_string(where) + "); allowed: once.");
+    where = lineno;
+  };
+  const std::string index_rule = "a whole particle index 0 <= index < N, N <= " + g(kMaxParticles);
   while (std::getline(in, line)) {
     ++lineno;
     const std::string t = trim(line);
@@ -130,29 +177,35 @@ InteractionState read_interactions_csv(const std::string& path) {
       const auto eq = t.find('=');
       if (eq == std::string::npos) continue;
       const std::string key = trim(t.substr(1, eq - 1)), value = trim(t.substr(eq + 1));
-      std::istringstream vs(value);
       if (key == "V") {
-        if (!(vs >> s.volume) || !(s.volume > 0)) fail("# V = '" + value + "' is refused; allowed: a volume > 0 in m^3.");
-        have_v = true;
+        once(v_line, key);
+        if (!parse_finite(value, s.volume) || !(s.volume > 0))
+          fail("# V = '" + value + "' is refused; allowed: one finite volume > 0 in m^3.");
       } else if (key == "N") {
-        if (!(vs >> s.particle_count) || s.particle_count <= 0)
-          fail("# N = '" + value + "' is refused; allowed: a particle count > 0.");
-        have_n = true;
+        once(n_line, key);
+        if (!parse_whole(value, s.particle_count) || s.particle_count <= 0)
+          fail("# N = '" + value + "' is refused; allowed: a whole particle count 1.." + g(kMaxParticles) + ".");
       } else if (key == "boundary_stress") {
+        once(b_line, key);
         Tensor3 b{};
-        if (!(vs >> b[0][0] >> b[1][1] >> b[2][2]))
-          fail("# boundary_stress = '" + value + "' is refused; allowed: three normal stresses sxx syy szz in Pa.");
+        std::istringstream vs(value);
+        std::string cell[4];
+        vs >> cell[0] >> cell[1] >> cell[2] >> cell[3];
+        if (!cell[3].empty() || !parse_finite(cell[0], b[0][0]) || !parse_finite(cell[1], b[1][1]) ||
+            !parse_finite(cell[2], b[2][2]))
+          fail("# boundary_stress = '" + value + "' is refused; allowed: three finite normal stresses sxx syy szz in Pa.");
         s.boundary_stress = b;
       }
       continue;
     }
-    std::vector<std::string> cells;
-    {
-      std::stringstream ss(t);
-      for (std::string c; std::getline(ss, c, ',');) cells.push_back(trim(c));
-    }
+    const std::vector<std::string> cells = split_cells(t);
     if (col.empty()) {
-      for (size_t k = 0; k < cells.size(); ++k) col[cells[k]] = k;
+      for (size_t k = 0; k < cells.size(); ++k) {
+        if (cells[k].empty())
+          fail("header column " + std::to_string(k + 1) + " has no name; allowed: each column named once.");
+        if (!col.emplace(cells[k], k).second)
+          fail("the header names the column '" + cells[k] + "' twice; allowed: each column once.");
+      }
       for (const char* name : kRequired)
         if (!col.count(name))
           fail(std::string("the header lacks the column '") + name +
@@ -160,42 +213,83 @@ InteractionState read_interactions_csv(const std::string& path) {
                "(and px, py, pz for wall rows).");
       continue;
     }
-    if (cells.size() < col.size()) fail("has " + std::to_string(cells.size()) + " cells, the header " + std::to_string(col.size()) + ".");
+    if (cells.size() != col.size())
+      fail("has " + std::to_string(cells.size()) + " cells, the header " + std::to_string(col.size()) +
+           "; allowed: one cell per column (an empty cell where a value is unused).");
     auto num = [&](const char* name) {
       const std::string& c = cells[col.at(name)];
-      char* end = nullptr;
-      const double v = std::strtod(c.c_str(), &end);
-      if (c.empty() || *end != '\0' || !std::isfinite(v)) fail(std::string(name) + " = '" + c + "' is not a finite number.");
+      double v = 0.0;
+      if (!parse_finite(c, v)) fail(std::string(name) + " = '" + c + "' is refused; allowed: a finite number.");
+      return v;
+    };
+    auto index = [&](const char* name, bool wall_allowed) {
+      const std::string& c = cells[col.at(name)];
+      long v = 0;
+      if (!parse_whole(c, v) || (v < 0 && !wall_allowed))
+        fail(std::string(name) + " = '" + c + "' is refused; allowed: " + index_rule +
+             (wall_allowed ? " (or a negative whole number for a wall)." : "."));
+      if (v >= 0 && n_line && v >= s.particle_count)
+        fail(std::string(name) + " = '" + c + "' is refused; allowed: " + index_rule + ", here N = " +
+             std::to_string(s.particle_count) + " (line " + std::to_string(n_line) + ").");
+      if (v > max_index) max_index = v, max_index_line = lineno;
       return v;
     };
     InteractionRecord r;
-    r.i = static_cast<long>(num("i"));
-    r.j = static_cast<long>(num("j"));
-    if (r.i < 0) fail("i = " + std::to_string(r.i) + " is refused; allowed: a particle index >= 0.");
+    r.i = index("i", false);
+    r.j = index("j", true);
+    if (r.i == r.j)
+      fail("i = j = " + std::to_string(r.i) + " pairs a particle with itself; allowed: two different particles.");
     r.xi = {num("xi"), num("yi"), num("zi")};
     r.ri = num("ri");
-    if (!(r.ri > 0)) fail("ri must be > 0.");
-    r.in_contact = num("in_contact") != 0.0;
+    if (!(r.ri > 0)) fail("ri = '" + cells[col.at("ri")] + "' is refused; allowed: a radius > 0 in m.");
+    const double contact = num("in_contact");
+    if (contact != 0.0 && contact != 1.0)
+      fail("in_contact = '" + cells[col.at("in_contact")] + "' is refused; allowed: 0 or 1.");
+    r.in_contact = contact == 1.0;
     r.fc = {num("fcx"), num("fcy"), num("fcz")};
     r.fw = {num("fwx"), num("fwy"), num("fwz")};
     seen.insert(r.i);
     if (r.j >= 0) {
       r.xj = {num("xj"), num("yj"), num("zj")};
       r.rj = num("rj");
-      if (!(r.rj > 0)) fail("rj must be > 0 for a particle pair.");
+      if (!(r.rj > 0)) fail("rj = '" + cells[col.at("rj")] + "' is refused; allowed: a radius > 0 in m for a particle pair.");
+      if (r.xi == r.xj)
+        fail("particles " + std::to_string(r.i) + " and " + std::to_string(r.j) +
+             " have the same centre (a zero branch vector, no direction for Eq. 4); allowed: distinct centres.");
       r.point = pair_point_of_action(r.xi, r.xj, r.ri, r.rj);
       seen.insert(r.j);
     } else {
       if (!col.count("px") || !col.count("py") || !col.count("pz"))
         fail("a wall row (j < 0) needs the point of action in the columns px, py, pz, which the header lacks.");
       r.point = {num("px"), num("py"), num("pz")};
+      if (r.point == r.xi)
+        fail("the wall contact of particle " + std::to_string(r.i) +
+             " acts at its centre (a zero branch vector); allowed: a point of action px, py, pz off the centre.");
     }
+    const auto key = r.j >= 0 ? std::make_pair(std::min(r.i, r.j), std::max(r.i, r.j)) : std::make_pair(r.i, r.j);
+    if (const auto [it, fresh] = pairs.emplace(key, lineno); !fresh)
+      fail("the interaction " + std::to_string(r.i) + "-" + std::to_string(r.j) + " is listed again (first at line " +
+           std::to_string(it->second) + "); allowed: each interaction once.");
     r.bridge = r.fw[0] != 0.0 || r.fw[1] != 0.0 || r.fw[2] != 0.0;
     s.records.push_back(r);
   }
   if (col.empty()) throw InputError(path + " has no header row; expected an interactions CSV.");
-  if (!have_v) throw InputError(path + " lacks the line '# V = <volume in m^3>', which is required.");
-  if (!have_n) s.particle_count = static_cast<long>(seen.size());
+  if (!v_line) throw InputError(path + " lacks the line '# V = <volume in m^3>', which is required.");
+  if (s.records.empty())
+    throw InputError(path + ":" + std::to_string(lineno) +
+                     ": the file holds a header and no interaction rows; allowed: at least one interaction.");
+  if (n_line && max_index >= s.particle_count)  // an index read before the '# N' line
+    throw InputError(path + ":" + std::to_string(max_index_line) + ": the particle index " + std::to_string(max_index) +
+                     " is refused; allowed: indices below # N = " + std::to_string(s.particle_count) + " (line " +
+                     std::to_string(n_line) + ").");
+  if (!n_line) {
+    s.particle_count = static_cast<long>(seen.size());
+    if (max_index >= s.particle_count)
+      throw InputError(path + ":" + std::to_string(max_index_line) + ": the particle index " +
+                       std::to_string(max_index) + " is refused: without a '# N = <particles>' line N is the " +
+                       std::to_string(s.particle_count) +
+                       " distinct indices, and indices must lie in 0..N-1; add the '# N' line.");
+  }
   return s;
 }
 

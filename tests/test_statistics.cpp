@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "anchor.hpp"
@@ -212,6 +213,184 @@ TEST(Statistics, InteractionsCsvErrorsNameTheFileAndWhatIsMissing) {
             std::string::npos);
   EXPECT_NE(error_of("# V = 1e-12\n" + header + "0,1,0,0,0,2e-5,0,0,1e-5,1e-5,1,x,0,0,0,0,0\n").find("fcx = 'x'"),
             std::string::npos);
+}
+
+namespace {
+// A valid two-particle state (a contact along x, particle 2 bridged to 1) as
+// interactions CSV text, with `extra` lines appended; px, py, pz empty on pair rows.
+const std::string kCsvHeader = "i,j,xi,yi,zi,xj,yj,zj,ri,rj,in_contact,fcx,fcy,fcz,fwx,fwy,fwz,px,py,pz\n";
+const std::string kPairRow = "0,1,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n";
+
+std::string csv_error(const std::string& text) {
+  fs::create_directories(dir);
+  const std::string path = (dir / "input.csv").string();
+  std::ofstream(path) << text;
+  try {
+    read_interactions_csv(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Statistics, InteractionsCsvKeepsATrailingEmptyCell) {
+  // Before the fix getline dropped the last empty field: "has 19 cells, the header 20".
+  EXPECT_EQ(csv_error("# V = 1e-12\n# N = 2\n" + kCsvHeader + kPairRow), "");
+  // A cell too many is refused as one too few is.
+  EXPECT_NE(csv_error("# V = 1e-12\n" + kCsvHeader + "0,1,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,,\n")
+                .find(":3: has 21 cells, the header 20"),
+            std::string::npos);
+}
+
+// Every case names the file and line, the value, and what is allowed; each was
+// accepted (exit 0) before.
+TEST(Statistics, InteractionsCsvRefusesWhatHasNoMeaning) {
+  const std::string head = "# V = 1e-12\n" + kCsvHeader;
+  const std::string pair = "0,1,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n";
+  struct Case {
+    std::string text, expected;
+  };
+  const std::vector<Case> cases = {
+      {head, "input.csv:2: the file holds a header and no interaction rows"},
+      {head + "3,3,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n", ":3: i = j = 3 pairs a particle with itself"},
+      {head + "0,1,0,0,0,0,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n", ":3: particles 0 and 1 have the same centre"},
+      {head + "0.5,1,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n", ":3: i = '0.5' is refused; allowed: a whole"},
+      {head + "0,1e30,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n", ":3: j = '1e30' is refused; allowed: a whole"},
+      {head + "-1e30,1,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n", ":3: i = '-1e30' is refused"},
+      {"# V = 1e-13abc\n" + kCsvHeader + pair, ":1: # V = '1e-13abc' is refused"},
+      {"# V = 1e-12\n# N = 2x\n" + kCsvHeader + pair, ":2: # N = '2x' is refused"},
+      {"# V = 1e-12\n# N = 2.5\n" + kCsvHeader + pair, ":2: # N = '2.5' is refused"},
+      {"# V = 1e-12\n# V = 2e-12\n" + kCsvHeader + pair, ":2: '# V = ' is given again (first at line 1)"},
+      {"# V = 1e-12\n# boundary_stress = 1 2 3 4\n" + kCsvHeader + pair, ":2: # boundary_stress = '1 2 3 4' is refused"},
+      {"# V = 1e-12\n# N = 1\n" + kCsvHeader + pair, ":4: j = '1' is refused; allowed: a whole particle index 0 <= index < N"},
+      {head + pair + "# N = 1\n", ":3: the particle index 1 is refused; allowed: indices below # N = 1 (line 4)"},
+      {head + "0,5,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n",
+       ":3: the particle index 5 is refused: without a '# N = <particles>' line N is the 2 distinct indices"},
+      {"# V = 1e-12\ni,j,xi,yi,zi,xj,yj,zj,ri,rj,in_contact,fcx,fcy,fcz,fwx,fwy,fwz,fcx\n",
+       ":2: the header names the column 'fcx' twice"},
+      {head + pair + "1,0,1.99e-5,0,0,0,0,0,1e-5,1e-5,1,1e-3,0,0,0,0,0,,,\n",
+       ":4: the interaction 1-0 is listed again (first at line 3)"},
+      {head + "0,1,0,0,0,1.99e-5,0,0,1e-5,1e-5,2,-1e-3,0,0,0,0,0,,,\n", ":3: in_contact = '2' is refused; allowed: 0 or 1"},
+      {head + "0,-1,0,0,0,,,,1e-5,,1,0,0,1e-3,0,0,0,0,0,0\n", ":3: the wall contact of particle 0 acts at its centre"},
+      {head + "0,1,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,nan,0,0,0,0,0,,,\n", ":3: fcx = 'nan' is refused; allowed: a finite number"},
+  };
+  for (const Case& c : cases) {
+    const std::string e = csv_error(c.text);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in '" << e << "' for\n" << c.text;
+    EXPECT_EQ(e.find("-9223372036854775808"), std::string::npos) << e;
+  }
+  // Through the program, as a user meets them: exit 2 and the sentence on stderr.
+  for (const Case& c : {cases[0], cases[4], cases[6]}) {
+    std::ofstream(dir / "input.csv") << c.text;
+    const auto r = test_support::run_pendular("sff " + (dir / "input.csv").string());
+    EXPECT_EQ(r.exit_code, 2) << c.text;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+  }
+}
+
+TEST(Statistics, WallCapillaryForcesAreCountedInEq4) {
+  // Walls are dry in the paper and in Pendular, but another code's state may hold a
+  // capillary force on a wall row: Eq. (4) counts it (it was dropped before).
+  fs::create_directories(dir);
+  std::ofstream(dir / "wet_wall.csv") << "# V = 1e-12\n# N = 2\n" + kCsvHeader + kPairRow +
+                                             "1,-6,1.99e-5,0,0,,,,1e-5,,0,0,0,0,0,0,-2e-4,1.99e-5,0,1.1e-5\n";
+  const InteractionState s = read_interactions_csv((dir / "wet_wall.csv").string());
+  const StressParts parts = stress_parts(s);
+  // v = centre - point = (0, 0, -1.1e-5), f = (0, 0, -2e-4): sigma_zz = 2.2e-9 / V.
+  const double szz = 1.1e-5 * 2e-4 / 1e-12;
+  EXPECT_NEAR(parts.capillary_walls[2][2], szz, 1e-9 * szz);
+  EXPECT_NEAR(parts.capillary[2][2], szz, 1e-9 * szz);
+  EXPECT_NEAR(parts.total()[2][2], szz, 1e-9 * szz);
+  EXPECT_EQ(parts.pairs()[2][2], 0.0);  // the pair statistics see pairs only
+  auto v = scalars(s, "[stress-decomposition]");
+  EXPECT_NEAR(v["p_capillary"], szz / 3, 1e-9 * szz);
+  EXPECT_NEAR(v["p_capillary_walls"], szz / 3, 1e-9 * szz);
+}
+
+// Principal values and directions against tensors built from a known decomposition.
+TEST(Statistics, PrincipalAxesOfHandMadeTensors) {
+  {
+    const PrincipalAxes a = principal_axes(Tensor3{{{1, 0, 0}, {0, 3, 0}, {0, 0, 2}}});
+    EXPECT_NEAR(a.values[0], 3, 1e-14);
+    EXPECT_NEAR(a.values[1], 2, 1e-14);
+    EXPECT_NEAR(a.values[2], 1, 1e-14);
+    EXPECT_NEAR(a.directions[0][1], 1, 1e-14);  // y, z, x
+    EXPECT_NEAR(a.directions[1][2], 1, 1e-14);
+    EXPECT_NEAR(a.directions[2][0], 1, 1e-14);
+    EXPECT_NEAR(major_angle_from_z_deg(a), 90.0, 1e-12);
+  }
+  // T = sum lambda_k q_k q_k^T, the q_k rotated 30 deg about y, plus an antisymmetric
+  // part that the principal axes (of the symmetric part) must ignore.
+  const double c = std::cos(std::numbers::pi / 6), s = std::sin(std::numbers::pi / 6);
+  const Vec3 q[3] = {{s, 0, c}, {0, 1, 0}, {c, 0, -s}};
+  const double lambda[3] = {5e4, 2e4, -1e4};
+  Tensor3 t{};
+  for (int k = 0; k < 3; ++k) t = sum(t, scaled(outer(q[k], q[k]), lambda[k]));
+  t[0][1] += 7e3;
+  t[1][0] -= 7e3;
+  t[0][2] += 3e3;
+  t[2][0] -= 3e3;
+  const PrincipalAxes a = principal_axes(t);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(a.values[k], lambda[k], 1e-10 * 5e4) << k;
+    // Signed with z >= 0 (then y): q_3 has z < 0, so it comes back negated.
+    const double sign = k == 2 ? -1.0 : 1.0;
+    for (int m = 0; m < 3; ++m) EXPECT_NEAR(a.directions[k][m], sign * q[k][m], 1e-12) << k << " " << m;
+  }
+  EXPECT_NEAR(major_angle_from_z_deg(a), 30.0, 1e-9);
+  // Isotropic: no major direction.
+  EXPECT_TRUE(std::isnan(major_angle_from_z_deg(principal_axes(scaled(outer({1, 0, 0}, {1, 0, 0}), 0.0)))));
+  const Tensor3 iso{{{2, 0, 0}, {0, 2, 0}, {0, 0, 2}}};
+  EXPECT_TRUE(std::isnan(major_angle_from_z_deg(principal_axes(iso))));
+  // The Eigen products against the index definition (A B^T)_ij = A_im B_jm.
+  const Tensor3 A{{{1, 2, 3}, {4, 5, 6}, {7, 8, 10}}}, B{{{2, 0, 1}, {1, 3, 0}, {0, 1, 4}}};
+  const Tensor3 AB = times_transposed(A, B), At = transposed(A), S = symmetric_part(A);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double e = 0.0;
+      for (int m = 0; m < 3; ++m) e += A[i][m] * B[j][m];
+      EXPECT_DOUBLE_EQ(AB[i][j], e);
+      EXPECT_EQ(At[i][j], A[j][i]);
+      EXPECT_DOUBLE_EQ(S[i][j], 0.5 * (A[i][j] + A[j][i]));
+    }
+  EXPECT_DOUBLE_EQ(quadratic_form(A, {1, 2, 0}), 1 + 2 * 2 + 2 * 4 + 4 * 5);
+}
+
+TEST(Statistics, PrincipalValuesReachTheOutputs) {
+  // Contacts along z carry 3x the force of those along x and y: the total stress is
+  // diagonal with its major value along z; D^s is isotropic (one contact per axis
+  // direction), G^sf is diagonal with its major value along z.
+  const InteractionState s = star(1.0, 1.0, 3.0, 0.0);
+  const StatisticsSet set = modules("[stress-decomposition, fabric, force-fabric]");
+  const auto res = set.compute(s);
+  auto v = scalars(s, "[stress-decomposition, fabric, force-fabric]");
+  const StressParts parts = stress_parts(s);
+  EXPECT_NEAR(v["sigma_1"], parts.total()[2][2], 1e-9 * parts.total()[2][2]);
+  EXPECT_NEAR(v["sigma_2"], parts.total()[0][0], 1e-9 * parts.total()[2][2]);
+  EXPECT_NEAR(v["sigma_3"], parts.total()[1][1], 1e-9 * parts.total()[2][2]);
+  EXPECT_NEAR(v["sigma_1_angle_z"], 0.0, 1e-6);
+  EXPECT_NEAR(v["sigma_contact_1"], v["sigma_1"], 1e-9 * v["sigma_1"]);
+  EXPECT_EQ(v["sigma_capillary_1"], 0.0);
+  EXPECT_NEAR(v["D_s_1"], 0.0, 1e-12);
+  EXPECT_GT(v["G_sf_sym_1"], v["G_sf_sym_2"] + 0.1);
+  bool directions = false;
+  for (const auto& r : res)
+    for (const auto& t : r.tensors)
+      if (t.name == "sigma_principal_directions") {
+        directions = true;
+        EXPECT_NEAR(t.values[2], 1.0, 1e-12);  // row 0 (the major direction) is e_z
+      }
+  EXPECT_TRUE(directions);
+  // The timeseries columns: the principal values of the total stress and the angle.
+  const auto h = set.headers();
+  for (const char* c : {"sigma_1 [Pa]", "sigma_2 [Pa]", "sigma_3 [Pa]", "sigma_1_angle_z [deg]"})
+    EXPECT_NE(std::find(h.begin(), h.end(), c), h.end()) << c;
+  EXPECT_EQ(std::find(h.begin(), h.end(), "D_s_1"), h.end());  // JSON only
+  const std::string json = set.json(s, res);
+  for (const char* k : {"\"sigma_capillary_principal_directions\"", "\"D_s_principal_directions\"", "\"G_sf_sym_1\"",
+                        "\"G_sf_sym_principal_directions\""})
+    EXPECT_NE(json.find(k), std::string::npos) << k;
 }
 
 TEST(Statistics, BadModuleListsAreRefusedNamingThePath) {

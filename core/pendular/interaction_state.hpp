@@ -7,10 +7,15 @@
 //
 // Interactions CSV: comment lines `# V = <m^3>` (required), `# N = <particles>`
 // (optional; else the number of distinct particle indices), optionally
-// `# boundary_stress = sxx syy szz` [Pa]; then a header naming at least
+// `# boundary_stress = sxx syy szz` [Pa], each at most once; then a header naming
+// each column once, at least
 //   i, j, xi, yi, zi, xj, yj, zj, ri, rj, in_contact, fcx, fcy, fcz, fwx, fwy, fwz
 // (fc, fw: contact and capillary force on i from j [N]); j < 0 marks a wall, whose
-// point of action is in the columns px, py, pz. Columns may come in any order.
+// point of action is in the columns px, py, pz. Columns may come in any order; every
+// row has one cell per column, empty where unused (px, py, pz of a pair; xj, yj,
+// zj, rj of a wall). Refused: no rows, an index that is not a whole number in
+// 0..N-1 (N <= 1e8), i = j, a pair whose centres coincide, a wall contact acting
+// at the centre, in_contact other than 0 or 1, one interaction listed twice.
 #include <optional>
 #include <string>
 #include <vector>

@@ -11,13 +11,20 @@ namespace pendular {
 
 // Eq. (4) with the particle-wall terms held apart: the pair statistics (and so the
 // SFF relationship) describe the pair terms only.
+//
+// Capillary forces on wall rows: the paper's walls (and Pendular's) are smooth and
+// dry, so a Pendular state never has one; a state from another code may. Eq. (4)
+// sums every force on the particles inside the walls, so they are counted in the
+// capillary part (`capillary` includes `capillary_walls`), never dropped.
 struct StressParts {
-  Tensor3 contact_pairs{};  // particle-particle contact terms
-  Tensor3 contact_walls{};  // particle-wall contact terms
-  Tensor3 capillary{};      // capillary terms (particle pairs only: walls carry no bridge)
-  Tensor3 contact() const;  // pairs + walls
-  Tensor3 total() const;    // contact + capillary
-  Tensor3 pairs() const;    // particle-particle part of the total
+  Tensor3 contact_pairs{};    // particle-particle contact terms
+  Tensor3 contact_walls{};    // particle-wall contact terms
+  Tensor3 capillary_pairs{};  // particle-particle capillary terms
+  Tensor3 capillary_walls{};  // particle-wall capillary terms (zero in Pendular's runs)
+  Tensor3 capillary{};        // capillary_pairs + capillary_walls
+  Tensor3 contact() const;    // pairs + walls
+  Tensor3 total() const;      // contact + capillary
+  Tensor3 pairs() const;      // particle-particle part of the total
 };
 StressParts stress_parts(const InteractionState& state);
 

@@ -17,13 +17,6 @@ void add_sample(std::vector<DirectionalSample>& out, const Vec3& centre, const V
   out.push_back(s);
 }
 
-double quadratic_form(const Tensor3& D, const Vec3& n) {
-  double s = 0.0;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) s += D[a][b] * n[a] * n[b];
-  return s;
-}
-
 }  // namespace
 
 SampleSets directional_samples(const InteractionState& state) {
@@ -44,13 +37,8 @@ SampleSets directional_samples(const InteractionState& state) {
 
 Tensor3 moment_tensor(const std::vector<DirectionalSample>& samples) {
   Tensor3 N{};
-  for (const auto& s : samples)
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) N[a][b] += s.n[a] * s.n[b];
-  if (!samples.empty())
-    for (auto& row : N)
-      for (double& v : row) v /= static_cast<double>(samples.size());
-  return N;
+  for (const auto& s : samples) N = sum(N, outer(s.n, s.n));
+  return samples.empty() ? N : scaled(N, 1.0 / static_cast<double>(samples.size()));
 }
 
 Tensor3 direction_tensor(const Tensor3& moment) {
@@ -86,8 +74,7 @@ DirectionalFit directional_fit(const std::vector<DirectionalSample>& samples, co
       }
   }
   const double inv = 1.0 / static_cast<double>(samples.size());
-  for (auto& row : fit.K)
-    for (double& v : row) v *= inv;
+  fit.K = scaled(fit.K, inv);
   for (double& v : fit.K3) v *= inv;
   fit.mean = fit.K[0][0] + fit.K[1][1] + fit.K[2][2];  // Eq. (22)
   if (fit.mean == 0.0) return fit;
@@ -106,19 +93,13 @@ DirectionalFit directional_fit(const std::vector<DirectionalSample>& samples, co
   return fit;
 }
 
-Tensor3 times_transposed(const Tensor3& A, const Tensor3& B) {
-  Tensor3 C{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int m = 0; m < 3; ++m) C[i][j] += A[i][m] * B[j][m];
-  return C;
+std::vector<StatisticsColumn> principal_columns(const std::string& name, const std::string& unit, bool timeseries) {
+  return {{name + "_1", unit, timeseries}, {name + "_2", unit, timeseries}, {name + "_3", unit, timeseries}};
 }
 
-Tensor3 transposed(const Tensor3& A) {
-  Tensor3 T{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) T[i][j] = A[j][i];
-  return T;
+void append_principal(StatisticsResult& r, const std::string& name, const PrincipalAxes& axes) {
+  r.scalars.insert(r.scalars.end(), axes.values.begin(), axes.values.end());
+  r.tensors.push_back(named_tensor(name + "_principal_directions", axes.directions));
 }
 
 double frobenius(const Tensor4& t) {

@@ -13,10 +13,12 @@
 // + G_ji1i2i3 n_i1 n_i2 n_i3) (Eq. 9), so the first index of G (and of K, Eq. 21) is
 // the component of the force and the second the direction.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "pendular/interaction_state.hpp"
 #include "pendular/internal_stress.hpp"
+#include "pendular/statistics_module.hpp"
 #include "pendular/tensor.hpp"
 
 namespace pendular::statistics {
@@ -68,9 +70,14 @@ struct DirectionalSummary {
 };
 DirectionalSummary directional_summary(const InteractionState& state);
 
-// (A B^T)_ij = A_im B_jm: the joint tensor D_im G_jm of Eq. (11).
-Tensor3 times_transposed(const Tensor3& A, const Tensor3& B);
-Tensor3 transposed(const Tensor3& A);
+// times_transposed (the joint tensor D_im G_jm of Eq. 11) and transposed: pendular/tensor.hpp.
+
+// Principal values and directions for the statistics output (pendular/tensor.hpp,
+// principal_axes: of the symmetric part, major first). Columns <name>_1, _2, _3 and
+// the tensor <name>_principal_directions, whose row k is the unit direction of
+// <name>_k (z component >= 0).
+std::vector<StatisticsColumn> principal_columns(const std::string& name, const std::string& unit, bool timeseries);
+void append_principal(StatisticsResult& r, const std::string& name, const PrincipalAxes& axes);
 double frobenius(const Tensor4& t);
 
 // Equal-area partition of the unit sphere: `bands` bands equal in cos(polar angle

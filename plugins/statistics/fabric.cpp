@@ -7,7 +7,13 @@ namespace pendular::statistics {
 
 PENDULAR_REGISTER_PLUGIN(StatisticsModule, Fabric, "fabric")
 
-std::vector<StatisticsColumn> Fabric::columns() const { return {{"D_s_aniso", ""}, {"D_w_aniso", ""}}; }
+std::vector<StatisticsColumn> Fabric::columns() const {
+  std::vector<StatisticsColumn> c = {{"D_s_aniso", ""}, {"D_w_aniso", ""}};
+  // Principal values of D^s and D^w (symmetric by Eq. 18, 20): JSON only.
+  for (const auto& p : principal_columns("D_s", "", false)) c.push_back(p);
+  for (const auto& p : principal_columns("D_w", "", false)) c.push_back(p);
+  return c;
+}
 
 StatisticsResult Fabric::compute(const InteractionState& state) const {
   const SampleSets s = directional_samples(state);
@@ -16,6 +22,8 @@ StatisticsResult Fabric::compute(const InteractionState& state) const {
   StatisticsResult r;
   r.scalars = {anisotropy_of(Ds), anisotropy_of(Dw)};
   r.tensors = {named_tensor("N_s", Ns), named_tensor("N_w", Nw), named_tensor("D_s", Ds), named_tensor("D_w", Dw)};
+  append_principal(r, "D_s", principal_axes(Ds));
+  append_principal(r, "D_w", principal_axes(Dw));
   return r;
 }
 

@@ -19,9 +19,14 @@ double antisymmetric_norm(const Tensor3& G) {
 }  // namespace
 
 std::vector<StatisticsColumn> ForceFabric::columns() const {
-  return {{"f_cont0", "N"},      {"f_cap0", "N"},      {"v_cont0", "m"},     {"v_cap0", "m"},
-          {"G_sf_aniso", ""},    {"G_wf_aniso", ""},   {"G_sv_aniso", ""},   {"G_wv_aniso", ""},
-          {"DG_s_aniso", ""},    {"DG_w_aniso", ""},   {"G_sf3_norm", ""},   {"G_sf_antisymmetric_norm", ""}};
+  std::vector<StatisticsColumn> c = {
+      {"f_cont0", "N"},      {"f_cap0", "N"},      {"v_cont0", "m"},     {"v_cap0", "m"},
+      {"G_sf_aniso", ""},    {"G_wf_aniso", ""},   {"G_sv_aniso", ""},   {"G_wv_aniso", ""},
+      {"DG_s_aniso", ""},    {"DG_w_aniso", ""},   {"G_sf3_norm", ""},   {"G_sf_antisymmetric_norm", ""}};
+  // Principal values of the symmetric part of G^sf (G^sf itself is not symmetric:
+  // G_sf_antisymmetric_norm says by how much): JSON only.
+  for (const auto& p : principal_columns("G_sf_sym", "", false)) c.push_back(p);
+  return c;
 }
 
 StatisticsResult ForceFabric::compute(const InteractionState& state) const {
@@ -47,6 +52,8 @@ StatisticsResult ForceFabric::compute(const InteractionState& state) const {
                named_tensor("G_sv", sv.G), named_tensor("G_wv", wv.G), named_tensor("DG_s", DGs),
                named_tensor("DG_w", DGw)};
   r.tensors.push_back({"G_sf3", {3, 3, 3, 3}, std::vector<double>(sf.G3.begin(), sf.G3.end())});
+  r.tensors.push_back(named_tensor("G_sf_sym", symmetric_part(sf.G)));
+  append_principal(r, "G_sf_sym", principal_axes(sf.G));
   return r;
 }
 

@@ -2,7 +2,8 @@
 // `force-fabric`: the directional distribution of contact forces (K^sf, G^sf and the
 // 3rd-rank G^sf, Eqs. 21-25, f_cont0), and the same construction for capillary
 // forces (G^wf, f_cap0) and for the contact and capillary vectors (G^sv, G^wv,
-// v_cont0, v_cap0), each weighted by its own fitted density (D^s or D^w).
+// v_cont0, v_cap0), each weighted by its own fitted density (D^s or D^w); the
+// principal values and directions of the symmetric part of G^sf (G_sf_sym).
 #include "pendular/parameters.hpp"
 #include "pendular/statistics_module.hpp"
 

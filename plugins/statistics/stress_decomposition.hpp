@@ -1,7 +1,9 @@
 #pragma once
 // `stress-decomposition`: the internal stress of Eq. (4) split into its contact and
 // capillary parts (the contact part again into particle-pair and particle-wall
-// terms), beside the boundary stress and their difference.
+// terms), beside the boundary stress and their difference; the principal values and
+// directions of the total, contact and capillary parts (of their symmetric parts:
+// Eq. 4 is not symmetrised), and the angle of the major direction from z.
 #include "pendular/parameters.hpp"
 #include "pendular/statistics_module.hpp"
 
