@@ -116,14 +116,14 @@ Command add_sff_command(CLI::App& app) {
       std::printf("\n[%s]\n", set.names[k].c_str());
       const auto cols = set.modules[k]->columns();
       for (size_t c = 0; c < cols.size(); ++c)
-        std::printf("  %-28s % .6g %s\n", cols[c].name.c_str(), results[k].scalars[c], cols[c].unit.c_str());
+        std::printf("  %-36s % .6g %s\n", cols[c].name.c_str(), results[k].scalars[c], cols[c].unit.c_str());
       for (const auto& t : results[k].tensors) {
         if (t.shape != std::vector<int>{3, 3}) {
-          std::printf("  %-28s (%zu components: see --json)\n", t.name.c_str(), t.values.size());
+          std::printf("  %-36s (%zu components: see --json)\n", t.name.c_str(), t.values.size());
           continue;
         }
         for (int a = 0; a < 3; ++a)
-          std::printf("  %-28s [% .5g % .5g % .5g]\n", a == 0 ? t.name.c_str() : "", t.values[a * 3], t.values[a * 3 + 1],
+          std::printf("  %-36s [% .5g % .5g % .5g]\n", a == 0 ? t.name.c_str() : "", t.values[a * 3], t.values[a * 3 + 1],
                       t.values[a * 3 + 2]);
       }
     }

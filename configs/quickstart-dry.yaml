@@ -2,8 +2,10 @@
 # 10 kPa and sheared to 10 % axial strain -- the paper's protocol at reduced fidelity so
 # that it runs in a few minutes on 2 cores. Relaxed against configs/paper/:
 #   - 2,000 particles instead of ~10,000 (box ~12 instead of ~20 mean diameters);
-#   - strain rates ~10x higher: inertial number ~2e-3 in shearing (the paper's
-#     quasi-static limit is 1e-3; the run warns about it);
+#   - strain rates 3x the paper configs' (shearing at 150 against 50 /s, the servo's
+#     limit 100 against 50 /s): inertial number ~1.25e-3 in shearing (measured, dry),
+#     above the 1e-3 quasi-static limit we adopt (the paper states no inertial number;
+#     the run warns about it);
 #   - looser equilibrium tolerances in consolidation;
 #   - 10 % axial strain instead of the critical state (>= 30 %).
 # Everything else is the paper's: Table 1 material, Hertz-Mindlin, toroidal bridges

@@ -2,7 +2,8 @@
 # constant suction 200 kPa (toroidal bridges, tabulated: error logged), consolidated to 10 kPa, friction 0.5 for shearing,
 # triaxial compression at 10 kPa lateral stress to 35 % axial strain (critical state:
 # mean over the last 5 %). Paper fidelity: ~10,000 particles in a box of ~21 mean
-# diameters, Table 1 material, quasi-static (inertial number ~5e-4 <= 1e-3).
+# diameters, Table 1 material, quasi-static: inertial number ~5e-4, below the 1e-3 limit we
+# adopt (DESIGN.md; the paper states no inertial number).
 # Measured cost on the 2-core development machine: see README (about 4e10 particle-steps).
 particles:
   generate:
@@ -45,8 +46,9 @@ stages:
     stress: 10 kPa
     max_strain_rate: 50
     friction_after: 0.5
-    # Friction to 0.5 once the stress is at 10 kPa: a frictionless sample held at 10 kPa
-    # creeps on until it jams near solid fraction 0.64, far denser than the paper's;
+    # Friction to 0.5 once the stress is within stress_tolerance (1 %) of 10 kPa: a
+    # frictionless sample held at 10 kPa creeps on until it jams near solid fraction
+    # 0.64, far denser than the paper's;
     # integral action keeps the servo on target while the sample creeps.
     friction_change_at: stress
     servo_integral_steps: 20000
