@@ -31,12 +31,6 @@ double quadratic_form(const Tensor3& t, const Vec3& n) {
   return v.dot(view(t) * v);
 }
 
-Tensor3 difference(const Tensor3& a, const Tensor3& b) {
-  Tensor3 c;
-  view(c) = view(a) - view(b);
-  return c;
-}
-
 Tensor3 scaled(const Tensor3& a, double s) {
   Tensor3 c;
   view(c) = view(a) * s;

@@ -26,7 +26,6 @@ Tensor3 sum(const Tensor3& a, const Tensor3& b);
 Tensor3 outer(const Vec3& a, const Vec3& b);
 // n . T . n = T_ij n_i n_j.
 double quadratic_form(const Tensor3& t, const Vec3& n);
-Tensor3 difference(const Tensor3& a, const Tensor3& b);  // a - b
 Tensor3 scaled(const Tensor3& a, double s);
 Tensor3 transposed(const Tensor3& a);
 // (A B^T)_ij = A_im B_jm: the joint tensor D_im G_jm of Eq. (11).

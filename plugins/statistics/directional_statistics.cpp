@@ -192,13 +192,9 @@ SffPrediction sff_prediction(const SffInputs& in, bool capillary_force_anisotrop
   const double pref_s = in.volume > 0 ? in.contact_samples * in.v_cont0 * in.f_cont0 / (3.0 * in.volume) : 0.0;
   const double pref_w = in.volume > 0 ? in.capillary_samples * in.v_cap0 * in.f_cap0 / (3.0 * in.volume) : 0.0;
   // The directional integral of Eq. (5) under Eqs. (6)-(10): see the header.
+  // d_ij + G_ji + 2/5 (D_ij + D_im G_jm)
   auto part = [](const Tensor3& D, const Tensor3& G) {
-    const Tensor3 DG = times_transposed(D, G);
-    const Tensor3 Gt = transposed(G);
-    Tensor3 t{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) t[i][j] = kIdentity[i][j] + Gt[i][j] + 0.4 * D[i][j] + 0.4 * DG[i][j];
-    return t;
+    return sum(sum(kIdentity, transposed(G)), scaled(sum(D, times_transposed(D, G)), 0.4));
   };
   out.contact = scaled(part(in.D_s, in.G_sf), pref_s);
   out.capillary = scaled(part(in.D_w, capillary_force_anisotropy ? in.G_wf : Tensor3{}), pref_w);

@@ -39,9 +39,7 @@ StatisticsResult Sff::compute(const InteractionState& state) const {
   const SffPrediction sff = sff_prediction(in, capillary_force_anisotropy_);
   // Beyond Eq. (11): the 3rd-rank force term it drops, and the prediction with it.
   const Tensor3 third = third_rank_stress(in.D_s, in.G3_sf, in.contact_samples, in.v_cont0, in.f_cont0, in.volume);
-  Tensor3 with_third = sff.total();
-  for (int a = 0; a < 3; ++a)
-    for (int c = 0; c < 3; ++c) with_third[a][c] += third[a][c];
+  const Tensor3 with_third = sum(sff.total(), third);
   const StressParts m = stress_parts(state);
   const Tensor3 total = sff.total(), measured = m.total(), pairs = m.pairs();
   const double nan = std::nan("");
