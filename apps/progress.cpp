@@ -42,15 +42,16 @@ std::string ProgressReporter::format_duration(double s) {
 }
 
 std::string ProgressReporter::render(const std::string& stage, double stage_fraction, double overall_fraction,
-                                     double strain, double steps_per_s, double eta_s, int bar_width) {
+                                     double strain, double steps_per_s, double eta_s, int bar_width, bool eta_is_bound) {
   const double f = clamp01(overall_fraction);
   const int filled = static_cast<int>(std::floor(f * bar_width + 1e-9));
   std::string bar(static_cast<size_t>(filled), '#');
   bar.append(static_cast<size_t>(bar_width - filled), '-');
   char buf[256];
+  const std::string eta_text = (eta_is_bound && eta_s >= 0 ? "<=" : "") + format_duration(eta_s);
   std::snprintf(buf, sizeof buf, "%s %3.0f%% | strain %6.2f %% | [%s] %s | stage ETA %s | %.3g steps/s", stage.c_str(),
                 100.0 * clamp01(stage_fraction), std::isfinite(strain) ? 100.0 * strain : 0.0, bar.c_str(),
-                percent(f, 1).c_str(), format_duration(eta_s).c_str(), std::isfinite(steps_per_s) ? steps_per_s : 0.0);
+                percent(f, 1).c_str(), eta_text.c_str(), std::isfinite(steps_per_s) ? steps_per_s : 0.0);
   return buf;
 }
 
@@ -82,27 +83,49 @@ void ProgressReporter::draw(const std::string& text) {
 
 void ProgressReporter::update(const std::string& stage, double stage_fraction, double overall_fraction, double strain,
                               double steps_per_s) {
+  ProgressInfo p;
+  p.stage = stage;
+  p.stage_fraction = stage_fraction;
+  p.overall_fraction = overall_fraction;
+  p.axial_strain = strain;
+  p.steps_per_s = steps_per_s;
+  update(p);
+}
+
+void ProgressReporter::update(const ProgressInfo& p) {
   const Clock::time_point now = Clock::now();
-  if (!started_ || stage != eta_stage_) {
+  if (!started_ || p.stage != eta_stage_) {
     started_ = true;
-    eta_stage_ = stage;
+    eta_stage_ = p.stage;
     start_ = now;
-    start_fraction_ = clamp01(stage_fraction);
+    start_fraction_ = clamp01(p.stage_fraction);
   }
+  if (p.stage_fraction_exact) {
+    show(p.stage, p.stage_fraction, p.overall_fraction, p.axial_strain, p.steps_per_s, eta(p.stage_fraction, now), false);
+  } else {
+    // An estimated fraction gives no honest rate; the step budget bounds the time left.
+    const double bound = p.stage_steps_left >= 0 && p.steps_per_s > 0 ? static_cast<double>(p.stage_steps_left) / p.steps_per_s : -1.0;
+    show(p.stage, p.stage_fraction, p.overall_fraction, p.axial_strain, p.steps_per_s, bound, true);
+  }
+}
+
+void ProgressReporter::show(const std::string& stage, double stage_fraction, double overall_fraction, double strain,
+                            double steps_per_s, double eta_s, bool eta_is_bound) {
+  const Clock::time_point now = Clock::now();
   const bool new_stage = stage != last_stage_;
   const double since = std::chrono::duration<double>(now - last_output_).count();
   const double interval = terminal_ ? options_.redraw_interval_s : options_.log_interval_s;
-  const double eta_s = eta(stage_fraction, now);
-  if (terminal_) last_line_ = render(stage, stage_fraction, overall_fraction, strain, steps_per_s, eta_s);
+  if (terminal_) last_line_ = render(stage, stage_fraction, overall_fraction, strain, steps_per_s, eta_s, 24, eta_is_bound);
   if (!new_stage && last_output_ != Clock::time_point{} && since < interval) return;
   last_output_ = now;
   last_stage_ = stage;
   if (terminal_) {
     draw(last_line_);
   } else {
-    spdlog::info("progress: {} {:.1f} % of the stage, {:.1f} % of the run, axial strain {:.3f} %, {:.3g} steps/s, stage ETA {}",
+    spdlog::info("progress: {} {:.1f} % of the stage, {:.1f} % of the run, axial strain {:.3f} %, {:.3g} steps/s, stage ETA {}{}",
                  stage, 100.0 * clamp01(stage_fraction), 100.0 * clamp01(overall_fraction),
-                 std::isfinite(strain) ? 100.0 * strain : 0.0, steps_per_s, format_duration(eta_s));
+                 std::isfinite(strain) ? 100.0 * strain : 0.0, steps_per_s, eta_is_bound && eta_s >= 0 ? "<=" : "",
+                 format_duration(eta_s));
   }
 }
 

@@ -5,11 +5,16 @@
 // (stage and its own % done, axial strain, a bar and % done of the whole run, the time
 // left in the current stage, steps per second). Stages differ in cost by orders of
 // magnitude (a paper run spends ~10 % of its time preparing and ~90 % shearing), so
-// the ETA is the current stage's, from its own progress. Otherwise (a log file, a pipe, a batch job) a plain spdlog::info
+// the ETA is the current stage's, from its own progress. A stage whose progress is an
+// estimate (a servo stage: the distance to its target, shown as the largest value
+// reached, so it never goes back) has its ETA from its step budget instead, marked as
+// an upper bound: "stage ETA <=12m05s". Otherwise (a log file, a pipe, a batch job) a plain spdlog::info
 // line at most every 10 seconds, and at each change of stage.
 #include <chrono>
 #include <cstdio>
 #include <string>
+
+#include "pendular/runner.hpp"
 
 namespace pendular::app {
 
@@ -33,20 +38,27 @@ class ProgressReporter {
   // the stage began (or, for a resumed run, since the first call) and the wall time since.
   void update(const std::string& stage, double stage_fraction, double overall_fraction, double strain,
               double steps_per_s);
+  // The runner's report: for an estimated stage fraction (p.stage_fraction_exact
+  // false), the ETA is p.stage_steps_left / p.steps_per_s, an upper bound ("--" without
+  // a budget).
+  void update(const ProgressInfo& p);
   // Clears the bar so that a log line can be written; the next update redraws it.
   void suspend();
   // Draws the last state and ends the line (terminal); idempotent.
   void finish();
 
   bool terminal() const { return terminal_; }
-  // The status line for these values (no \r, no padding); `eta_s` < 0: unknown.
+  // The status line for these values (no \r, no padding); `eta_s` < 0: unknown;
+  // `eta_is_bound`: shown as "<=" the value.
   static std::string render(const std::string& stage, double stage_fraction, double overall_fraction, double strain,
-                            double steps_per_s, double eta_s, int bar_width = 24);
+                            double steps_per_s, double eta_s, int bar_width = 24, bool eta_is_bound = false);
   static std::string format_duration(double seconds);  // 45s, 12m05s, 3h07m, 2d04h; "--" if < 0
 
  private:
   using Clock = std::chrono::steady_clock;
   double eta(double stage_fraction, Clock::time_point now) const;
+  void show(const std::string& stage, double stage_fraction, double overall_fraction, double strain, double steps_per_s,
+            double eta_s, bool eta_is_bound);
   void draw(const std::string& line);
   int columns() const;
 

@@ -16,6 +16,12 @@ add_library(pendular SHARED
   neighbor_list.cpp
   simulation.cpp
   runner.cpp
+  output_directory.cpp
+  timeseries_writer.cpp
+  sample_schedule.cpp
+  snapshot_writer.cpp
+  run_summary.cpp
+  run_signals.cpp
   checkpoint.cpp
   vtk_output.cpp
   measurements.cpp

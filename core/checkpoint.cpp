@@ -115,6 +115,8 @@ class Reader {
 static_assert(sizeof(Particles) == 22 * sizeof(std::vector<double>), "checkpoint: Particles changed");
 static_assert(sizeof(Material) == 5 * sizeof(double), "checkpoint: Material changed");
 static_assert(sizeof(Wall) == 2 * sizeof(int) + 5 * sizeof(double), "checkpoint: Wall changed");
+static_assert(sizeof(StateMeasures) == 14 * sizeof(double) + 2 * sizeof(long), "checkpoint: StateMeasures changed");
+static_assert(sizeof(CurvePoint) == 3 * sizeof(double), "checkpoint: CurvePoint changed");
 static_assert(sizeof(PairHistoryRecord) == 2 * sizeof(std::int64_t) + 3 * sizeof(double),
               "checkpoint: PairHistoryRecord changed");
 
@@ -128,6 +130,12 @@ auto scalar_fields(P& p) {
   return std::array{&p.radius, &p.mass, &p.inv_mass, &p.inertia, &p.inv_inertia};
 }
 
+// The doubles of StateMeasures in file order (M: StateMeasures or const StateMeasures).
+template <class M>
+auto measure_fields(M& m) {
+  return std::array{&m.volume, &m.solid_volume, &m.void_ratio, &m.sigma[0], &m.sigma[1], &m.sigma[2], &m.sigma_a,
+                    &m.sigma_r, &m.p, &m.q, &m.kinetic_energy, &m.unbalanced_force_ratio, &m.omega_s, &m.omega_w};
+}
 std::string encode_payload(const Checkpoint& cp) {
   const Particles& p = cp.particles;
   const size_t n = p.size();
@@ -178,6 +186,18 @@ std::string encode_payload(const Checkpoint& cp) {
   w.str(cp.stage_state);
   w.i64(cp.rows_written);
   w.str(cp.scene_fingerprint);
+  // Version 2: the runner's record.
+  w.i64(cp.stage_start_step);
+  for (const double* v : measure_fields(cp.measures)) w.f64(*v);
+  w.i64(cp.measures.contacts);
+  w.i64(cp.measures.bridges);
+  w.u64(cp.curve.size());
+  for (const CurvePoint& c : cp.curve) {
+    w.f64(c.axial_strain);
+    w.f64(c.q);
+    w.f64(c.void_ratio);
+  }
+  w.str(cp.stage_ends_json);
   return std::move(w.bytes());
 }
 
@@ -231,6 +251,19 @@ Checkpoint decode_payload(Reader& r) {
   cp.stage_state = r.str();
   cp.rows_written = static_cast<long>(r.i64());
   cp.scene_fingerprint = r.str();
+  cp.stage_start_step = static_cast<long>(r.i64());
+  for (double* v : measure_fields(cp.measures)) *v = r.f64();
+  cp.measures.contacts = static_cast<long>(r.i64());
+  cp.measures.bridges = static_cast<long>(r.i64());
+  const std::uint64_t nc = r.u64();
+  r.need_items(nc, 3 * 8);
+  cp.curve.resize(static_cast<size_t>(nc));
+  for (CurvePoint& c : cp.curve) {
+    c.axial_strain = r.f64();
+    c.q = r.f64();
+    c.void_ratio = r.f64();
+  }
+  cp.stage_ends_json = r.str();
   return cp;
 }
 
@@ -286,18 +319,23 @@ std::string config_fingerprint(const std::string& text) {
 // ---- files --------------------------------------------------------------------------
 
 void write_file_atomically(const std::string& path, const std::string& bytes, bool sync) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw RunError("cannot create " + tmp + ": " + errno_text());
-  write_all(fd, bytes, tmp);
-  if (sync && ::fsync(fd) != 0) {
-    const std::string why = errno_text();
-    ::close(fd);
-    throw RunError("cannot flush " + tmp + " to disk: " + why);
+  try {
+    write_all(fd, bytes, tmp);
+    if (sync && ::fsync(fd) != 0) {
+      const std::string why = errno_text();
+      ::close(fd);
+      throw RunError("cannot flush " + tmp + " to disk: " + why);
+    }
+    if (::close(fd) != 0) throw RunError("cannot close " + tmp + ": " + errno_text());
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw RunError("cannot rename " + tmp + " to " + path + ": " + errno_text());
+  } catch (...) {
+    ::unlink(tmp.c_str());  // the old file stays as it was; no half-written temporary is left
+    throw;
   }
-  if (::close(fd) != 0) throw RunError("cannot close " + tmp + ": " + errno_text());
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw RunError("cannot rename " + tmp + " to " + path + ": " + errno_text());
   if (sync) {
     // The rename itself is durable only once the directory is flushed.
     const std::filesystem::path parent = std::filesystem::path(path).parent_path();

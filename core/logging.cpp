@@ -1,12 +1,83 @@
 #include "pendular/logging.hpp"
 
-#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/base_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <vector>
 
 #include "pendular/error.hpp"
 
 namespace pendular {
+namespace {
+
+class CheckedFileSink : public spdlog::sinks::base_sink<std::mutex> {
+ public:
+  explicit CheckedFileSink(const std::string& path) : path_(path) {
+    file_ = std::fopen(path.c_str(), "ab");
+    if (!file_) throw RunError("cannot open the log file " + path + ": " + std::strerror(errno));
+  }
+  ~CheckedFileSink() override {
+    if (file_) std::fclose(file_);
+  }
+  // The first write error, empty if none.
+  std::string error() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
+  }
+
+ protected:
+  void sink_it_(const spdlog::details::log_msg& msg) override {
+    spdlog::memory_buf_t text;
+    formatter_->format(msg, text);
+    write(text.data(), text.size());
+  }
+  void flush_() override { write(nullptr, 0); }
+
+ private:
+  void write(const char* data, size_t size) {
+    if (!error_.empty()) return;
+    errno = 0;
+    // Every line is flushed: a log is read while the run goes on, and a full disk
+    // shows up at the line that did not fit.
+    if ((size > 0 && std::fwrite(data, 1, size, file_) != size) || std::fflush(file_) != 0)
+      error_ = errno ? std::strerror(errno) : "write error";
+  }
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  std::string error_;
+ public:
+  const std::string& path() const { return path_; }
+};
+
+std::mutex registry_mutex;
+std::vector<std::weak_ptr<CheckedFileSink>>& checked_sinks() {
+  static std::vector<std::weak_ptr<CheckedFileSink>> sinks;
+  return sinks;
+}
+
+}  // namespace
+
+std::shared_ptr<spdlog::sinks::sink> checked_file_sink(const std::string& path) {
+  auto sink = std::make_shared<CheckedFileSink>(path);
+  std::lock_guard<std::mutex> lock(registry_mutex);
+  checked_sinks().push_back(sink);
+  return sink;
+}
+
+void check_log_files() {
+  std::lock_guard<std::mutex> lock(registry_mutex);
+  for (const auto& weak : checked_sinks())
+    if (auto sink = weak.lock()) {
+      sink->flush();
+      const std::string why = sink->error();
+      if (!why.empty()) throw RunError("cannot write the log file " + sink->path() + ": " + why + "; the log is incomplete");
+    }
+}
 
 void setup_logging(const std::string& level, const std::string& file) {
   const auto lvl = spdlog::level::from_str(level);
@@ -17,7 +88,7 @@ void setup_logging(const std::string& level, const std::string& file) {
   console->set_level(lvl);
   sinks.push_back(console);
   if (!file.empty()) {
-    auto f = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file, false);
+    auto f = checked_file_sink(file);
     f->set_level(spdlog::level::debug);
     sinks.push_back(f);
   }

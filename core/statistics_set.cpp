@@ -13,11 +13,15 @@
 
 namespace pendular {
 
-std::vector<std::string> StatisticsSet::headers() const {
+namespace {
+bool in_timeseries(const StatisticsColumn& c, bool wet) { return c.timeseries && (wet || !c.capillary); }
+}  // namespace
+
+std::vector<std::string> StatisticsSet::headers(bool wet) const {
   std::vector<std::string> h;
   for (const auto& m : modules)
     for (const auto& c : m->columns())
-      if (c.timeseries) h.push_back(c.unit.empty() ? c.name : c.name + " [" + c.unit + "]");
+      if (in_timeseries(c, wet)) h.push_back(c.unit.empty() ? c.name : c.name + " [" + c.unit + "]");
   return h;
 }
 
@@ -37,16 +41,16 @@ std::vector<StatisticsResult> StatisticsSet::compute(const InteractionState& sta
   return out;
 }
 
-std::vector<std::string> StatisticsSet::row_cells(const InteractionState& state, long row) const {
+std::vector<std::string> StatisticsSet::row_cells(const InteractionState& state, long row, bool wet) const {
   std::vector<std::string> out;
   for (size_t k = 0; k < modules.size(); ++k) {
     const auto cols = modules[k]->columns();
     const bool due = row % every[k] == 0;
     const StatisticsResult r = due ? compute_one(k, state) : StatisticsResult{};
     for (size_t c = 0; c < cols.size(); ++c) {
-      if (!cols[c].timeseries) continue;
+      if (!in_timeseries(cols[c], wet)) continue;
       char buf[32] = "";
-      if (due) std::snprintf(buf, sizeof buf, "%.10g", r.scalars[c]);
+      if (due && std::isfinite(r.scalars[c])) std::snprintf(buf, sizeof buf, "%.10g", r.scalars[c]);
       out.emplace_back(buf);
     }
   }

@@ -150,10 +150,21 @@ std::string refusal(const fs::path& p) {
 
 TEST(Checkpoint, RoundTripIsBitExactForEveryField) {
   const fs::path dir = scratch_dir("roundtrip");
-  const Checkpoint a = awkward_checkpoint();
+  Checkpoint a = awkward_checkpoint();
   ASSERT_FALSE(a.history.empty());
+  // The runner's record (version 2), with values a text format would round.
+  a.stage_start_step = 123457;
+  a.measures.void_ratio = 0.1 + 0.2;
+  a.measures.q = -1.0 / 3.0;
+  a.measures.sigma[2] = 9.87654321012345e-300;
+  a.measures.unbalanced_force_ratio = std::nextafter(1.0, 2.0);
+  a.measures.contacts = 1234;
+  a.measures.bridges = 5678;
+  a.curve = {{0.0, 1.0 / 3.0, 0.7}, {1e-7, std::nextafter(3.0e4, 0.0), 2.0 / 3.0}};
+  a.stage_ends_json = R"([{"stage":"radius-expansion","q":0.30000000000000004}])";
   write_checkpoint((dir / "state.ckpt").string(), a);
   EXPECT_FALSE(fs::exists(dir / "state.ckpt.tmp"));
+  EXPECT_FALSE(fs::exists(dir / ("state.ckpt.tmp." + std::to_string(::getpid()))));
   const Checkpoint b = read_checkpoint((dir / "state.ckpt").string());
 
   const Particles &p = a.particles, &q = b.particles;
@@ -202,6 +213,20 @@ TEST(Checkpoint, RoundTripIsBitExactForEveryField) {
   EXPECT_EQ(a.stage_state, b.stage_state);
   EXPECT_EQ(a.rows_written, b.rows_written);
   EXPECT_EQ(a.scene_fingerprint, b.scene_fingerprint);
+  EXPECT_EQ(a.stage_start_step, b.stage_start_step);
+  for (auto [u, v] : {std::pair{a.measures.void_ratio, b.measures.void_ratio}, {a.measures.q, b.measures.q},
+                      {a.measures.sigma[2], b.measures.sigma[2]},
+                      {a.measures.unbalanced_force_ratio, b.measures.unbalanced_force_ratio}})
+    EXPECT_EQ(bits(u), bits(v));
+  EXPECT_EQ(a.measures.contacts, b.measures.contacts);
+  EXPECT_EQ(a.measures.bridges, b.measures.bridges);
+  ASSERT_EQ(a.curve.size(), b.curve.size());
+  for (size_t k = 0; k < a.curve.size(); ++k) {
+    EXPECT_EQ(bits(a.curve[k].axial_strain), bits(b.curve[k].axial_strain));
+    EXPECT_EQ(bits(a.curve[k].q), bits(b.curve[k].q));
+    EXPECT_EQ(bits(a.curve[k].void_ratio), bits(b.curve[k].void_ratio));
+  }
+  EXPECT_EQ(a.stage_ends_json, b.stage_ends_json);
   fs::remove_all(dir);
 }
 
@@ -227,7 +252,7 @@ TEST(Checkpoint, DamagedFilesAreRefusedWithOneSentenceNamingThePath) {
   std::string magic = bytes;
   magic[0] = 'X';
   std::string version = bytes;
-  version[8] = 2;
+  version[8] = 99;
   std::string appended = bytes + "x";
   const Case cases[] = {
       {"flipped.ckpt", flipped, "checksum"},
@@ -235,7 +260,7 @@ TEST(Checkpoint, DamagedFilesAreRefusedWithOneSentenceNamingThePath) {
       {"header-only.ckpt", bytes.substr(0, 20), "truncated"},
       {"magic.ckpt", magic, "not a Pendular checkpoint"},
       {"empty.ckpt", "", "not a Pendular checkpoint"},
-      {"version.ckpt", version, "format version 2"},
+      {"version.ckpt", version, "format version 99"},
       {"appended.ckpt", appended, "corrupt"},
   };
   for (const auto& c : cases) {

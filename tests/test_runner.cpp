@@ -6,12 +6,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "anchor.hpp"
 #include "pendular/error.hpp"
 #include "pendular/runner.hpp"
+#include "pendular/sample_schedule.hpp"
 
 using namespace pendular;
 namespace fs = std::filesystem;
@@ -55,6 +57,7 @@ std::vector<std::vector<std::string>> csv(const fs::path& p) {
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();  // getline drops a trailing empty cell
     rows.push_back(cells);
   }
   return rows;
@@ -101,6 +104,54 @@ TEST(Runner, WetSampleThroughAllStagesWritesTheContract) {
     EXPECT_TRUE(s.contains(k)) << k;
   ASSERT_EQ(s["stages"].size(), 3u);
   for (int a = 0; a < 3; ++a) EXPECT_GT(s["stages"][1]["sigma"][a].get<double>(), 0.0);
+
+  // Undefined quantities are empty cells, never nan (the error of a capillary stress
+  // that is zero: the radius expansion is dry).
+  EXPECT_EQ(slurp(dir / "wet" / "timeseries.csv").find("nan"), std::string::npos);
+  const int ce = column(h, "sff_p_cap_error");
+  ASSERT_GE(ce, 0);
+  ASSERT_EQ(rows[1][st], "radius-expansion");
+  ASSERT_EQ(rows[1].size(), h.size());  // a trailing empty cell kept
+  EXPECT_TRUE(rows[1][ce].empty()) << rows[1][ce];
+
+  // The first row of shearing is the consolidated state, before its first step: the
+  // isotropic stage's end (q from the isotropic state) at zero axial strain; then the
+  // start of shearing is sampled log-spaced over its first sample interval.
+  const int step = column(h, "step"), ea = column(h, "axial_strain"), q = column(h, "q [Pa]");
+  size_t first = 0;
+  for (size_t k = 1; k < rows.size() && !first; ++k)
+    if (rows[k][st] == "triaxial-compression") first = k;
+  ASSERT_GT(first, 0u);
+  const long start = s["stages"][1]["end_step"].get<long>();
+  EXPECT_EQ(std::stol(rows[first][step]), start);
+  EXPECT_EQ(std::stod(rows[first][ea]), 0.0);
+  EXPECT_NEAR(std::stod(rows[first][q]), s["stages"][1]["q"].get<double>(), 1e-6 * 10e3);
+  const SampleSchedule schedule(500, 12);
+  size_t early = 0;
+  for (size_t k = first + 1; k < rows.size() && std::stol(rows[k][step]) - start < 500; ++k) {
+    EXPECT_EQ(std::stol(rows[k][step]) - start, schedule.shear_start_steps()[early]) << k;
+    ++early;
+  }
+  EXPECT_EQ(early, schedule.shear_start_steps().size());
+  // Every stage after the first starts with its own row.
+  for (size_t k = 2; k < rows.size(); ++k)
+    if (rows[k][st] == "isotropic-compression" && rows[k - 1][st] == "radius-expansion") {
+      EXPECT_EQ(std::stol(rows[k][step]), s["stages"][0]["end_step"].get<long>());
+    }
+}
+
+TEST(Runner, ShearStartRowsAreLogSpacedUnderOneInterval) {
+  const SampleSchedule s(2000, 12);
+  const auto& k = s.shear_start_steps();
+  ASSERT_EQ(k.size(), 12u);
+  EXPECT_EQ(k.front(), 1);
+  EXPECT_LT(k.back(), 2000);
+  for (size_t i = 1; i < k.size(); ++i) EXPECT_GT(k[i], k[i - 1]);
+  EXPECT_TRUE(s.due(4000, 3000, false));   // the run's own grid
+  EXPECT_FALSE(s.due(3001, 3000, false));  // not shearing: no extra rows
+  EXPECT_TRUE(s.due(3001, 3000, true));    // the first step of shearing
+  EXPECT_FALSE(s.due(3000 + 2500, 3000, true));
+  EXPECT_TRUE(SampleSchedule(500, 0).shear_start_steps().empty());
 }
 
 TEST(Runner, ResumedRunWritesTheSameRowsAsAnUninterruptedOne) {
@@ -119,6 +170,82 @@ TEST(Runner, ResumedRunWritesTheSameRowsAsAnUninterruptedOne) {
   part.resume = true;
   ASSERT_TRUE(run_scene(part));
   EXPECT_EQ(slurp(dir / "full" / "timeseries.csv"), slurp(dir / "part" / "timeseries.csv"));
+}
+
+namespace {
+
+// A lighter scene for the resume boundaries (about 15,000 steps).
+std::string boundary_scene() {
+  return "particles:\n  generate: {count: 250, solid_fraction: 0.45, initial_scale: 0.6, seed: 4}\n"
+         "bridge: {model: tabulated, points: 32}\ncapillary: {suction: 20 kPa}\nthreads: 1\n"
+         "statistics: [coordination, independence]\n"
+         "stages:\n"
+         "  - {type: radius-expansion, growth_steps: 1500, relax_steps: 500}\n"
+         "  - {type: isotropic-compression, stress: 10 kPa, max_strain_rate: 3000, friction_after: 0.5,\n"
+         "     stress_tolerance: 0.1, unbalanced_force_tolerance: 0.3, kinetic_energy_tolerance: 1e-2,\n"
+         "     check_interval: 200, hold_samples: 1, max_steps: 8000}\n"
+         "  - {type: triaxial-compression, lateral_stress: 10 kPa, strain_rate: 400, max_axial_strain: 0.004}\n"
+         "output: {sample_interval: 250, checkpoint_seconds: 0, checkpoint_interval: 0}\n";
+}
+
+nlohmann::json without_wall_time(nlohmann::json j) {
+  j.erase("wall_time_s");
+  return j;
+}
+
+}  // namespace
+
+TEST(Runner, AResumedRunRecordsExactlyWhatAnUninterruptedOneDoesAtEveryBoundary) {
+  const std::string cfg = write("boundary.yaml", boundary_scene());
+  RunOptions full;
+  full.config = cfg;
+  full.out_dir = (dir / "boundary_full").string();
+  // The progress of each stage never goes back.
+  std::map<std::string, double> reached;
+  bool monotone = true;
+  full.progress = [&](const ProgressInfo& p) {
+    monotone = monotone && p.stage_fraction >= reached[p.stage];
+    reached[p.stage] = p.stage_fraction;
+  };
+  ASSERT_TRUE(run_scene(full));
+  EXPECT_TRUE(monotone);
+  const auto reference = without_wall_time(nlohmann::json::parse(slurp(dir / "boundary_full" / "summary.json")));
+  const std::string reference_csv = slurp(dir / "boundary_full" / "timeseries.csv");
+  const auto& st = reference["stages"];
+  ASSERT_EQ(st.size(), 3u);
+  ASSERT_TRUE(reference.contains("peak_q"));
+  const long end0 = st[0]["end_step"], end1 = st[1]["end_step"], end2 = st[2]["end_step"];
+  struct Boundary {
+    std::string name;
+    long steps;
+    int stages;
+  };
+  const std::vector<Boundary> boundaries = {
+      {"mid_stage", 1234, 0},
+      {"last_step_of_expansion", end0, 0},  // killed after the checkpoint of a stage's last step
+      {"last_step_of_isotropic", end1, 0},
+      {"between_stages", 0, 1},
+      {"between_stages_before_shearing", 0, 2},
+      {"in_shearing", end1 + (end2 - end1) / 2, 0},
+      {"last_step_of_the_run", end2, 0},  // before summary.json
+  };
+  for (const auto& b : boundaries) {
+    RunOptions part;
+    part.config = cfg;
+    part.out_dir = (dir / ("boundary_" + b.name)).string();
+    part.stop_after_steps = b.steps;
+    part.stop_after_stages = b.stages;
+    const RunResult stopped = run_scene(part);
+    ASSERT_EQ(stopped.end, RunEnd::stopped) << b.name;
+    EXPECT_FALSE(fs::exists(fs::path(part.out_dir) / "summary.json")) << b.name;
+    part.stop_after_steps = 0;
+    part.stop_after_stages = 0;
+    part.resume = true;
+    ASSERT_TRUE(run_scene(part)) << b.name;
+    const auto resumed = without_wall_time(nlohmann::json::parse(slurp(fs::path(part.out_dir) / "summary.json")));
+    EXPECT_EQ(resumed.dump(2), reference.dump(2)) << b.name;
+    EXPECT_EQ(slurp(fs::path(part.out_dir) / "timeseries.csv"), reference_csv) << b.name;
+  }
 }
 
 TEST(Runner, BadStageListsAreRefused) {

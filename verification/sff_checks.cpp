@@ -229,6 +229,7 @@ void dem_checks(Suite& suite) {
   RunOptions o;
   o.config = (dir / "scene.yaml").string();
   o.out_dir = (dir / "run").string();
+  o.force = true;  // a verification run replaces the one an earlier `verify` left there
   run_scene(o);
   auto state_of = [&](const std::string& stage) {
     for (const auto& e : fs::directory_iterator(fs::path(o.out_dir) / "snapshots")) {

@@ -7,11 +7,11 @@
 // far and a fingerprint of the resolved configuration (resuming with another config
 // is refused by the driver).
 //
-// File format (version 1), all integers and doubles little-endian, doubles as their
+// File format (version 2), all integers and doubles little-endian, doubles as their
 // exact IEEE-754 bits:
 //   "PENDCKPT" (8 bytes) | u32 format version | u32 0 | u64 payload bytes |
 //   u32 CRC-32 (IEEE, as zlib) of the payload | u32 0 | payload
-// A file is written to PATH.tmp, fsync'ed, renamed over PATH and the directory
+// A file is written to PATH.tmp.PID (unique per process), fsync'ed, renamed over PATH and the directory
 // fsync'ed: a kill at any moment leaves either the old or the new complete file.
 //
 // Taking a checkpoint: call capture_checkpoint() between two step() calls, after a
@@ -24,13 +24,20 @@
 #include <vector>
 
 #include "pendular/material.hpp"
+#include "pendular/measurements.hpp"
 #include "pendular/particles.hpp"
 #include "pendular/simulation.hpp"
 #include "pendular/walls.hpp"
 
 namespace pendular {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+
+// One row of the shearing curve (summary.json's peak and critical state), at full
+// precision: kept in the checkpoint so that a resumed run never re-reads its CSV.
+struct CurvePoint {
+  double axial_strain = 0.0, q = 0.0, void_ratio = 0.0;
+};
 
 struct Checkpoint {
   Particles particles;
@@ -45,6 +52,14 @@ struct Checkpoint {
   std::string stage_state;        // opaque, serialised by the stage plugin
   long rows_written = 0;          // data rows of timeseries.csv written so far
   std::string scene_fingerprint;  // see config_fingerprint()
+  // The runner's own record (version 2): the start step of the current stage, the
+  // measures of the state at this step (the engine's contact counts are not restored,
+  // so measure_state() right after a restore would read 0 contacts), the shearing
+  // curve so far and the ends of the stages done, as the JSON of summary.json.
+  long stage_start_step = 0;
+  StateMeasures measures;
+  std::vector<CurvePoint> curve;
+  std::string stage_ends_json = "[]";
 };
 
 // Everything the simulation knows; stage_index, stage_state, rows_written and
@@ -57,14 +72,15 @@ Checkpoint capture_checkpoint(const Simulation& sim);
 // Throws RunError when the particle count or ids do not match.
 void restore_checkpoint(Simulation& sim, const Checkpoint& cp, const std::string& source = "checkpoint");
 
-// Atomic write (PATH.tmp, fsync, rename, fsync of the directory); RunError on failure.
+// Atomic write (PATH.tmp.PID, fsync, rename, fsync of the directory); RunError on failure.
 void write_checkpoint(const std::string& path, const Checkpoint& cp);
 // RunError, one sentence naming the path, for a missing or unreadable file, a wrong
 // magic, another format version, a truncated file or a bad checksum.
 Checkpoint read_checkpoint(const std::string& path);
 
-// Replaces `path` by a file holding `bytes`: written to PATH.tmp, renamed over PATH, so
-// readers and a killed writer see either the old or the new complete file. `sync`:
+// Replaces `path` by a file holding `bytes`: written to PATH.tmp.PID (the process id:
+// two processes never share a temporary file), renamed over PATH, so readers and a
+// killed writer see either the old or the new complete file. `sync`:
 // fsync the file and its directory too (survives a power loss, costs a disk flush).
 void write_file_atomically(const std::string& path, const std::string& bytes, bool sync);
 

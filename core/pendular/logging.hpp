@@ -1,5 +1,10 @@
 #pragma once
+#include <memory>
 #include <string>
+
+namespace spdlog::sinks {
+class sink;
+}
 
 namespace pendular {
 
@@ -7,5 +12,14 @@ namespace pendular {
 // debug, info, warn, error, off) and, if `file` is not empty, also to that file at
 // debug level. Throws InputError on an unknown level.
 void setup_logging(const std::string& level, const std::string& file = "");
+
+// A log file sink that flushes every line and remembers its first write error
+// (spdlog's own file sink prints "LOG ERROR" and goes on: a full disk would lose the
+// log without a word). Throws RunError when the file cannot be opened.
+std::shared_ptr<spdlog::sinks::sink> checked_file_sink(const std::string& path);
+
+// Throws RunError, one sentence naming the file and the reason, if a log file made by
+// setup_logging() or checked_file_sink() failed to write a line.
+void check_log_files();
 
 }  // namespace pendular

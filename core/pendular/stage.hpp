@@ -29,6 +29,15 @@ class Stage : public Plugin {
   virtual bool done(const StageContext& ctx) const = 0;
   // Fraction of the stage done, for progress and ETA.
   virtual double progress(const StageContext& ctx) const = 0;
+  // Whether progress() measures the work done (steps, strain) rather than estimating
+  // it (a servo's distance to its target, which may go back): for an estimate the
+  // runner shows the largest value reached and an ETA from steps_left_at_most().
+  virtual bool progress_is_exact() const { return true; }
+  // The steps the stage may still take at most (its step budget); -1: no budget.
+  virtual long steps_left_at_most(const StageContext&) const { return -1; }
+  // Whether the stage shears the sample: its rows make the stress-strain curve of
+  // summary.json (peak and critical state), and its start is sampled finer.
+  virtual bool is_shearing() const { return false; }
   // Whether capillary bridges act during this stage.
   virtual bool bridges() const = 0;
   // Strains relative to the stage's start (0 where a stage does not load axially).

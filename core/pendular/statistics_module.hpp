@@ -15,6 +15,7 @@ struct StatisticsColumn {
   std::string name;        // as in timeseries.csv and `pendular sff --json`
   std::string unit;        // SI; empty for a pure number
   bool timeseries = true;  // false: a quantity the base columns already hold (JSON only)
+  bool capillary = false;  // true: about capillary bridges only (a dry scene's timeseries.csv leaves it out)
 };
 
 struct NamedTensor {
@@ -24,7 +25,7 @@ struct NamedTensor {
 };
 
 struct StatisticsResult {
-  std::vector<double> scalars;  // aligned with columns(); NaN where undefined
+  std::vector<double> scalars;  // aligned with columns(); NaN where undefined (an empty cell)
   std::vector<NamedTensor> tensors;
 };
 

@@ -26,12 +26,14 @@ struct StatisticsSet {
   std::vector<std::unique_ptr<StatisticsModule>> modules;
   std::vector<long> every;  // rows of timeseries.csv between a module's samples
   bool empty() const { return modules.empty(); }
-  // The timeseries.csv headers of the modules' columns ("name [unit]").
-  std::vector<std::string> headers() const;
+  // The timeseries.csv headers of the modules' columns ("name [unit]"); a dry scene
+  // (`wet` false) leaves out the capillary columns, which could only be zero or empty.
+  std::vector<std::string> headers(bool wet) const;
   std::vector<StatisticsResult> compute(const InteractionState& state) const;
-  // The cells of row `row` (0-based) of timeseries.csv, aligned with headers(),
-  // computing only the modules due on it; the cells of the others are empty.
-  std::vector<std::string> row_cells(const InteractionState& state, long row) const;
+  // The cells of row `row` (0-based) of timeseries.csv, aligned with headers(wet),
+  // computing only the modules due on it; the cells of the others are empty, and so
+  // is a cell whose value is undefined (not finite) at this row.
+  std::vector<std::string> row_cells(const InteractionState& state, long row, bool wet) const;
   // {"module": name, scalars by name, tensors by name (3x3: nested arrays)} merged
   // into one object, plus "V", "N" and "source".
   std::string json(const InteractionState& state, const std::vector<StatisticsResult>& results) const;

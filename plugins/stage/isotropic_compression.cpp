@@ -138,6 +138,10 @@ double IsotropicCompression::progress(const StageContext& ctx) const {
   return std::max(by_steps, 0.5 * by_error + (phase_ >= 1 ? 0.4 : 0.0));
 }
 
+long IsotropicCompression::steps_left_at_most(const StageContext& ctx) const {
+  return std::max(0L, max_steps_ - (ctx.sim.step_count() - start_step_));
+}
+
 std::string IsotropicCompression::save_state() const {
   return encode_state({{"phase", static_cast<double>(phase_)}, {"held", static_cast<double>(held_)},
                        {"start_step", static_cast<double>(start_step_)}, {"best_error", best_error_},

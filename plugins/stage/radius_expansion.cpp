@@ -69,6 +69,10 @@ double RadiusExpansion::progress(const StageContext& ctx) const {
                            static_cast<double>(growth_steps_ + relax_steps_));
 }
 
+long RadiusExpansion::steps_left_at_most(const StageContext& ctx) const {
+  return std::max(0L, growth_steps_ + relax_steps_ - (ctx.sim.step_count() - start_step_));
+}
+
 std::string RadiusExpansion::save_state() const {
   return encode_state({{"scale0", scale0_}, {"start_step", static_cast<double>(start_step_)}});
 }

@@ -18,6 +18,7 @@ class RadiusExpansion : public Stage {
   void control(StageContext& ctx) override;
   bool done(const StageContext& ctx) const override;
   double progress(const StageContext& ctx) const override;
+  long steps_left_at_most(const StageContext& ctx) const override;
   bool bridges() const override { return bridges_; }
   std::string save_state() const override;
   void load_state(const std::string& s) override;

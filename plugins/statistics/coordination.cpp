@@ -9,7 +9,7 @@ PENDULAR_REGISTER_PLUGIN(StatisticsModule, CoordinationModule, "coordination")
 
 std::vector<StatisticsColumn> CoordinationModule::columns() const {
   return {{"omega_s", "", false},       {"omega_w", "", false},       {"omega_s_nonrattler", ""},
-          {"omega_w_nonrattler", ""},   {"rattler_fraction", ""}};
+          {"omega_w_nonrattler", "", true, true},   {"rattler_fraction", ""}};
 }
 
 StatisticsResult CoordinationModule::compute(const InteractionState& state) const {

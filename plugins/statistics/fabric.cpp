@@ -7,7 +7,7 @@ namespace pendular::statistics {
 
 PENDULAR_REGISTER_PLUGIN(StatisticsModule, Fabric, "fabric")
 
-std::vector<StatisticsColumn> Fabric::columns() const { return {{"D_s_aniso", ""}, {"D_w_aniso", ""}}; }
+std::vector<StatisticsColumn> Fabric::columns() const { return {{"D_s_aniso", ""}, {"D_w_aniso", "", true, true}}; }
 
 StatisticsResult Fabric::compute(const InteractionState& state) const {
   const SampleSets s = directional_samples(state);

@@ -19,9 +19,9 @@ double antisymmetric_norm(const Tensor3& G) {
 }  // namespace
 
 std::vector<StatisticsColumn> ForceFabric::columns() const {
-  return {{"f_cont0", "N"},      {"f_cap0", "N"},      {"v_cont0", "m"},     {"v_cap0", "m"},
-          {"G_sf_aniso", ""},    {"G_wf_aniso", ""},   {"G_sv_aniso", ""},   {"G_wv_aniso", ""},
-          {"DG_s_aniso", ""},    {"DG_w_aniso", ""},   {"G_sf3_norm", ""},   {"G_sf_antisymmetric_norm", ""}};
+  return {{"f_cont0", "N"},      {"f_cap0", "N", true, true},      {"v_cont0", "m"},     {"v_cap0", "m", true, true},
+          {"G_sf_aniso", ""},    {"G_wf_aniso", "", true, true},   {"G_sv_aniso", ""},   {"G_wv_aniso", "", true, true},
+          {"DG_s_aniso", ""},    {"DG_w_aniso", "", true, true},   {"G_sf3_norm", ""},   {"G_sf_antisymmetric_norm", ""}};
 }
 
 StatisticsResult ForceFabric::compute(const InteractionState& state) const {

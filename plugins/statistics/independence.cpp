@@ -17,7 +17,7 @@ std::vector<ParameterSpec> Independence::parameters() {
               "equal azimuth sectors per band")};
 }
 
-std::vector<StatisticsColumn> Independence::columns() const { return {{"zeta_cont", ""}, {"zeta_cap", ""}}; }
+std::vector<StatisticsColumn> Independence::columns() const { return {{"zeta_cont", ""}, {"zeta_cap", "", true, true}}; }
 
 StatisticsResult Independence::compute(const InteractionState& state) const {
   const SampleSets s = directional_samples(state);

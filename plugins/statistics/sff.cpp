@@ -17,12 +17,12 @@ std::vector<ParameterSpec> Sff::parameters() {
 std::vector<StatisticsColumn> Sff::columns() const {
   return {{"sff_p", "Pa"},           {"sff_q", "Pa"},
           {"sff_p_cont", "Pa"},      {"sff_q_cont", "Pa"},
-          {"sff_p_cap", "Pa"},       {"sff_q_cap", "Pa"},
+          {"sff_p_cap", "Pa", true, true},       {"sff_q_cap", "Pa", true, true},
           {"sff_p_error", ""},       {"sff_q_error", ""},
           {"sff_p_error_pairs", ""}, {"sff_q_error_pairs", ""},
           {"sff_p_error_boundary", ""}, {"sff_q_error_boundary", ""},
           {"sff_p_cont_error", ""},  {"sff_q_cont_error", ""},
-          {"sff_p_cap_error", ""},   {"sff_q_cap_error", ""},
+          {"sff_p_cap_error", "", true, true},   {"sff_q_cap_error", "", true, true},
           {"sff_p_third_rank", "Pa"}, {"sff_q_third_rank", "Pa"},
           {"sff3_p_error_pairs", ""}, {"sff3_q_error_pairs", ""}};
 }

@@ -1,0 +1,14 @@
+#pragma once
+// SIGTERM and SIGINT ask a run to stop cleanly: the handler only records the signal;
+// the runner finishes its step, writes a checkpoint and returns (see RunEnd).
+namespace pendular {
+
+// Installs the handlers (once per process). A second signal of the same kind ends
+// the process at once (the handler is reset after the first).
+void install_stop_signal_handlers();
+// The signal received (SIGTERM, SIGINT), 0 if none.
+int stop_signal();
+// Forgets a received signal (tests; a run that has handled it).
+void clear_stop_signal();
+
+}  // namespace pendular

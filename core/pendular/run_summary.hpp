@@ -1,0 +1,33 @@
+#pragma once
+// summary.json of `pendular run`: the end of every stage and, for a run that shears,
+// the peak and the critical state of its curve (from the rows' values at full
+// precision, kept in the checkpoint: a resumed run's summary equals the
+// uninterrupted run's).
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "pendular/checkpoint.hpp"
+#include "pendular/measurements.hpp"
+#include "pendular/simulation.hpp"
+
+namespace pendular {
+
+// The record of a stage's end in summary.json's "stages", from the measures `m` of
+// the state after its last step.
+nlohmann::json stage_end_record(const std::string& stage, const Simulation& sim, const StateMeasures& m,
+                                double axial_strain);
+
+struct RunSummaryInputs {
+  std::string config;
+  nlohmann::json stage_ends = nlohmann::json::array();
+  std::vector<CurvePoint> curve;  // the shearing stages' rows
+  double critical_window = 0.05;  // of axial strain
+  double wall_time_s = 0.0;
+};
+
+// peak_q (the largest q of the curve), critical_q and critical_e (means over the last
+// critical_window of axial strain), with the windows they were taken over.
+nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in);
+
+}  // namespace pendular

@@ -1,0 +1,27 @@
+#pragma once
+// The ParaView snapshots of `pendular run` (snapshots/, snapshots.pvd): particles and
+// contact network as VTU, the saved interactions for `pendular sff`, and the
+// statistics modules' tensors beside them.
+#include <string>
+
+#include "pendular/simulation.hpp"
+#include "pendular/statistics_set.hpp"
+#include "pendular/vtk_output.hpp"
+
+namespace pendular {
+
+class SnapshotWriter {
+ public:
+  // `resume_time`: a resumed run keeps the collection's entries up to this time.
+  SnapshotWriter(const std::string& out_dir, const StatisticsSet& statistics, bool resume, double resume_time);
+  // Files TAG_STEP_*: the state now (its interactions evaluated afresh, without
+  // changing the trajectory).
+  void write(Simulation& sim, const std::string& tag);
+
+ private:
+  std::string out_dir_;
+  const StatisticsSet& statistics_;
+  PvdCollection pvd_;
+};
+
+}  // namespace pendular

@@ -1,0 +1,55 @@
+#include "pendular/run_summary.hpp"
+
+namespace pendular {
+
+nlohmann::json stage_end_record(const std::string& stage, const Simulation& sim, const StateMeasures& m,
+                                double axial_strain) {
+  return {{"stage", stage},
+          {"end_step", sim.step_count()},
+          {"end_time", sim.time()},
+          {"void_ratio", m.void_ratio},
+          {"p", m.p},
+          {"q", m.q},
+          {"sigma", {m.sigma[0], m.sigma[1], m.sigma[2]}},
+          {"omega_s", m.omega_s},
+          {"omega_w", m.omega_w},
+          {"unbalanced_force_ratio", m.unbalanced_force_ratio},
+          {"friction", sim.material().friction},
+          {"axial_strain", axial_strain}};
+}
+
+nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
+  nlohmann::json summary;
+  summary["config"] = in.config;
+  summary["particles"] = sim.particles().size();
+  summary["steps"] = sim.step_count();
+  summary["time_s"] = sim.time();
+  summary["stages"] = in.stage_ends;
+  summary["wall_time_s"] = in.wall_time_s;
+  const auto& curve = in.curve;
+  if (curve.empty()) return summary;
+  size_t ip = 0;
+  for (size_t k = 0; k < curve.size(); ++k)
+    if (curve[k].q > curve[ip].q) ip = k;
+  const double max_strain = curve.back().axial_strain;
+  double qs = 0, es = 0;
+  int n = 0;
+  for (const auto& r : curve)
+    if (r.axial_strain >= max_strain - in.critical_window) {
+      qs += r.q;
+      es += r.void_ratio;
+      ++n;
+    }
+  summary["peak_q"] = curve[ip].q;
+  summary["axial_strain_at_peak"] = curve[ip].axial_strain;
+  summary["peak_window"] = {{"axial_strain_from", curve.front().axial_strain}, {"axial_strain_to", max_strain}};
+  summary["critical_q"] = n ? qs / n : 0.0;
+  summary["critical_e"] = n ? es / n : 0.0;
+  summary["critical_window"] = {{"axial_strain_from", max_strain - in.critical_window},
+                                {"axial_strain_to", max_strain},
+                                {"samples", n}};
+  summary["critical_state_reached"] = max_strain >= 0.3;
+  return summary;
+}
+
+}  // namespace pendular

@@ -1,0 +1,44 @@
+#include "pendular/snapshot_writer.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "pendular/checkpoint.hpp"
+#include "pendular/interaction_state.hpp"
+#include "pendular/measurements.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pendular {
+
+SnapshotWriter::SnapshotWriter(const std::string& out_dir, const StatisticsSet& statistics, bool resume,
+                               double resume_time)
+    : out_dir_(out_dir), statistics_(statistics), pvd_((fs::path(out_dir) / "snapshots.pvd").string()) {
+  fs::create_directories(fs::path(out_dir) / "snapshots");
+  if (resume) pvd_.load_existing(resume_time);
+}
+
+void SnapshotWriter::write(Simulation& sim, const std::string& tag) {
+  sim.request_interactions();
+  sim.evaluate_forces();
+  const auto& recs = sim.interactions();
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%010ld", tag.c_str(), sim.step_count());
+  const fs::path base = fs::path(out_dir_) / "snapshots" / name;
+  // The saved state for `pendular sff`, and the modules' tensors beside it.
+  InteractionState state = interaction_state(sim);
+  state.source = base.string() + "_interactions.csv";
+  write_interactions_csv(state.source, state);
+  std::vector<NamedTensor> tensors;
+  if (!statistics_.empty()) {
+    const auto results = statistics_.compute(state);
+    write_file_atomically(base.string() + "_statistics.json", statistics_.json(state, results) + "\n", false);
+    tensors = statistics_.tensors(results);
+  }
+  write_particles_vtu(base.string() + "_particles.vtu", sim, contact_coordination(recs, sim.particles().size()), tensors);
+  write_network_vtu(base.string() + "_network.vtu", sim, recs);
+  pvd_.add(sim.time(), "snapshots/" + std::string(name) + "_particles.vtu", 0);
+  pvd_.add(sim.time(), "snapshots/" + std::string(name) + "_network.vtu", 1);
+}
+
+}  // namespace pendular

@@ -1,0 +1,235 @@
+// The output folder of `pendular run`, through the real program: a finished or an
+// interrupted run is never overwritten without --force, --force keeps the inputs, a
+// folder holds one process at a time, SIGTERM/SIGINT leave a resumable checkpoint
+// and the command that resumes it, a log that cannot be written fails the run, and
+// --check --resume checks the resume without writing.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "anchor.hpp"
+#include "cli_runner.hpp"
+#include "pendular/output_directory.hpp"
+
+using test_support::run_pendular;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path dir = fs::temp_directory_path() / ("pendular_run_folder_" + std::to_string(::getpid()));
+
+// A dry scene of a few thousand steps (under a second).
+std::string tiny(long relax_steps = 500) {
+  return "particles:\n  generate: {count: 200, solid_fraction: 0.45, initial_scale: 0.6, seed: 5}\n"
+         "bridge: none\nthreads: 1\n"
+         "statistics: [coordination, fabric, independence, sff]\n"
+         "stages:\n"
+         "  - {type: radius-expansion, growth_steps: 1000, relax_steps: " +
+         std::to_string(relax_steps) +
+         "}\n"
+         "output: {sample_interval: 250, checkpoint_seconds: 0}\n";
+}
+
+std::string config(const std::string& name, const std::string& text) {
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return (dir / name).string();
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+// Starts `pendular ARGS` in the background (stderr to `err`), returning its pid.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& err) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::string bin = PENDULAR_BIN;
+    argv.push_back(bin.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::freopen(err.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    ::execv(PENDULAR_BIN, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool wait_for_rows(const fs::path& csv, int rows, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    std::ifstream in(csv);
+    int n = 0;
+    for (std::string l; std::getline(in, l);) ++n;
+    if (n > rows) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(RunFolder, AFinishedRunIsRefusedUnlessForcedAndForceKeepsTheInputs) {
+  const std::string cfg = config("tiny.yaml", tiny());
+  const fs::path out = dir / "finished";
+  fs::create_directories(out);
+  std::ofstream(out / "case.yaml") << "# an input a study wrote\n";  // not a run
+  auto first = run_pendular("run " + q(cfg) + " --out " + q(out));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  const std::string summary = slurp(out / "summary.json");
+
+  const auto again = run_pendular("run " + q(cfg) + " --out " + q(out));
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("holds a finished run"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find(out.string()), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(out / "summary.json"), summary);  // untouched
+
+  // --check says what the run would meet.
+  EXPECT_EQ(run_pendular("run " + q(cfg) + " --out " + q(out) + " --check").exit_code, 2);
+  // --resume of a finished run: nothing to do, exit 0, nothing changed.
+  const auto resumed = run_pendular("run " + q(cfg) + " --out " + q(out) + " --resume");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("is finished"), std::string::npos) << resumed.err;
+  EXPECT_EQ(slurp(out / "summary.json"), summary);
+  // --force and --resume together: refused.
+  EXPECT_EQ(run_pendular("run " + q(cfg) + " --out " + q(out) + " --force --resume").exit_code, 2);
+
+  // --force: the old run's outputs go (a stale snapshot too), the inputs stay.
+  std::ofstream(out / "snapshots" / "step_0000009999_particles.vtu") << "old";
+  const auto forced = run_pendular("run " + q(cfg) + " --out " + q(out) + " --force");
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "case.yaml"));
+  EXPECT_FALSE(fs::exists(out / "snapshots" / "step_0000009999_particles.vtu"));
+}
+
+TEST(RunFolder, AnInterruptedRunIsRefusedAndAFolderOfInputsIsNot) {
+  const std::string cfg = config("tiny.yaml", tiny());
+  const fs::path out = dir / "interrupted";
+  fs::create_directories(out);
+  std::ofstream(out / "timeseries.csv") << "time [s],step\n";
+  const auto r = run_pendular("run " + q(cfg) + " --out " + q(out));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("holds an interrupted run"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+  // --resume with no checkpoint: the sentence names it.
+  const auto nothing = run_pendular("run " + q(cfg) + " --out " + q(out) + " --resume");
+  EXPECT_EQ(nothing.exit_code, 2);
+  EXPECT_NE(nothing.err.find("checkpoint.bin does not exist"), std::string::npos) << nothing.err;
+
+  EXPECT_EQ(pendular::inspect_run_folder((dir / "none").string()), pendular::RunFolderState::no_run);
+  fs::create_directories(dir / "inputs");
+  std::ofstream(dir / "inputs" / "case.yaml") << "x: 1\n";
+  std::ofstream(dir / "inputs" / "log.txt") << "a log alone is not a run\n";
+  EXPECT_EQ(pendular::inspect_run_folder((dir / "inputs").string()), pendular::RunFolderState::no_run);
+}
+
+TEST(RunFolder, ASecondProcessIsRefusedWithTheHoldersPid) {
+  const std::string cfg = config("tiny.yaml", tiny());
+  const fs::path out = dir / "locked";
+  {
+    const pendular::RunFolderLock lock(out.string());  // held by this process
+    const auto r = run_pendular("run " + q(cfg) + " --out " + q(out));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("is in use by another pendular process (pid " + std::to_string(::getpid())), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out / "timeseries.csv"));
+    EXPECT_FALSE(fs::exists(out / "config.resolved.yaml"));
+  }
+  const auto free = run_pendular("run " + q(cfg) + " --out " + q(out));
+  EXPECT_EQ(free.exit_code, 0) << free.err;
+}
+
+TEST(RunFolder, SigtermAndSigintCheckpointAndPrintTheResumeCommand) {
+  // Long enough to be caught mid-run (~10^5 steps).
+  const std::string cfg = config("long.yaml", tiny(200000));
+  for (const int sig : {SIGTERM, SIGINT}) {
+    const fs::path out = dir / ("signal_" + std::to_string(sig));
+    const fs::path err = dir / ("signal_" + std::to_string(sig) + ".err");
+    const pid_t pid = spawn({"run", cfg, "--out", out.string()}, err);
+    ASSERT_TRUE(wait_for_rows(out / "timeseries.csv", 3, 60.0));
+    ::kill(pid, sig);
+    EXPECT_EQ(wait_exit(pid), 128 + sig);
+    const std::string text = slurp(err);
+    EXPECT_NE(text.find(sig == SIGTERM ? "interrupted by SIGTERM" : "interrupted by SIGINT"), std::string::npos) << text;
+    const auto k = text.find("resume with: ");
+    ASSERT_NE(k, std::string::npos) << text;
+    std::string command = text.substr(k + 13);
+    command = command.substr(0, command.find('\n'));
+    EXPECT_NE(command.find("--resume"), std::string::npos) << command;
+    EXPECT_TRUE(fs::exists(out / "checkpoint.bin"));
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+    // The printed command resumes (checked, not run to the end: --check).
+    EXPECT_EQ(std::system((command + " --check >/dev/null 2>&1").c_str()), 0) << command;
+  }
+}
+
+TEST(RunFolder, ALogThatCannotBeWrittenFailsTheRun) {
+  const std::string cfg = config("tiny.yaml", tiny());
+  const fs::path out = dir / "full";
+  const auto r = run_pendular("--log-file /dev/full run " + q(cfg) + " --out " + q(out));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot write the log file /dev/full"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));  // never a finished run with its log lost
+}
+
+TEST(RunFolder, CheckResumeValidatesTheCheckpointAndWritesNothing) {
+  const std::string cfg = config("long.yaml", tiny(200000));
+  const fs::path out = dir / "check_resume";
+  // No checkpoint yet.
+  const auto none = run_pendular("run " + q(cfg) + " --out " + q(out) + " --check --resume");
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("checkpoint.bin does not exist"), std::string::npos) << none.err;
+  EXPECT_FALSE(fs::exists(out));
+  const pid_t pid = spawn({"run", cfg, "--out", out.string()}, dir / "check_resume.err");
+  ASSERT_TRUE(wait_for_rows(out / "timeseries.csv", 2, 60.0));
+  ::kill(pid, SIGTERM);
+  ASSERT_EQ(wait_exit(pid), 143);
+  const std::string csv = slurp(out / "timeseries.csv"), log = slurp(out / "log.txt");
+  const auto ok = run_pendular("run " + q(cfg) + " --out " + q(out) + " --check --resume");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.err.find("continues at step"), std::string::npos) << ok.err;
+  const auto other = run_pendular("run " + q(cfg) + " --out " + q(out) + " --check --resume --set stages.0.friction=0.3");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("another configuration"), std::string::npos) << other.err;
+  EXPECT_EQ(slurp(out / "timeseries.csv"), csv);
+  EXPECT_EQ(slurp(out / "log.txt"), log);
+}
+
+TEST(RunFolder, ADrySceneWritesNoCapillaryColumnsAndNoNan) {
+  const std::string cfg = config("tiny.yaml", tiny());
+  const fs::path out = dir / "dry";
+  ASSERT_EQ(run_pendular("run " + q(cfg) + " --out " + q(out)).exit_code, 0);
+  const std::string csv = slurp(out / "timeseries.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* c : {"stress_capillary_xx", "p_capillary", "q_capillary", "omega_w", "n_bridges", "D_w_aniso",
+                        "zeta_cap", "sff_p_cap", "omega_w_nonrattler"})
+    EXPECT_EQ(header.find(c), std::string::npos) << c;
+  for (const char* c : {"stress_contact_xx", "p_contact", "omega_s", "n_contacts", "D_s_aniso", "zeta_cont", "sff_p_cont"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+}
