@@ -115,6 +115,8 @@ def kpa(values):
 
 def panel(ax, runs, column, ylabel, scale=None, style="-", suffix=""):
     for k, run in enumerate(runs):
+        if column not in run["data"]:
+            continue  # a dry run has no capillary columns
         y = run["data"][column]
         if scale:
             y = scale(y)
@@ -128,11 +130,17 @@ MODULE_OF = {"zeta": "independence", "sff": "sff", "D_": "fabric", "G_": "force-
              "f_c": "force-fabric", "omega_s_n": "coordination", "omega_w_n": "coordination"}
 
 
+# Columns a dry run does not write (they could only be zero): not a missing module.
+CAPILLARY = {"omega_w", "n_bridges", "p_capillary", "q_capillary", "omega_w_nonrattler", "D_w_aniso", "f_cap0",
+             "v_cap0", "G_wf_aniso", "G_wv_aniso", "DG_w_aniso", "zeta_cap", "sff_p_cap", "sff_q_cap",
+             "sff_p_cap_error", "sff_q_cap_error"}
+
+
 def have(runs, columns, figure, skipped):
     """Whether every run has these columns; otherwise note which module is missing."""
     for c in columns:
         for r in runs:
-            if c not in r["data"]:
+            if c not in r["data"] and not (c in CAPILLARY and not r["suction"]):
                 module = next((m for k, m in MODULE_OF.items() if c.startswith(k)), "?")
                 skipped.append(f"{figure}: {r['label']} lacks {c} (statistics module {module})")
                 return False
@@ -172,7 +180,8 @@ def figure_fig_7(plt, runs, wet, out_dir, made):
     fig, axes = plt.subplots(1, len(runs), figsize=(4.6 * len(runs), 3.8), squeeze=False)
     for ax, run in zip(axes[0], runs):
         for k, (col, text) in enumerate(keys):
-            ax.plot(strain_pct(run), run["data"][col], color=f"C{k}", label=text, lw=1.2)
+            if col in run["data"]:
+                ax.plot(strain_pct(run), run["data"][col], color=f"C{k}", label=text, lw=1.2)
         ax.set_title(run["label"])
         ax.set_xlabel("axial strain [%]")
         ax.set_ylabel("A11 - A33")

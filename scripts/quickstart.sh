@@ -16,8 +16,9 @@ bin=build/release/bin/pendular
 out=${1:-out/quickstart}
 mkdir -p "$out"
 for scene in quickstart quickstart-dry; do
-  echo "== pendular run configs/$scene.yaml --out $out/$scene"
-  "$bin" run "configs/$scene.yaml" --out "$out/$scene"
+  # --force: the main job runs afresh each time (pendular refuses to overwrite a run).
+  echo "== pendular run configs/$scene.yaml --out $out/$scene --force"
+  "$bin" run "configs/$scene.yaml" --out "$out/$scene" --force
 done
 /usr/bin/python3 scripts/plot_triaxial.py "$out/fig4_quickstart.png" "$out/quickstart" "$out/quickstart-dry" \
   --labels "wet 20 kPa,dry" --ratio

@@ -40,11 +40,22 @@ check(loose["stages"][1]["void_ratio"] > dense["stages"][1]["void_ratio"] + 0.02
 def shear(run):
     rows = [r for r in csv.DictReader(open(f"{work}/{run}/timeseries.csv")) if r["stage"] == "triaxial-compression"]
     return [float(r["q [Pa]"]) for r in rows], [float(r["volumetric_strain"]) for r in rows]
-def mean(v):
-    return sum(v) / len(v)
+def strain_of(run):
+    rows = [r for r in csv.DictReader(open(f"{work}/{run}/timeseries.csv")) if r["stage"] == "triaxial-compression"]
+    return [float(r["axial_strain"]) for r in rows]
+def strain_mean(e, v, lo, hi):
+    # The mean over an interval of axial strain (trapezoids): rows are not evenly
+    # spaced (the start of shearing is sampled finer).
+    num = den = 0.0
+    for k in range(1, len(e)):
+        if e[k - 1] >= lo and e[k] <= hi:
+            num += 0.5 * (v[k] + v[k - 1]) * (e[k] - e[k - 1])
+            den += e[k] - e[k - 1]
+    return num / den
 for run, loose_run in (("loose-dry", True), ("quickstart-dry", False)):
     q, ev = shear(run)
-    first, last = mean(q[: len(q) // 10]), mean(q[int(0.8 * len(q)):])
+    e = strain_of(run)
+    first, last = strain_mean(e, q, 0.0, 0.1 * e[-1]), strain_mean(e, q, 0.8 * e[-1], e[-1])
     if loose_run:
         check(first < 0.6 * last, f"loose sample hardens: mean q over the first tenth of shearing {first:.0f} Pa, over the last fifth {last:.0f} Pa")
         check(max(ev) > 0.002, f"loose sample contracts at first (largest volumetric strain {max(ev):.4f}, compression > 0)")
