@@ -106,9 +106,12 @@ RunResult run_scene(const RunOptions& opt) {
   Simulation& sim = *scene.simulation;
 
   // Stages.
-  if (!file.has("stages") || !file.section("stages").IsSequence() || file.section("stages").size() == 0)
+  if (!file.has("stages") || !file.section("stages").IsSequence() || file.section("stages").size() == 0) {
+    std::string types;
+    for (const auto& n : Registry::global().names("stage")) types += (types.empty() ? "" : ", ") + n;
     throw InputError(file.path() + ": stages is required and missing; allowed: a list of stages, each a map with "
-                     "type: (radius-expansion, isotropic-compression, triaxial-compression, ...) and its parameters.");
+                     "type: (" + types + ") and its parameters.");
+  }
   std::vector<std::unique_ptr<Stage>> stages;
   std::vector<std::string> stage_names;
   YAML::Node stages_resolved(YAML::NodeType::Sequence);
