@@ -65,8 +65,9 @@ struct RunResult {
   RunEnd end = RunEnd::finished;
   int signal = 0;  // interrupted: the signal
   long step = 0;   // the step the run ended or stopped at
-  // Whether the run is finished (now or before).
-  explicit operator bool() const { return end == RunEnd::finished || end == RunEnd::already_finished; }
+  // Whether the run is finished (now or before); implicit, so that code written for the
+  // earlier `bool run_scene()` keeps compiling.
+  operator bool() const { return end == RunEnd::finished || end == RunEnd::already_finished; }
 };
 
 // The top-level sections `pendular run` adds to the engine's.
