@@ -8,10 +8,13 @@ namespace pendular::statistics {
 PENDULAR_REGISTER_PLUGIN(StatisticsModule, Fabric, "fabric")
 
 std::vector<StatisticsColumn> Fabric::columns() const {
-  std::vector<StatisticsColumn> c = {{"D_s_aniso", ""}, {"D_w_aniso", ""}};
+  std::vector<StatisticsColumn> c = {{"D_s_aniso", ""}, {"D_w_aniso", "", true, true}};
   // Principal values of D^s and D^w (symmetric by Eq. 18, 20): JSON only.
   for (const auto& p : principal_columns("D_s", "", false)) c.push_back(p);
-  for (const auto& p : principal_columns("D_w", "", false)) c.push_back(p);
+  for (auto p : principal_columns("D_w", "", false)) {
+    p.capillary = true;
+    c.push_back(p);
+  }
   return c;
 }
 

@@ -20,9 +20,9 @@ double antisymmetric_norm(const Tensor3& G) {
 
 std::vector<StatisticsColumn> ForceFabric::columns() const {
   std::vector<StatisticsColumn> c = {
-      {"f_cont0", "N"},      {"f_cap0", "N"},      {"v_cont0", "m"},     {"v_cap0", "m"},
-      {"G_sf_aniso", ""},    {"G_wf_aniso", ""},   {"G_sv_aniso", ""},   {"G_wv_aniso", ""},
-      {"DG_s_aniso", ""},    {"DG_w_aniso", ""},   {"G_sf3_norm", ""},   {"G_sf_antisymmetric_norm", ""}};
+      {"f_cont0", "N"},    {"f_cap0", "N", true, true},    {"v_cont0", "m"},    {"v_cap0", "m", true, true},
+      {"G_sf_aniso", ""},  {"G_wf_aniso", "", true, true}, {"G_sv_aniso", ""},  {"G_wv_aniso", "", true, true},
+      {"DG_s_aniso", ""},  {"DG_w_aniso", "", true, true}, {"G_sf3_norm", ""},  {"G_sf_antisymmetric_norm", ""}};
   // Principal values of the symmetric part of G^sf (G^sf itself is not symmetric:
   // G_sf_antisymmetric_norm says by how much): JSON only.
   for (const auto& p : principal_columns("G_sf_sym", "", false)) c.push_back(p);
