@@ -77,6 +77,44 @@ void BM_force(benchmark::State& state, std::string name, std::vector<std::string
   state.counters["err_vs_source"] = m->measured_force_error();
 }
 
+// A polydisperse scene's table: radii from R to 100 R (the radius axis in use), 16
+// pairs of different effective radii in turn. Counters: the largest relative error
+// of the force (21 gaps, 0 to 0.95 D_rup) and of the rupture distance against the
+// source over 200 effective radii spread over the range, and what the table logged.
+void BM_force_polydisperse(benchmark::State& state, std::vector<std::string> sets) {
+  pendular::builtin_plugins_anchor();
+  pendular::setup_logging("warn");
+  const auto& reg = pendular::Registry::global();
+  const double S = 100e3, ratio = 100.0;
+  auto m = reg.create<BridgeModel>("tabulated",
+                                   pendular::parse_parameter_overrides(reg.info("bridge", "tabulated").parameters, sets, "--set"));
+  m->prepare({S, T, 0.0}, {R, ratio * R});
+  auto src = make("toroidal", {}, S);
+  double force_err = 0, rupture_err = 0;
+  for (int k = 0; k < 200; ++k) {
+    const double r = R * std::pow(ratio, (k + 0.5) / 200.0);
+    const auto pt = m->pair(r, r), ps = src->pair(r, r);
+    rupture_err = std::max(rupture_err, std::fabs(pt.rupture_distance / ps.rupture_distance - 1));
+    for (int i = 0; i <= 20; ++i) {
+      const double D = 0.95 * ps.rupture_distance * i / 20.0;
+      force_err = std::max(force_err, std::fabs(m->force(pt, D) / src->evaluate(ps, D).force - 1));
+    }
+  }
+  std::vector<pendular::BridgePair> pairs;
+  for (int k = 0; k < 16; ++k) pairs.push_back(m->pair(R, R * std::pow(ratio, k / 15.0)));
+  double gaps[64];
+  for (int i = 0; i < 64; ++i) gaps[i] = ((i * 37) % 64) / 64.0;
+  int k = 0;
+  for (auto _ : state) {
+    const auto& p = pairs[k & 15];
+    benchmark::DoNotOptimize(m->force(p, gaps[k & 63] * p.rupture_distance));
+    k = (k + 1) & 1023;
+  }
+  state.counters["force_err_vs_source"] = force_err;
+  state.counters["rupture_err_vs_source"] = rupture_err;
+  state.counters["err_vs_source"] = m->measured_force_error();
+}
+
 void BM_pair_constants(benchmark::State& state, std::string name, std::vector<std::string> sets) {
   pendular::builtin_plugins_anchor();
   auto m = make(name, sets, 100e3);
@@ -96,6 +134,7 @@ BENCHMARK_CAPTURE(BM_force, tabulated_young_laplace_16, std::string("tabulated")
                   std::vector<std::string>{"source=young-laplace", "points=16"});
 BENCHMARK_CAPTURE(BM_force, tabulated_young_laplace_64, std::string("tabulated"),
                   std::vector<std::string>{"source=young-laplace", "points=64"});
+BENCHMARK_CAPTURE(BM_force_polydisperse, tabulated_toroidal_radii_1_to_100, std::vector<std::string>{});
 BENCHMARK_CAPTURE(BM_pair_constants, toroidal, std::string("toroidal"), std::vector<std::string>{});
 BENCHMARK_CAPTURE(BM_pair_constants, young_laplace, std::string("young-laplace"), std::vector<std::string>{});
 

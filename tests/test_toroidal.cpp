@@ -122,8 +122,68 @@ TEST(Toroidal, PaperIterationAgreesWithTheRootFinderToItsTolerance) {
       const auto b = paper->evaluate(p, frac * p.rupture_distance);
       EXPECT_TRUE(b.converged);
       EXPECT_GT(b.iterations, 1);
-      EXPECT_NEAR(b.force / a.force, 1.0, 1e-3) << S << " " << frac;
+      EXPECT_NEAR(b.force / a.force, 1.0, 1e-9) << S << " " << frac;
     }
+  }
+}
+
+// Issue 12: the paper's 0.1 deg rule stopped far from the bridge (4 % in force at
+// theta > 0) or ran down the unstable branch (2,000 x): the iteration must end within
+// its tolerance of the root finder's filling angle everywhere it answers.
+TEST(Toroidal, PaperIterationConvergesOverTheWholeRange) {
+  int evaluations = 0;
+  double worst_beta = 0, worst_force = 0;
+  for (const char* rule : {"effective", "exact"}) {
+    for (double srt : {1e-3, 1e-1, 1.0, 1e1, 1e3, 1e4}) {
+      for (double theta : {0.0, 10.0, 45.0, 89.0}) {
+        for (double ratio : {1.0, 3.0, 100.0}) {
+          const double S = srt * T / R, r2 = ratio * R;
+          const std::string rr = std::string("radius_rule=") + rule;
+          auto gsl = make_bridge("toroidal", {rr}, S, T, theta, R, r2);
+          auto paper = make_bridge("toroidal", {rr, "solver=paper"}, S, T, theta, R, r2);
+          const auto p = gsl->pair(R, r2);
+          for (int i = 0; i <= 16; ++i) {
+            const double D = p.rupture_distance * i / 16.0;
+            BridgeState a, b;
+            try {
+              a = gsl->evaluate(p, D);
+            } catch (const BridgeError&) {
+              EXPECT_THROW(paper->evaluate(p, D), BridgeError);  // below the branch's reach: both refuse
+              continue;
+            }
+            ASSERT_NO_THROW(b = paper->evaluate(p, D)) << rule << " S R/T " << srt << " theta " << theta;
+            ++evaluations;
+            EXPECT_TRUE(b.converged);
+            worst_beta = std::max(worst_beta, std::fabs(b.filling_angle_1 / a.filling_angle_1 - 1));
+            worst_force = std::max(worst_force, std::fabs(b.force / a.force - 1));
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(evaluations, 2000);
+  EXPECT_LT(worst_beta, 2e-12);  // both bracket the same root to 1e-12 relative
+  EXPECT_LT(worst_force, 1e-9);
+}
+
+TEST(Toroidal, PaperIterationAtTheIssueExample) {
+  // pendular bridge --model toroidal --r1 1e-5 --r2 1e-5 --suction 7.3e7 --tension 0.073
+  // --theta 45 --gap 0 --set solver=paper: was 'converged: false' with a wrong force.
+  auto gsl = make_bridge("toroidal", {}, 7.3e7, T, 45.0);
+  auto paper = make_bridge("toroidal", {"solver=paper"}, 7.3e7, T, 45.0);
+  const auto a = gsl->evaluate_at(R, R, 0.0), b = paper->evaluate_at(R, R, 0.0);
+  EXPECT_TRUE(b.converged);
+  EXPECT_LT(b.iterations, 300);
+  EXPECT_NEAR(b.force / a.force, 1.0, 1e-10);
+}
+
+TEST(Toroidal, TooFewIterationsAreRefusedNotAnsweredUnconverged) {
+  for (const char* solver : {"solver=paper", "solver=gsl"}) {
+    auto m = make_bridge("toroidal", {solver, "max_iterations=5"}, 100e3);
+    EXPECT_THROW(m->pair(R, R), BridgeError) << solver;
+    // The bound pair() checks is met by the default cap.
+    auto d = make_bridge("toroidal", {solver}, 100e3);
+    EXPECT_NO_THROW(d->pair(R, R));
   }
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include "bridge_support.hpp"
 #include "checks.hpp"
@@ -157,30 +158,44 @@ ax.set_title('Fig. 3(b): rupture distance, R1 = R2 = 0.01 mm'); ax.legend(); ax.
 }
 
 void paper_iteration(Suite& suite) {
-  double worst = 0;
-  int evals = 0, unconverged = 0, max_it = 0;
+  // The paper's conditions (20-700 kPa, diameters 0.018-0.022 mm) at contact angles
+  // from 0 to 75 deg, 40 gaps from contact to rupture: the paper iteration must answer
+  // everywhere, converged, and find the root finder's bridge to its tolerance. The
+  // last gap is 0.999 D_rup: within a few ulps of the fold the gap equation fixes the
+  // filling angle only to sqrt(eps) ~ 1e-8 for any solver.
+  double worst_angle = 0, worst_force = 0;
+  int evals = 0, refused = 0, max_it = 0;
   for (double S : paper_suctions) {
-    auto gsl = make_bridge("toroidal", {}, S, T, 0, R, R);
-    auto paper = make_bridge("toroidal", {"solver=paper"}, S, T, 0, R, R);
-    const auto p = gsl->pair(R, R);
-    for (int i = 0; i < 20; ++i) {
-      const double D = p.rupture_distance * i / 20.0;
-      const auto a = gsl->evaluate(p, D), b = paper->evaluate(p, D);
-      ++evals;
-      max_it = std::max(max_it, b.iterations);
-      if (!b.converged) {
-        ++unconverged;
-        continue;
+    for (double theta : {0.0, 15.0, 30.0, 45.0, 60.0, 75.0}) {
+      for (const auto& [r1, r2] : {std::pair{R, R}, std::pair{0.9e-5, 1.1e-5}}) {
+        auto gsl = make_bridge("toroidal", {}, S, T, theta, r1, r2);
+        auto paper = make_bridge("toroidal", {"solver=paper"}, S, T, theta, r1, r2);
+        const auto p = gsl->pair(r1, r2);
+        for (int i = 0; i < 40; ++i) {
+          const double D = 0.999 * p.rupture_distance * i / 39.0;
+          ++evals;
+          try {
+            const auto a = gsl->evaluate(p, D), b = paper->evaluate(p, D);
+            if (!b.converged) ++refused;
+            max_it = std::max(max_it, b.iterations);
+            worst_angle = std::max(worst_angle, std::fabs(b.filling_angle_1 / a.filling_angle_1 - 1));
+            worst_force = std::max(worst_force, std::fabs(b.force / a.force - 1));
+          } catch (const BridgeError&) {
+            ++refused;
+          }
+        }
       }
-      worst = std::max(worst, std::fabs(b.force / a.force - 1));
     }
   }
-  // The 0.1 deg stopping rule bounds the error in the filling angle, hence in force,
-  // to the order of 1e-3 (measured: see note).
-  suite.check_below("bridge.toroidal.paper-iteration-vs-gsl", worst, 1e-3, "relative",
-                    "largest force difference over 20-700 kPa, 0-0.95 D_rup, converged points; " +
-                        std::to_string(unconverged) + " of " + std::to_string(evals) +
-                        " evaluations hit the iteration cap (10000), most iterations " + std::to_string(max_it));
+  const std::string where = std::to_string(evals) + " bridges: 20-700 kPa, theta 0-75 deg, R1 = R2 = 0.01 mm and "
+                            "0.009/0.011 mm, 40 gaps from 0 to 0.999 D_rup";
+  suite.check_below("bridge.toroidal.paper-iteration-refused", refused, 0, "count",
+                    "bridges the paper iteration did not answer converged, of " + where);
+  suite.check_below("bridge.toroidal.paper-iteration-vs-gsl", worst_angle, 2e-12, "relative",
+                    "largest filling-angle difference to the root finder (both at tolerance 1e-12), " + where +
+                        ", most iterations " + std::to_string(max_it));
+  suite.check_below("bridge.toroidal.paper-iteration-force-vs-gsl", worst_force, 1e-9, "relative",
+                    "largest force difference to the root finder, same bridges");
 }
 
 void radius_rule(Suite& suite) {

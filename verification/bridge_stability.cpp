@@ -23,11 +23,14 @@ struct Variant {
   std::string model;
   std::vector<std::string> sets;
   bool exact_rule_too;  // also sweep the exact two-sphere rule
+  std::vector<std::string> reference_sets = {};  // non-empty: compare with the same model so set up
 };
 
 struct SweepStats {
   int pairs = 0, evaluations = 0, nan = 0, errors = 0, increasing = 0, jumps = 0, rupture_not_decreasing = 0;
   int unconverged = 0;
+  int compared = 0;                           // evaluations compared with the reference
+  double worst_angle = 0, worst_force = 0;    // relative, filling angle 1 and force, against it
   int wrapped = 0, wrapped_increasing = 0;  // bridges wrapping the small sphere at contact
   double seconds = 0;
   std::vector<std::string> error_cases;
@@ -57,6 +60,12 @@ void sweep(const Variant& v, bool quick, SweepStats& st) {
           try {
             auto m = make_bridge(v.model, sets, S, T, theta, r1, r2);
             const BridgePair p = m->pair(r1, r2);
+            std::unique_ptr<BridgeModel> ref;
+            if (!v.reference_sets.empty()) {
+              std::vector<std::string> rs = v.reference_sets;
+              rs.push_back("radius_rule=" + rule);
+              ref = make_bridge(v.model, rs, S, T, theta, r1, r2);
+            }
             ++st.pairs;
             if (!std::isfinite(p.rupture_distance) || p.rupture_distance <= 0) ++st.nan;
             if (!(p.rupture_distance < prev_rupture)) ++st.rupture_not_decreasing;
@@ -74,6 +83,12 @@ void sweep(const Variant& v, bool quick, SweepStats& st) {
               const BridgeState s = m->evaluate(p, D);
               ++st.evaluations;
               if (!s.converged) ++st.unconverged;
+              if (ref && s.exists) {
+                const BridgeState r = ref->evaluate(p, D);
+                ++st.compared;
+                st.worst_angle = std::max(st.worst_angle, std::fabs(s.filling_angle_1 / r.filling_angle_1 - 1));
+                st.worst_force = std::max(st.worst_force, std::fabs(s.force / r.force - 1));
+              }
               if (!std::isfinite(s.force) || s.force < 0) ++st.nan;
               if (i == 0) f0 = s.force;
               if (D <= p.rupture_distance) {
@@ -102,7 +117,7 @@ void sweep(const Variant& v, bool quick, SweepStats& st) {
 void bridge_stability_checks(Suite& suite) {
   const std::vector<Variant> variants = {
       {"toroidal.gsl", "toroidal", {}, true},
-      {"toroidal.paper", "toroidal", {"solver=paper"}, true},
+      {"toroidal.paper", "toroidal", {"solver=paper"}, true, {"solver=gsl"}},
       {"young-laplace", "young-laplace", {}, true},
       {"tabulated", "tabulated", {}, false},
   };
@@ -127,6 +142,16 @@ void bridge_stability_checks(Suite& suite) {
     suite.check_below(id + ".force-jumps", st.jumps, 0, "count", "jumps > F(0)/4 between neighbouring gaps");
     suite.check_below(id + ".rupture-not-decreasing-in-suction", st.rupture_not_decreasing, 0, "count",
                       "pairs whose rupture distance does not fall as suction rises");
+    suite.check_below(id + ".unconverged", st.unconverged, 0, "count",
+                      "evaluations answered with converged = false (a model must converge or refuse)");
+    if (!v.reference_sets.empty()) {
+      // Both solvers bracket the filling angle to the default tolerance, 1e-12 relative.
+      suite.check_below(id + ".vs-root-finder", st.worst_angle, 2e-12, "relative",
+                        "largest filling-angle difference to the gsl root finder over " + std::to_string(st.compared) +
+                            " bridges of the sweep (both solvers at tolerance 1e-12)");
+      suite.check_below(id + ".force-vs-root-finder", st.worst_force, 1e-9, "relative",
+                        "largest force difference to the gsl root finder, same bridges");
+    }
     suite.check_below(id + ".errors", st.errors, 0, "count",
                       "conditions where the model gave a BridgeError instead of a bridge" +
                           (st.error_cases.empty() ? std::string() : "; first: " + st.error_cases.front()));

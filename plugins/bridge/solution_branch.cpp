@@ -96,8 +96,8 @@ numerics::RootResult solve_on_branch(const GapOfFillingAngle& gap, const Solutio
                                      double rel_tol, int max_iterations) {
   if (D >= branch.rupture_distance) return {branch.beta_fold, 0, true};
   if (D < branch.gap_end)
-    throw BridgeError("no bridge on the physical branch reaches gap " + std::to_string(D) +
-                      " m (the branch ends at " + std::to_string(branch.gap_end) + " m)");
+    throw BridgeError("no bridge on the physical branch reaches gap " + num(D) + " m (the branch ends at " +
+                      num(branch.gap_end) + " m)");
   if (D == branch.gap_end) return {branch.beta_end, 0, true};
   return numerics::find_root_brent([&](double beta) { return gap(beta) - D; }, branch.beta_fold, branch.beta_end,
                                    rel_tol, 1e-15, max_iterations);

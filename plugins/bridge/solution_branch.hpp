@@ -13,11 +13,21 @@
 // one at constant pressure, while the small-angle branch ends with the neck pinched
 // off (r_int -> 0) and is unstable. Both the toroidal and the Young-Laplace models
 // use this construction; only gap(beta) differs.
+#include <cstdio>
 #include <functional>
+#include <string>
 
 #include "pendular/numerics/gsl_solvers.hpp"
 
 namespace pendular::bridge {
+
+// A number for an error sentence, in its own scale ("1e-12", "3.2e-07"), where
+// std::to_string prints "0.000000".
+inline std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 // The radii a bridge is built on: the paper's effective radius 2 R1 R2 / (R1 + R2) for
 // both spheres, or the real pair with sphere 1 the smaller (the meniscus is shot from it).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "pendular/error.hpp"
@@ -22,25 +23,22 @@ std::vector<ParameterSpec> ToroidalBridge::parameters() {
       ParameterSpec::choice("solver", {"gsl", "paper"})
           .defaults_to("gsl")
           .described("gsl: Brent root of the gap equation on the physical branch; paper: the "
-                     "half-filling-angle iteration of Appendix 1"),
+                     "half-filling-angle iteration of Appendix 1, kept inside the bracket of the physical bridge"),
       ParameterSpec::choice("radius_rule", {"effective", "exact"})
           .defaults_to("effective")
           .described("effective: both spheres of radius 2 R1 R2/(R1+R2) (paper); exact: the two-sphere toroid"),
       ParameterSpec::real("tolerance", "1")
           .defaults_to(1e-12)
-          .above(0)
+          .at_least(1e-14)
           .at_most(1e-3)
-          .described("gsl solver: relative tolerance on the filling angle"),
-      ParameterSpec::real("angle_tolerance", "deg")
-          .defaults_to(0.1)
-          .above(0)
-          .at_most(10)
-          .described("paper solver: stop when the contact angle on sphere 2 is within this of theta"),
+          .described("either solver: stop when the filling angle is bracketed to this relative width (the "
+                     "paper's 0.1 deg contact-angle rule is no bound on the error and is not used)"),
       ParameterSpec::integer("max_iterations")
           .defaults_to(10000.0)
           .at_least(1)
           .at_most(1e7)
-          .described("iteration cap of either solver; a capped result is flagged converged=false"),
+          .described("iteration cap of either solver; a pair whose bridges could need more is refused, and a "
+                     "bridge not converged within it is an error, never a value"),
   };
 }
 
@@ -48,7 +46,6 @@ ToroidalBridge::ToroidalBridge(const ParameterSet& p)
     : paper_solver_(p.choice("solver") == "paper"),
       effective_rule_(p.choice("radius_rule") == "effective"),
       rel_tol_(p.real("tolerance")),
-      angle_tol_(p.real("angle_tolerance") * std::numbers::pi / 180.0),
       max_iterations_(p.integer("max_iterations")) {}
 
 void ToroidalBridge::prepare(const CapillaryConditions& c, const RadiusRange&) {
@@ -84,7 +81,25 @@ BridgePair ToroidalBridge::pair(double r1, double r2) const {
   p.aux[0] = br.beta_fold;
   p.aux[1] = br.beta_end;
   p.aux[2] = br.gap_end;
+  // Refuse a pair whose bridges the solver could fail to converge on, here (once per
+  // pair, outside the force loop) rather than with an error at some later step.
+  const long long need = iterations_needed(br.beta_fold, br.beta_end);
+  if (max_iterations_ < need)
+    throw BridgeError("the toroidal bridge's max_iterations = " + std::to_string(max_iterations_) +
+                      " is too few for the " + (paper_solver_ ? "paper iteration" : "root finder") +
+                      " to reach tolerance " + num(rel_tol_) + " for radii " + num(r1) +
+                      " m and " + num(r2) + " m; allowed: max_iterations >= " + std::to_string(need));
   return p;
+}
+
+// A bound on the iterations either solver may need on the bracket [beta_fold,
+// beta_end] to narrow it to tolerance x beta (beta >= beta_fold): the paper iteration
+// halves the bracket at least every third iteration (see solve_paper); Brent's method
+// needs at most the square of the bisections (Brent 1973, ch. 4).
+long long ToroidalBridge::iterations_needed(double beta_fold, double beta_end) const {
+  const double halvings = std::ceil(std::log2(std::max(1.0, (beta_end - beta_fold) / (rel_tol_ * beta_fold))));
+  const long long k = static_cast<long long>(halvings) + 1;
+  return paper_solver_ ? 3 + 3 * k : k * k;
 }
 
 BridgeState ToroidalBridge::state_at(double ra, double rb, double beta, double gap, double theta2) const {
@@ -114,7 +129,7 @@ BridgeState ToroidalBridge::evaluate(const BridgePair& p, double gap) const {
   model_radii(p.r1, p.r2, ra, rb);
   BridgeState s;
   if (paper_solver_) {
-    s = solve_paper(ra, rb, gap);
+    s = solve_paper(p, ra, rb, gap);
   } else {
     SolutionBranch br;
     br.beta_fold = p.aux[0];
@@ -128,8 +143,11 @@ BridgeState ToroidalBridge::evaluate(const BridgePair& p, double gap) const {
     };
     const auto root = solve_on_branch(g, br, gap, rel_tol_, static_cast<int>(max_iterations_));
     s = state_at(ra, rb, root.x, gap, c_.contact_angle);
+    if (!root.converged)
+      throw BridgeError("the toroidal bridge's root finder did not converge in max_iterations = " +
+                        std::to_string(max_iterations_) + " at gap " + num(gap) +
+                        " m; allowed: a larger max_iterations");
     s.iterations = evals;
-    s.converged = root.converged;
   }
   // Report filling angles in the caller's order (sphere 1 = r1).
   if (!effective_rule_ && p.r1 > p.r2) std::swap(s.filling_angle_1, s.filling_angle_2);
@@ -139,31 +157,71 @@ BridgeState ToroidalBridge::evaluate(const BridgePair& p, double gap) const {
 // Appendix 1: start at beta = pi/2 on the smaller sphere; the arc through that point
 // with the given suction is fixed by Eqs. (2) and (16); compare the contact angle it
 // makes with sphere 2 against theta: no intersection or theta_2 < theta -> beta -=
-// beta / (2 (n + 1)); theta_2 > theta -> beta += beta / (2 (n + 1)); stop when
-// |theta_2 - theta| < 0.1 deg. n counts iterations from 1.
-BridgeState ToroidalBridge::solve_paper(double ra, double rb, double gap) const {
-  const double theta = c_.contact_angle;
-  const double L = ra + rb + gap;
+// beta / (2 (n + 1)); theta_2 > theta -> beta += beta / (2 (n + 1)). n counts
+// iterations from 1.
+//
+// The paper stops when |theta_2 - theta| < 0.1 deg. That rule does not bound the
+// error of the answer: near the fold theta_2 hardly changes with beta, and the steps
+// beta / (2 (n + 1)) shrink like 1/n, so the iteration either stops far from the
+// bridge (4 % off in force at the paper's conditions, theta > 0) or, stepping past the
+// fold onto the unstable branch, where every test says "decrease", runs away to
+// beta -> 0 (forces off by up to 2,000 x). Kept here: the start, the test and the
+// step; added, so that the result is the bridge to a stated tolerance:
+// - every test is remembered as a bracket [lo, hi] of the physical bridge, begun at
+//   the branch ends found by pair() (the fold, where the test says "increase" for any
+//   D up to rupture, and the far end, where it says "decrease");
+// - a step that would leave the bracket, or one taken while the bracket has not
+//   halved over the last two iterations, is replaced by the bracket's midpoint, so the
+//   bracket halves at least every third iteration;
+// - it stops when the bracket is narrower than `tolerance` x beta (the same relative
+//   tolerance on the filling angle as the root finder), and throws if max_iterations
+//   comes first: an unconverged bridge is never returned.
+BridgeState ToroidalBridge::solve_paper(const BridgePair& p, double ra, double rb, double gap) const {
+  const double theta = c_.contact_angle, cos_theta = std::cos(theta);
+  double lo = p.aux[0], hi = p.aux[1];
+  const double gap_end = p.aux[2];
+  if (gap >= p.rupture_distance) {
+    BridgeState s = state_at(ra, rb, lo, gap, theta);
+    s.iterations = 0;
+    return s;
+  }
+  if (gap < gap_end)
+    throw BridgeError("no bridge on the physical branch reaches gap " + num(gap) +
+                      " m (the branch ends at " + num(gap_end) + " m)");
+  // "increase" when the arc from sphere 1 at beta meets sphere 2 with a contact angle
+  // above theta (cos below cos theta); "decrease" when it meets it below theta or
+  // misses it. Compared as cosines: acos loses half the digits near theta = 0.
+  auto increase = [&](double beta) {
+    return cos_contact_angle_on_sphere2(arc_from_sphere1(ra, beta, theta, s_over_t_), rb, gap) < cos_theta;
+  };
   double beta = std::numbers::pi / 2;
-  long long n = 1;
+  // Bracket widths after the last three iterations (w[0] the latest).
+  const double inf = std::numeric_limits<double>::infinity();
+  double w[3] = {hi - lo, inf, inf};
   bool converged = false;
-  double theta2 = theta;
+  long long n = 1;
   for (; n <= max_iterations_; ++n) {
-    const ToroidalArc arc = arc_from_sphere1(ra, beta, theta, s_over_t_);
-    theta2 = contact_angle_on_sphere2(arc, rb, L);
-    if (theta2 >= 0.0 && theta2 <= std::numbers::pi && std::fabs(theta2 - theta) < angle_tol_) {
+    // The paper's start is tested where it is; later points are kept in the bracket.
+    if (n > 1 && (!(beta > lo && beta < hi) || w[0] > 0.5 * w[2])) beta = 0.5 * (lo + hi);
+    const bool up = increase(beta);
+    if (beta > lo && beta < hi) (up ? lo : hi) = beta;
+    w[2] = w[1];
+    w[1] = w[0];
+    w[0] = hi - lo;
+    if (hi - lo <= rel_tol_ * hi) {
       converged = true;
       break;
     }
     const double step = beta / (2.0 * static_cast<double>(n + 1));
-    if (theta2 < 0.0 || theta2 < theta)
-      beta -= step;
-    else
-      beta += step;
+    beta += up ? step : -step;
   }
-  BridgeState s = state_at(ra, rb, beta, gap, std::clamp(theta2, 0.0, std::numbers::pi));
-  s.iterations = static_cast<int>(std::min<long long>(n, max_iterations_));
-  s.converged = converged;
+  if (!converged)
+    throw BridgeError("the toroidal bridge's paper iteration did not converge in max_iterations = " +
+                      std::to_string(max_iterations_) + " at gap " + num(gap) +
+                      " m (filling angle known to [" + num(lo) + ", " + num(hi) +
+                      "] rad, tolerance " + num(rel_tol_) + "); allowed: a larger max_iterations");
+  BridgeState s = state_at(ra, rb, 0.5 * (lo + hi), gap, theta);
+  s.iterations = static_cast<int>(n);
   return s;
 }
 

@@ -2,9 +2,13 @@
 // `toroidal`: the paper's toroidal bridge (circular-arc meridian), force by the
 // gorge method, Eq. (3). Solvers: `gsl` (Brent root of the gap equation on the
 // physical branch, ~1e-12 relative) and `paper` (the half-filling-angle iteration of
-// Appendix 1 with its 0.1 deg stopping rule). Radius rules: `effective` (both
-// spheres replaced by 2 R1 R2 / (R1 + R2), as in the paper) or `exact` (the
-// two-sphere toroid, filling angles on both spheres, contact angle met on both).
+// Appendix 1, kept inside the bracket of the physical bridge and stopped at the same
+// relative tolerance on the filling angle: see solve_paper). Neither returns an
+// unconverged bridge: a pair that could need more than max_iterations is refused by
+// pair(), and evaluate() throws rather than answer with a capped iteration.
+// Radius rules: `effective` (both spheres replaced by 2 R1 R2 / (R1 + R2), as in the
+// paper) or `exact` (the two-sphere toroid, filling angles on both spheres, contact
+// angle met on both).
 #include <vector>
 
 #include "pendular/bridge_model.hpp"
@@ -26,12 +30,12 @@ class ToroidalBridge : public BridgeModel {
   // The radii the toroid is built on (after the radius rule), sphere 1 the smaller.
   void model_radii(double r1, double r2, double& a, double& b) const;
   BridgeState state_at(double ra, double rb, double beta, double gap, double theta2) const;
-  BridgeState solve_paper(double ra, double rb, double gap) const;
+  long long iterations_needed(double beta_fold, double beta_end) const;
+  BridgeState solve_paper(const BridgePair& pair, double ra, double rb, double gap) const;
 
   bool paper_solver_ = false;
   bool effective_rule_ = true;
   double rel_tol_ = 1e-12;
-  double angle_tol_ = 0.1;  // rad after prepare()
   long long max_iterations_ = 10000;
   CapillaryConditions c_;
   double s_over_t_ = 0.0;

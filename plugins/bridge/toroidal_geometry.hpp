@@ -11,6 +11,9 @@ struct ToroidalArc {
   double r_int = 0.0;  // neck radius
   double x_c = 0.0;    // arc centre, axial coordinate (the neck's position)
   double y_c = 0.0;    // arc centre, radial coordinate = r_int + r_ext
+  // r1 - x_c, computed without cancellation: the gap-sized lengths below are small
+  // differences of lengths of order r2 when r_ext << r2 (high suction, R2 >> R1).
+  double r1_minus_xc = 0.0;
 };
 
 // Eq. (16) r1 sin(beta) + r_ext sin(beta + theta) = r_int + r_ext with Eq. (2)
@@ -18,10 +21,11 @@ struct ToroidalArc {
 // one with r_int > 0.
 ToroidalArc arc_from_sphere1(double r1, double beta, double theta, double suction_over_tension);
 
-// Contact angle the arc makes with sphere 2 at centre distance L, or -1 when the arc
-// does not reach sphere 2 (cos > 1), 4 (> pi) when sphere 2 lies inside the arc
-// circle.
-double contact_angle_on_sphere2(const ToroidalArc& arc, double r2, double L);
+// Cosine of the contact angle the arc makes with sphere 2 (radius r2) at gap D:
+// above 1 when the arc does not reach the sphere, below -1 when the sphere lies
+// inside the arc's circle. By the law of cosines at the contact point, written in
+// gap-sized terms (no cancellation of r2^2).
+double cos_contact_angle_on_sphere2(const ToroidalArc& arc, double r2, double D);
 
 // The gap at which the arc meets sphere 2 with contact angle theta; NaN if no such
 // position exists or the contact point would not lie on the arc's lower part.
