@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "bridge_helpers.hpp"
 #include "pendular/error.hpp"
@@ -62,4 +63,47 @@ TEST(Tabulated, RefusesRadiiOutsideItsTableAndUnsupportedSources) {
   EXPECT_THROW(make_bridge("tabulated", {"source=toroidal", "source_options=radius_rule=exact"}, 20e3), InputError);
   EXPECT_THROW(make_bridge("tabulated", {"source_options=solver=newton"}, 20e3), InputError);
   EXPECT_THROW(make_bridge("tabulated", {"source=nonexistent"}, 20e3), InputError);
+}
+
+// Issue 12: a uniform axis in R with 8 nodes over [R, 100 R] left the rupture distance
+// of an (R, 100 R) pair 17 % short and logged 2.8e-3. The table's error against its
+// source must be <= 1e-6 in rupture distance and force for radius ratios up to 100,
+// at every effective radius a pair of the scene can have, and what it logs must not
+// hide a larger error.
+TEST(Tabulated, PolydisperseTablesMeetTheirSourceToOnePartInAMillion) {
+  struct Case {
+    double ratio, S;
+  };
+  for (const Case c : {Case{100, 20e3}, Case{100, 700e3}, Case{10, 100e3}}) {
+    const double r_max = c.ratio * R;
+    auto tab = make_bridge("tabulated", {}, c.S, 0.073, 0, R, r_max);
+    auto src = make_bridge("toroidal", {}, c.S, 0.073, 0, R, r_max);
+    const double reported = std::max(dynamic_cast<bridge::TabulatedBridge&>(*tab).max_force_error(),
+                                     dynamic_cast<bridge::TabulatedBridge&>(*tab).max_rupture_error());
+    double worst_d = 0, worst_f = 0;
+    // Pairs (R, r) and (r, r) for 23 radii r across the range: effective radii from R
+    // to r_max, among them 2 R r_max / (R + r_max), the issue's pair.
+    for (int k = 0; k <= 22; ++k) {
+      const double r = R * std::pow(c.ratio, k / 22.0);
+      for (const auto& [a, b] : {std::pair{R, r}, std::pair{r, r}}) {
+        const auto pt = tab->pair(a, b), ps = src->pair(a, b);
+        worst_d = std::max(worst_d, std::fabs(pt.rupture_distance / ps.rupture_distance - 1));
+        for (int i = 0; i <= 40; ++i) {
+          const double D = 0.99 * ps.rupture_distance * i / 40.0;
+          worst_f = std::max(worst_f, std::fabs(tab->force(pt, D) / src->evaluate(ps, D).force - 1));
+        }
+      }
+    }
+    EXPECT_LT(worst_d, 1e-6) << "R2/R1 = " << c.ratio << ", S = " << c.S;
+    EXPECT_LT(worst_f, 1e-6) << "R2/R1 = " << c.ratio << ", S = " << c.S;
+    EXPECT_LT(reported, 1e-6);
+    EXPECT_LT(std::max(worst_d, worst_f), 3 * reported) << "the logged error hides a larger one";
+  }
+}
+
+TEST(Tabulated, RefusesASourceThatCannotConverge) {
+  // The source refuses the pair (too few iterations for its tolerance): so does the table.
+  EXPECT_THROW(make_bridge("tabulated", {"source_options=solver=paper,max_iterations=5"}, 100e3), BridgeError);
+  EXPECT_THROW(make_bridge("tabulated", {"points=3"}, 100e3), InputError);
+  EXPECT_THROW(make_bridge("tabulated", {"radius_points=2"}, 100e3, 0.073, 0, R, 2 * R), InputError);
 }

@@ -233,9 +233,37 @@ void tabulated_error(Suite& suite) {
       }
     }
   }
-  suite.check_below("bridge.tabulated.max-error-vs-source", worst, 1e-5, "relative",
-                    "default resolution (64 points x 8 radii over 0.009-0.011 mm), 20-700 kPa, 101 gaps per radius; "
-                    "largest error reported by the table itself: " + std::to_string(reported));
+  suite.check_below("bridge.tabulated.max-error-vs-source", worst, 1e-6, "relative",
+                    "default resolution (refined to max_error 1e-7) over 0.009-0.011 mm, 20-700 kPa, 101 gaps per "
+                    "radius; largest error reported by the table itself: " + std::to_string(reported));
+
+  // A polydisperse scene: radii R to 100 R. Pairs (R, r) and (r, r) cover effective
+  // radii from R to 100 R (the (R, 100 R) pair's is 1.98 R).
+  const double ratio = 100;
+  double worst_d = 0, worst_f = 0, logged = 0;
+  for (double S : {20e3, 100e3, 700e3}) {
+    auto tab = make_bridge("tabulated", {}, S, T, 0, R, ratio * R);
+    auto src = make_bridge("toroidal", {}, S, T, 0, R, ratio * R);
+    logged = std::max(logged, tab->measured_force_error());
+    const int nr = suite.quick() ? 12 : 40;
+    for (int k = 0; k <= nr; ++k) {
+      const double r = R * std::pow(ratio, static_cast<double>(k) / nr);
+      for (const auto& [a, b] : {std::pair{R, r}, std::pair{r, r}}) {
+        const auto pt = tab->pair(a, b), ps = src->pair(a, b);
+        worst_d = std::max(worst_d, std::fabs(pt.rupture_distance / ps.rupture_distance - 1));
+        for (int i = 0; i <= 50; ++i) {
+          const double D = 0.99 * ps.rupture_distance * i / 50.0;
+          worst_f = std::max(worst_f, std::fabs(tab->force(pt, D) / src->evaluate(ps, D).force - 1));
+        }
+      }
+    }
+  }
+  suite.check_below("bridge.tabulated.polydisperse-rupture-vs-source", worst_d, 1e-6, "relative",
+                    "radii 0.01-1 mm (R2/R1 = 100), 20, 100, 700 kPa, default resolution: rupture distance of pairs "
+                    "(R, r) and (r, r) across the range");
+  suite.check_below("bridge.tabulated.polydisperse-force-vs-source", worst_f, 1e-6, "relative",
+                    "same pairs, 51 gaps from 0 to 0.99 D_rup; largest force error the tables logged: " +
+                        std::to_string(logged));
 }
 
 }  // namespace

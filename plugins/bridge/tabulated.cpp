@@ -36,40 +36,66 @@ inline void stencil(double x, int n, int& base, double& t) {
 }  // namespace
 
 std::string TabulatedBridge::summary() {
-  return "force and rupture distance tabulated from a source model on sqrt(1 - D/D_rupture), cubic interpolation";
+  return "force and rupture distance tabulated from a source model on sqrt(1 - D/D_rupture) x ln R, cubic "
+         "interpolation, error against the source measured and logged";
 }
 
 std::vector<ParameterSpec> TabulatedBridge::parameters() {
   return {
       ParameterSpec::text("source").defaults_to("toroidal").described(
-          "bridge model the table is computed from (one that uses the effective radius)"),
+          "bridge model the table is computed from (evaluated for equal spheres of the effective radius)"),
       ParameterSpec::text("source_options")
           .defaults_to("")
-          .described("parameters of the source, comma-separated key=value (e.g. solver=gsl)"),
-      ParameterSpec::integer("points").defaults_to(64.0).at_least(4).at_most(1e6).described(
-          "table nodes from the fold to contact, uniform in sqrt(1 - D/D_rupture)"),
+          .described("parameters of the source, comma-separated key=value (e.g. solver=gsl); a source with a "
+                     "radius_rule is set to effective"),
+      ParameterSpec::integer("points").defaults_to(0.0).at_least(0).at_most(1e6).described(
+          "table nodes from the fold to contact, uniform in sqrt(1 - D/D_rupture); 0: doubled from 64 until the "
+          "measured error is at most max_error"),
       ParameterSpec::integer("radius_points")
-          .defaults_to(8.0)
-          .at_least(4)
+          .defaults_to(0.0)
+          .at_least(0)
           .at_most(10000)
-          .described("table nodes across the scene's effective-radius range (one node if it is a single radius)"),
+          .described("table nodes uniform in ln R across the scene's radius range (one node for a single radius); "
+                     "0: doubled from 4 until the measured error is at most max_error"),
+      ParameterSpec::real("max_error", "1")
+          .defaults_to(1e-7)
+          .at_least(1e-12)
+          .at_most(1e-2)
+          .described("largest relative error of force and rupture distance against the source: the target of "
+                     "points: 0 and radius_points: 0, and a warning if the measured error exceeds it"),
   };
 }
 
 TabulatedBridge::TabulatedBridge(const ParameterSet& p)
     : source_name_(p.text("source")),
       source_options_(p.text("source_options")),
-      points_(static_cast<int>(p.integer("points"))),
-      radius_points_(static_cast<int>(p.integer("radius_points"))) {
+      requested_points_(static_cast<int>(p.integer("points"))),
+      radius_points_(static_cast<int>(p.integer("radius_points"))),
+      max_error_(p.real("max_error")) {
+  if (requested_points_ > 0 && requested_points_ < 4)
+    throw InputError("tabulated: points = " + std::to_string(requested_points_) +
+                     " is refused; allowed: 0 (refined to max_error) or an integer from 4 to 1000000.");
+  if (radius_points_ > 0 && radius_points_ < 4)
+    throw InputError("tabulated: radius_points = " + std::to_string(radius_points_) +
+                     " is refused; allowed: 0 (refined to max_error) or an integer from 4 to 10000.");
   if (source_name_ == "tabulated" || source_name_ == "none")
     throw InputError("tabulated: source '" + source_name_ + "' is refused; allowed: a bridge model that computes "
                      "bridges (toroidal, young-laplace, or a loaded one).");
   const Registry& reg = Registry::global();
   const PluginInfo& info = reg.info("bridge", source_name_);
   std::vector<std::string> sets;
+  bool rule_given = false;
   std::stringstream ss(source_options_);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) sets.push_back(item);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (item.empty()) continue;
+    rule_given = rule_given || item.rfind("radius_rule=", 0) == 0;
+    sets.push_back(item);
+  }
+  // The table is indexed by the effective radius: a source that knows radius rules
+  // uses the effective one (young-laplace defaults to the exact two-sphere meniscus).
+  const bool has_rule = std::any_of(info.parameters.begin(), info.parameters.end(),
+                                    [](const ParameterSpec& s) { return s.name == "radius_rule"; });
+  if (has_rule && !rule_given) sets.push_back("radius_rule=effective");
   const ParameterSet sp = parse_parameter_overrides(info.parameters, sets, "tabulated source_options");
   if (sp.has("radius_rule") && sp.choice("radius_rule") != "effective")
     throw InputError("tabulated source_options radius_rule=" + sp.choice("radius_rule") +
@@ -77,89 +103,190 @@ TabulatedBridge::TabulatedBridge(const ParameterSet& p)
   source_ = reg.create<BridgeModel>(source_name_, sp);
 }
 
-void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& radii) {
-  if (!(radii.min > 0.0) || radii.max < radii.min)
-    throw BridgeError("tabulated: the scene's radius range must be positive and ordered");
-  source_->prepare(c, radii);
-  r_min_ = radii.min;
-  r_max_ = radii.max;
-  n_r_ = (r_max_ > r_min_ * (1 + 1e-12)) ? radius_points_ : 1;
-  rupture_.assign(n_r_, 0.0);
-  force_.assign(static_cast<size_t>(n_r_) * points_, 0.0);
-  auto radius_of = [&](double x) { return n_r_ == 1 ? r_min_ : r_min_ + (r_max_ - r_min_) * x / (n_r_ - 1); };
-  auto gap_of = [&](double drup, double u) { return drup * (1.0 - u * u); };
-  for (int k = 0; k < n_r_; ++k) {
-    const double R = radius_of(k);
-    const BridgePair p = source_->pair(R, R);
-    rupture_[k] = p.rupture_distance;
-    for (int j = 0; j < points_; ++j) {
-      const double u = static_cast<double>(j) / (points_ - 1);
-      force_[static_cast<size_t>(k) * points_ + j] = source_->evaluate(p, gap_of(p.rupture_distance, u)).force;
+namespace {
+double u_gap(double rupture, double u) { return rupture * (1.0 - u * u); }
+}  // namespace
+
+TabulatedBridge::Node TabulatedBridge::compute_node(double R) const {
+  Node n;
+  n.radius = R;
+  n.pair = source_->pair(R, R);
+  if (!(n.pair.rupture_distance > 0.0) || !std::isfinite(n.pair.rupture_distance))
+    throw BridgeError("tabulated: the source " + source_name_ + " gave rupture distance " +
+                      std::to_string(n.pair.rupture_distance) + " m for radius " + std::to_string(R) +
+                      " m; a table needs a positive one");
+  n.log_rupture = std::log(n.pair.rupture_distance);
+  refine_node(n, points_);
+  return n;
+}
+
+// Fills node n's forces on `count` u nodes; an old grid of (count + 1) / 2 nodes is
+// reused as the even nodes of the new one.
+void TabulatedBridge::refine_node(Node& n, int count) const {
+  std::vector<double> f(count, 0.0);
+  const int old = static_cast<int>(n.force.size());
+  const bool reuse = old > 0 && 2 * old - 1 == count;
+  for (int j = 0; j < count; ++j) {
+    if (reuse && j % 2 == 0) {
+      f[j] = n.force[j / 2];
+      continue;
     }
+    const double u = static_cast<double>(j) / (count - 1);
+    const double gap = u_gap(n.pair.rupture_distance, u);
+    const BridgeState s = source_->evaluate(n.pair, gap);
+    // A table must not carry a value its source could not compute.
+    if (!s.converged || !std::isfinite(s.force))
+      throw BridgeError("tabulated: the source " + source_name_ + " did not converge at radius " +
+                        std::to_string(n.radius) + " m, gap " + std::to_string(gap) +
+                        " m; the table refuses an unconverged value");
+    f[j] = s.force / n.radius;
   }
-  // Measure: every cell centre in u at every radius node, and at radius cell centres
-  // (if any) the u nodes and centres.
+  n.force = std::move(f);
+}
+
+void TabulatedBridge::install(const std::vector<Node>& nodes) {
+  n_r_ = static_cast<int>(nodes.size());
+  log_rupture_.assign(n_r_, 0.0);
+  force_.assign(static_cast<size_t>(n_r_) * points_, 0.0);
+  for (int k = 0; k < n_r_; ++k) {
+    log_rupture_[k] = nodes[k].log_rupture;
+    std::copy(nodes[k].force.begin(), nodes[k].force.end(), force_.begin() + static_cast<size_t>(k) * points_);
+  }
+}
+
+void TabulatedBridge::measure() {
   max_force_error_ = 0.0;
   max_rupture_error_ = 0.0;
-  double worst_u = 0, worst_r = 0;
-  const int probes_r = n_r_ == 1 ? 1 : 2 * n_r_ - 1;
-  for (int kk = 0; kk < probes_r; ++kk) {
-    const double R = radius_of(0.5 * kk);
+  node_force_error_ = 0.0;
+  worst_u_ = worst_r_ = 0.0;
+  // Radius positions in node units: every node (u cell centres only; the nodes
+  // themselves are exact), every cell centre, and the quarter points of the two end
+  // cells, where the stencil is one-sided.
+  std::vector<double> xs;
+  for (int k = 0; k < n_r_; ++k) {
+    xs.push_back(k);
+    if (k + 1 < n_r_) xs.push_back(k + 0.5);
+  }
+  if (n_r_ > 1) {
+    for (double x : {0.25, 0.75, n_r_ - 1.75, n_r_ - 1.25}) xs.push_back(x);
+  }
+  for (double x : xs) {
+    const bool at_node = x == std::floor(x);
+    const double R = n_r_ == 1 ? r_min_ : r_min_ * std::exp(log_span_ * x / (n_r_ - 1));
     const BridgePair ps = source_->pair(R, R);
     const BridgePair pt = pair(R, R);
     max_rupture_error_ =
         std::max(max_rupture_error_, std::fabs(pt.rupture_distance - ps.rupture_distance) / ps.rupture_distance);
     for (int jj = 0; jj < 2 * points_ - 1; ++jj) {
-      if (kk % 2 == 0 && jj % 2 == 0) continue;  // a node: exact by construction
+      if (at_node && jj % 2 == 0) continue;  // a node: exact by construction
+      // At the source's gap, as a scene sees it: an error of the rupture distance
+      // shifts u there, and near the fold that costs more force than the
+      // interpolation itself. Within 1 % of the rupture distance (u < 0.1), where any
+      // error of it is a sure miss at some gap, at the same u.
       const double u = 0.5 * jj / (points_ - 1);
-      const double fs = source_->evaluate(ps, gap_of(ps.rupture_distance, u)).force;
-      const double ft = force(pt, gap_of(pt.rupture_distance, u));
+      const double gap = u_gap(ps.rupture_distance, u);
+      const double fs = source_->evaluate(ps, gap).force;
+      const double ft = force(pt, u >= 0.1 ? gap : u_gap(pt.rupture_distance, u));
       const double err = std::fabs(ft - fs) / fs;
+      if (at_node) node_force_error_ = std::max(node_force_error_, err);
       if (err > max_force_error_) {
         max_force_error_ = err;
-        worst_u = u;
-        worst_r = R;
+        worst_u_ = u;
+        worst_r_ = R;
       }
     }
   }
-  std::ostringstream os;
-  os << "tabulated from " << source_name_ << ": " << n_r_ << " radii in [" << r_min_ << ", " << r_max_ << "] m x "
-     << points_ << " points; measured max relative error: force " << max_force_error_ << " (at R = " << worst_r
-     << " m, u = " << worst_u << "), rupture distance " << max_rupture_error_;
-  report_ = os.str();
-  spdlog::info("{}", report_);
 }
 
-double TabulatedBridge::rupture_at(double base, double t) const {
-  if (n_r_ == 1) return rupture_[0];
-  if (n_r_ < 4) return rupture_[0];  // unreachable: radius_points >= 4
-  double w[4];
-  cubic_weights(t, w);
-  const int b = static_cast<int>(base);
-  return w[0] * rupture_[b] + w[1] * rupture_[b + 1] + w[2] * rupture_[b + 2] + w[3] * rupture_[b + 3];
+void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& radii) {
+  if (!(radii.min > 0.0) || !(radii.max >= radii.min) || !std::isfinite(radii.max))
+    throw BridgeError("tabulated: the scene's radius range must be positive, finite and ordered");
+  source_->prepare(c, radii);
+  r_min_ = radii.min;
+  r_max_ = radii.max;
+  const bool single = !(r_max_ > r_min_ * (1 + 1e-12));
+  log_span_ = single ? 0.0 : std::log(r_max_ / r_min_);
+  auto radius_of = [&](int k, int n) { return n == 1 ? r_min_ : r_min_ * std::exp(log_span_ * k / (n - 1)); };
+  // Automatic resolution: double the u nodes (n -> 2n - 1, the old ones kept) while
+  // the error at the radius nodes (interpolation in u alone) misses the target, then
+  // the radius nodes while the rupture distance or the force between them does. A
+  // doubling that does not halve the error has met the source's own noise: stop.
+  const bool auto_u = requested_points_ == 0, auto_r = radius_points_ == 0 && !single;
+  points_ = auto_u ? 64 : requested_points_;
+  int n = single ? 1 : (radius_points_ > 0 ? radius_points_ : 4);
+  std::vector<Node> nodes;
+  for (int k = 0; k < n; ++k) nodes.push_back(compute_node(radius_of(k, n)));
+  install(nodes);
+  measure();
+  constexpr size_t max_entries = size_t(1) << 22;  // 32 MiB of table
+  bool u_done = !auto_u, r_done = !auto_r;
+  while (!(u_done && r_done)) {
+    if (!u_done && node_force_error_ > max_error_) {
+      const int m = 2 * points_ - 1;
+      if (static_cast<size_t>(m) * n > max_entries) break;
+      const double before = node_force_error_;
+      points_ = m;
+      for (auto& node : nodes) refine_node(node, m);
+      install(nodes);
+      measure();
+      if (node_force_error_ > 0.5 * before) u_done = true;
+      continue;
+    }
+    u_done = true;
+    if (!r_done && (max_rupture_error_ > max_error_ || max_force_error_ > max_error_)) {
+      const int m = 2 * n - 1;
+      if (static_cast<size_t>(m) * points_ > max_entries) break;
+      const double before = std::max(max_rupture_error_, max_force_error_);
+      std::vector<Node> finer;
+      for (int k = 0; k < m; ++k) finer.push_back(k % 2 == 0 ? std::move(nodes[k / 2]) : compute_node(radius_of(k, m)));
+      nodes = std::move(finer);
+      n = m;
+      install(nodes);
+      measure();
+      if (std::max(max_rupture_error_, max_force_error_) > 0.5 * before) r_done = true;
+      continue;
+    }
+    r_done = true;
+  }
+  std::ostringstream os;
+  os << "tabulated from " << source_name_ << ": " << n_r_ << " radii uniform in ln R over [" << r_min_ << ", "
+     << r_max_ << "] m x " << points_
+     << " points; measured max relative error over that range: force (at the source's gap; within 1 % of rupture at "
+        "the same u) "
+     << max_force_error_ << " (at R = " << worst_r_ << " m, u = " << worst_u_ << "), rupture distance "
+     << max_rupture_error_;
+  report_ = os.str();
+  spdlog::info("{}", report_);
+  if (max_force_error_ > max_error_ || max_rupture_error_ > max_error_)
+    spdlog::warn("tabulated: the measured error exceeds max_error = {:g}: force {:.3g}, rupture distance {:.3g}; "
+                 "set points and radius_points to 0 (automatic) or larger, or raise max_error",
+                 max_error_, max_force_error_, max_rupture_error_);
 }
 
 BridgePair TabulatedBridge::pair(double r1, double r2) const {
   const double R = 2.0 * r1 * r2 / (r1 + r2);
-  if (R < r_min_ * (1 - 1e-12) || R > r_max_ * (1 + 1e-12))
+  if (!(R >= r_min_ * (1 - 1e-12) && R <= r_max_ * (1 + 1e-12)))
     throw BridgeError("tabulated: effective radius " + std::to_string(R) + " m lies outside the table's range [" +
                       std::to_string(r_min_) + ", " + std::to_string(r_max_) +
                       "] m; the table covers the radius range given to prepare()");
   BridgePair p;
   p.r1 = r1;
   p.r2 = r2;
-  if (n_r_ == 1) {
-    p.aux[0] = 0;
-    p.aux[1] = 0;
-  } else {
+  double log_rupture = log_rupture_[0];
+  if (n_r_ > 1) {
     int base;
     double t;
-    stencil((R - r_min_) / (r_max_ - r_min_) * (n_r_ - 1), n_r_, base, t);
+    stencil(std::log(R / r_min_) / log_span_ * (n_r_ - 1), n_r_, base, t);
     p.aux[0] = base;
     p.aux[1] = t;
+    double w[4];
+    cubic_weights(t, w);
+    log_rupture = w[0] * log_rupture_[base] + w[1] * log_rupture_[base + 1] + w[2] * log_rupture_[base + 2] +
+                  w[3] * log_rupture_[base + 3];
   }
-  p.rupture_distance = rupture_at(p.aux[0], p.aux[1]);
+  p.rupture_distance = std::exp(log_rupture);
   p.aux[2] = 1.0 / p.rupture_distance;
+  p.aux[3] = R;
   return p;
 }
 
@@ -183,7 +310,7 @@ double TabulatedBridge::force(const BridgePair& p, double gap) const {
   gap = std::max(gap, 0.0);
   if (gap > p.rupture_distance) return 0.0;
   const double u = std::sqrt(std::max(0.0, 1.0 - gap * p.aux[2]));
-  return table_force(static_cast<int>(p.aux[0]), p.aux[1], u);
+  return p.aux[3] * table_force(static_cast<int>(p.aux[0]), p.aux[1], u);
 }
 
 BridgeState TabulatedBridge::evaluate(const BridgePair& p, double gap) const {

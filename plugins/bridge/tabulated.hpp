@@ -5,10 +5,26 @@
 // The force of the physical branch has a square-root singularity at the fold
 // (beta - beta_fold ~ sqrt(D_rupture - D)), which defeats interpolation in D. The
 // table is therefore built on u = sqrt(1 - D / D_rupture) in [0, 1], in which the
-// force is smooth, with `points` nodes, and on `radius_points` effective radii
-// spanning the scene's radius range; both directions are interpolated with local
-// cubic (4-point Lagrange) stencils. prepare() measures the error against the source
-// at every cell centre and reports it (log and preparation_report()).
+// force is smooth, with `points` nodes (by default, `points: 0`, doubled from 64
+// until the error measured at the radius nodes is at most `max_error`: the force
+// near the fold needs more nodes as S R / T grows, 9e-7 with 64 at S R / T ~ 1e4).
+//
+// Across radii the table is uniform in ln R over the scene's radius range: the
+// effective radius 2 R1 R2 / (R1 + R2) of a pair lies anywhere in [r_min, r_max] (a
+// pair of two large spheres has r_max), and the bridge varies with the scale S R / T,
+// which is smooth in ln R over any ratio, where a uniform axis in R put all its
+// nodes among the large radii and missed the small ones (17 % short rupture distance
+// at R2/R1 = 100 with 8 nodes). Stored: ln D_rupture and F / R, both slowly varying.
+// By default (`radius_points: 0`) the radius axis is refined (nodes doubled) until
+// the error measured against the source is at most `max_error`.
+//
+// Both directions are interpolated with local cubic (4-point Lagrange) stencils.
+// prepare() measures the error against the source over the whole radius range it was
+// given (every u node and cell centre at every radius cell centre, the end cells also
+// at their quarter points, and every u cell centre at every radius node; the force at
+// the source's gap, where an error of the rupture distance counts too, except within
+// 1 % of rupture, at the same u) and reports it (log and preparation_report()); it
+// warns if the error exceeds max_error.
 #include <memory>
 #include <vector>
 
@@ -31,24 +47,40 @@ class TabulatedBridge : public BridgeModel {
   double measured_force_error() const override { return max_force_error_; }
 
   // Measured against the source in prepare(): largest relative error of the force
-  // (cell centres in u and in radius) and of the rupture distance.
+  // and of the rupture distance over the probes described above.
   double max_force_error() const { return max_force_error_; }
   double max_rupture_error() const { return max_rupture_error_; }
+  int radius_nodes() const { return n_r_; }
+  int points() const { return points_; }
 
  private:
-  double rupture_at(double radius_index_base, double t) const;
+  struct Node {
+    double radius = 0.0;
+    BridgePair pair;               // the source's
+    double log_rupture = 0.0;      // ln D_rupture
+    std::vector<double> force;     // F / R at the u nodes
+  };
+  Node compute_node(double radius) const;
+  void refine_node(Node& node, int count) const;
+  void install(const std::vector<Node>& nodes);
+  void measure();
   double table_force(int k0, double t, double u) const;
 
   std::string source_name_;
   std::string source_options_;
-  int points_ = 64;
-  int radius_points_ = 8;
+  int requested_points_ = 0;  // 0: refined until max_error
+  int points_ = 64;           // u nodes in use (after prepare())
+  int radius_points_ = 0;  // 0: refined until max_error
+  double max_error_ = 1e-7;
   std::unique_ptr<BridgeModel> source_;
   double r_min_ = 0.0, r_max_ = 0.0;
-  int n_r_ = 1;                     // radius nodes actually used
-  std::vector<double> rupture_;     // per radius node
-  std::vector<double> force_;       // [radius node][u node]
+  double log_span_ = 0.0;           // ln(r_max / r_min)
+  int n_r_ = 1;                     // radius nodes in use
+  std::vector<double> log_rupture_; // per radius node
+  std::vector<double> force_;       // [radius node][u node], F / R
   double max_force_error_ = 0.0, max_rupture_error_ = 0.0;
+  double node_force_error_ = 0.0;   // at the radius nodes: the error of the u axis alone
+  double worst_u_ = 0.0, worst_r_ = 0.0;
   std::string report_;
 };
 
