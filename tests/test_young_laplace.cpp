@@ -5,7 +5,9 @@
 // toroidal model for the size of the toroidal approximation's error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
@@ -363,3 +365,112 @@ TEST(CvodeIntegrator, FailuresAreOneSentenceAndNothingIsPrinted) {
 }
 
 }  // namespace
+
+namespace {
+
+// An independent shooting of the exact two-sphere meniscus, written out here: classical
+// RK4 in arc length (units of the smaller radius a), x' = cos psi, y' = sin psi,
+// psi' = S a/T + cos(psi)/y, from the contact circle on sphere 1 (filling angle beta,
+// psi = beta + theta - pi/2) to the first upward crossing of y = b cos(psi + theta),
+// where sphere 2 (radius b, centre x + b sin(psi + theta)) meets the profile with the
+// contact angle; the crossing is located by bisection on the length of the last step.
+struct Shot {
+  double gap = std::numeric_limits<double>::quiet_NaN();  // [a]
+};
+
+Shot shoot(double sigma, double b, double theta, double beta, double h) {
+  auto rhs = [&](const double* u, double* du) {
+    du[0] = std::cos(u[2]);
+    du[1] = std::sin(u[2]);
+    du[2] = sigma + std::cos(u[2]) / u[1];
+  };
+  auto step = [&](const double* u, double dt, double* out) {
+    double k1[3], k2[3], k3[3], k4[3], t[3];
+    rhs(u, k1);
+    for (int i = 0; i < 3; ++i) t[i] = u[i] + 0.5 * dt * k1[i];
+    rhs(t, k2);
+    for (int i = 0; i < 3; ++i) t[i] = u[i] + 0.5 * dt * k2[i];
+    rhs(t, k3);
+    for (int i = 0; i < 3; ++i) t[i] = u[i] + dt * k3[i];
+    rhs(t, k4);
+    for (int i = 0; i < 3; ++i) out[i] = u[i] + dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  };
+  auto g = [&](const double* u) { return u[1] - b * std::cos(u[2] + theta); };
+  double u[3] = {std::cos(beta), std::sin(beta), beta + theta - PI / 2};
+  Shot s;
+  double gprev = g(u);
+  for (long n = 0; n < static_cast<long>(20.0 * (1 + b) / h); ++n) {
+    double v[3];
+    step(u, h, v);
+    if (!(v[1] > 1e-9) || std::fabs(v[2]) > PI) return s;  // pinched or turned over: no bridge
+    const double gv = g(v);
+    if (gprev < 0 && gv >= 0) {
+      double lo = 0, hi = h;
+      for (int it = 0; it < 80; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        step(u, mid, v);
+        (g(v) < 0 ? lo : hi) = mid;
+      }
+      step(u, hi, v);
+      s.gap = v[0] + b * std::sin(v[2] + theta) - 1 - b;
+      return s;
+    }
+    std::copy(v, v + 3, u);
+    gprev = gv;
+  }
+  return s;
+}
+
+}  // namespace
+
+// Issue 12: the cross-check's default must be the exact problem for unequal spheres
+// (it used the effective radius). Against the shooting above: the gap of the meniscus
+// at a given filling angle, the rupture distance (the largest gap of the family) and
+// the force at a gap (the first integral on sphere 1 at the filling angle whose gap it
+// is), R2 = 3 R1, theta = 20 deg, 100 kPa. Measured: 6e-11 (rupture), 1e-10 a (gap),
+// 5e-10 (force).
+TEST(YoungLaplace, DefaultIsTheExactTwoSphereMeniscusAgainstAnIndependentShooting) {
+  const double r1 = R, r2 = 3 * R, S = 100e3, theta = 20 * PI / 180, sigma = S * r1 / T, b = r2 / r1;
+  auto m = make("young-laplace", S, 20, {}, r1, r2);
+  auto* yl = dynamic_cast<const bridge::YoungLaplaceBridge*>(m.get());
+  ASSERT_NE(yl, nullptr);
+  const double h = 2e-4;
+  auto gap = [&](double beta) { return shoot(sigma, b, theta, beta, h).gap; };
+  // The shooting's own accuracy: halving the step changes the gap by < 1e-10 a.
+  EXPECT_NEAR(gap(0.6), shoot(sigma, b, theta, 0.6, h / 2).gap, 1e-10);
+  for (double beta : {0.3, 0.6, 0.9}) EXPECT_NEAR(yl->meniscus(r1, r2, beta).gap / r1, gap(beta), 1e-9) << beta;
+
+  // Rupture distance: the fold, by a scan and golden section on the shooting.
+  const double top = PI / 2 - theta;
+  double best = 0, gbest = -1;
+  for (int i = 1; i < 60; ++i) {
+    const double gi = gap(top * i / 60);
+    if (gi > gbest) gbest = gi, best = top * i / 60;
+  }
+  double lo = best - top / 60, hi = best + top / 60;
+  const double gr = (std::sqrt(5.0) - 1) / 2;
+  for (int it = 0; it < 60; ++it) {
+    const double c = hi - gr * (hi - lo), d = lo + gr * (hi - lo);
+    (gap(c) > gap(d) ? hi : lo) = (gap(c) > gap(d) ? d : c);
+  }
+  const double beta_fold = 0.5 * (lo + hi), rupture = gap(beta_fold) * r1;
+  const BridgePair p = m->pair(r1, r2);
+  EXPECT_NEAR(p.rupture_distance / rupture, 1.0, 1e-8);  // measured 6e-11
+
+  // The force at half the rupture distance: the physical (larger) filling angle.
+  const double D = 0.5 * rupture / r1;
+  double a = beta_fold, c = top * (1 - 1e-9);
+  ASSERT_LT(gap(c), D);
+  for (int it = 0; it < 60; ++it) ((gap(0.5 * (a + c)) > D) ? a : c) = 0.5 * (a + c);
+  const double beta = 0.5 * (a + c);
+  const double force = PI * std::sin(beta) * std::sin(beta) * sigma * T * r1 + 2 * PI * std::sin(beta) * std::sin(beta + theta) * T * r1;
+  const BridgeState s = m->evaluate(p, D * r1);
+  EXPECT_NEAR(s.force / force, 1.0, 1e-8);  // measured 5e-10
+  EXPECT_NEAR(s.filling_angle_1 / beta, 1.0, 1e-8);
+
+  // The paper's effective radius is a different problem: 0.2 % off here.
+  auto eff = make("young-laplace", S, 20, {"radius_rule=effective"}, r1, r2);
+  EXPECT_GT(std::fabs(eff->rupture_distance(r1, r2) / p.rupture_distance - 1), 1e-4);
+  const PluginInfo& info = Registry::global().info("bridge", "young-laplace");
+  EXPECT_EQ(parse_parameter_overrides(info.parameters, {}, "--set").choice("radius_rule"), "exact");
+}

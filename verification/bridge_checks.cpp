@@ -21,6 +21,13 @@ constexpr double T = 0.073;     // N/m, paper Table 1
 constexpr double R = 1e-5;      // m, paper Fig. 3
 const std::vector<double> paper_suctions = {20e3, 50e3, 100e3, 200e3, 300e3, 700e3};
 
+std::string sci(double x) {
+  std::ostringstream os;
+  os.precision(3);
+  os << x;
+  return os.str();
+}
+
 std::string pct(double x) {
   std::ostringstream os;
   os.precision(3);
@@ -235,7 +242,7 @@ void tabulated_error(Suite& suite) {
   }
   suite.check_below("bridge.tabulated.max-error-vs-source", worst, 1e-6, "relative",
                     "default resolution (refined to max_error 1e-7) over 0.009-0.011 mm, 20-700 kPa, 101 gaps per "
-                    "radius; largest error reported by the table itself: " + std::to_string(reported));
+                    "radius; largest error reported by the table itself: " + sci(reported));
 
   // A polydisperse scene: radii R to 100 R. Pairs (R, r) and (r, r) cover effective
   // radii from R to 100 R (the (R, 100 R) pair's is 1.98 R).
@@ -263,7 +270,7 @@ void tabulated_error(Suite& suite) {
                     "(R, r) and (r, r) across the range");
   suite.check_below("bridge.tabulated.polydisperse-force-vs-source", worst_f, 1e-6, "relative",
                     "same pairs, 51 gaps from 0 to 0.99 D_rup; largest force error the tables logged: " +
-                        std::to_string(logged));
+                        sci(logged));
 }
 
 }  // namespace

@@ -26,7 +26,8 @@ std::vector<ParameterSpec> ToroidalBridge::parameters() {
                      "half-filling-angle iteration of Appendix 1, kept inside the bracket of the physical bridge"),
       ParameterSpec::choice("radius_rule", {"effective", "exact"})
           .defaults_to("effective")
-          .described("effective: both spheres of radius 2 R1 R2/(R1+R2) (paper); exact: the two-sphere toroid"),
+          .described("effective (default): both spheres of radius 2 R1 R2/(R1+R2), the paper's rule; exact: the "
+                     "two-sphere toroid"),
       ParameterSpec::real("tolerance", "1")
           .defaults_to(1e-12)
           .at_least(1e-14)

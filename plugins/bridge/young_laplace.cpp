@@ -251,14 +251,16 @@ void extend_branch_end(const GapOfFillingAngle& gap, SolutionBranch& br, double 
 }  // namespace
 
 std::string YoungLaplaceBridge::summary() {
-  return "exact axisymmetric meniscus (Young-Laplace profile by CVODE), gorge-method force Eq. (3)";
+  return "exact axisymmetric meniscus between the two real spheres by default (Young-Laplace profile by CVODE), "
+         "gorge-method force Eq. (3)";
 }
 
 std::vector<ParameterSpec> YoungLaplaceBridge::parameters() {
   return {
-      ParameterSpec::choice("radius_rule", {"effective", "exact"})
-          .defaults_to("effective")
-          .described("effective: both spheres of radius 2 R1 R2/(R1+R2) (paper); exact: the two real spheres"),
+      ParameterSpec::choice("radius_rule", {"exact", "effective"})
+          .defaults_to("exact")
+          .described("exact (default): the meniscus between the two real spheres, the cross-check's exact problem; "
+                     "effective: both spheres of radius 2 R1 R2/(R1+R2), the paper's simplification"),
       ParameterSpec::real("tolerance", "1")
           .defaults_to(1e-10)
           .above(0)
@@ -370,6 +372,9 @@ BridgeState YoungLaplaceBridge::evaluate(const BridgePair& p, double gap) const 
     return none;
   }
   const YoungLaplaceMeniscus m = meniscus_at(p, gap);
+  if (!m.converged)
+    throw BridgeError("the young-laplace bridge's root finder did not converge at gap " + num(gap) +
+                      " m in 200 profiles; an unconverged bridge is never returned");
   // Accuracy of the integration: the first integral must be the same at both ends
   // and at the neck of an exact profile.
   const double ref = m.has_neck ? m.force_neck : m.force;

@@ -1,6 +1,10 @@
 #pragma once
 // `young-laplace`: the exact axisymmetric meniscus at constant suction, the
-// cross-check of the toroidal model. The meridian profile solves the Young-Laplace
+// cross-check of the toroidal model. By default (`radius_rule: exact`) it solves the
+// exact problem, the meniscus between the two real spheres; `radius_rule: effective`
+// replaces both by the paper's 2 R1 R2 / (R1 + R2) (measured at 100 kPa: 0.01 %
+// off in rupture distance for the paper's widest pair 0.009/0.011 mm, 0.4 % and 1 %
+// in contact force at R2/R1 = 10). The meridian profile solves the Young-Laplace
 // equation S = T (psi' - cos(psi)/y) (Eq. (2) with both curvatures exact instead of
 // a circular arc), integrated in arc length by CVODE from the contact circle on the
 // smaller sphere until a sphere of the other radius, centred on the axis, meets it
@@ -68,7 +72,7 @@ class YoungLaplaceBridge : public BridgeModel {
   void model_radii(double r1, double r2, double& a, double& b) const;
   void require_prepared(const char* what) const;
 
-  bool effective_rule_ = true;
+  bool effective_rule_ = false;
   double rel_tol_ = 1e-10;
   int scan_points_ = 48;
   long max_steps_ = 100000;
