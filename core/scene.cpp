@@ -109,7 +109,9 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
       df.hi[a] = g.hi[a];
     }
     out.full_radius = std::move(g.full_radius);
-    bridge_radii = {0.5 * gp.real("diameter_min"), 0.5 * gp.real("diameter_max")};
+    // The bridge model is prepared for every radius a stage meets: radius expansion
+    // grows the radii from initial_scale x full size (and may act with bridges).
+    bridge_radii = {0.5 * gp.real("initial_scale") * gp.real("diameter_min"), 0.5 * gp.real("diameter_max")};
     out.resolved["particles"]["generate"] = to_yaml(gp);
   } else {
     const ParameterSet pp = parse_parameters(particles_parameters(), psec, f.path(), "particles");

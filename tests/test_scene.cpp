@@ -2,12 +2,14 @@
 // builds only what the scene names.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "anchor.hpp"
 #include "pendular/error.hpp"
 #include "pendular/lammps_data.hpp"
+#include "pendular/runner.hpp"
 #include "pendular/scene.hpp"
 
 using namespace pendular;
@@ -91,4 +93,29 @@ TEST(SceneBuilder, RefusesBadInputNamingWhere) {
   EXPECT_NE(error_of("particles: {data_file: missing.data}\n").find("missing.data"), std::string::npos);
   EXPECT_NE(error_of("material: {}\n").find("particles.data_file is required"), std::string::npos);
   EXPECT_NE(error_of("particles: {data_file: p.data}\nthreads: -1\n").find("threads = '-1'"), std::string::npos);
+}
+
+// Issue 12: radius-expansion with bridges: true failed at its first step ("effective
+// radius outside the table's range"): the table covered the full-size radii only,
+// while the stage grows them from initial_scale x full size.
+TEST(SceneBuilder, BridgesActWhileTheRadiiGrowFromTheInitialScale) {
+  const std::string yaml =
+      "particles:\n  generate: {count: 60, solid_fraction: 0.4, initial_scale: 0.6, seed: 3}\n"
+      "bridge: {model: tabulated}\ncapillary: {suction: 20 kPa}\nthreads: 1\n"
+      "stages:\n  - {type: radius-expansion, growth_steps: 300, update_interval: 50, relax_steps: 50, bridges: true}\n"
+      "output: {sample_interval: 100, checkpoint_seconds: 0, checkpoint_interval: 0}\n";
+  const std::string path = write("grow.yaml", yaml);
+  auto s = build_scene(SceneFile::load(path), run_sections());
+  ASSERT_TRUE(s.simulation->wet());
+  // Every pair the stage meets, from the smallest reduced radius to the largest full one.
+  const auto& fr = s.full_radius;
+  const double r_lo = 0.6 * *std::min_element(fr.begin(), fr.end()), r_hi = *std::max_element(fr.begin(), fr.end());
+  EXPECT_NO_THROW(s.simulation->bridge_model()->pair(r_lo, r_lo));
+  EXPECT_NO_THROW(s.simulation->bridge_model()->pair(r_hi, r_hi));
+  EXPECT_NO_THROW(s.simulation->set_bridges_active(true));
+  // And the stage itself, end to end.
+  RunOptions o;
+  o.config = path;
+  o.out_dir = (dir / "grow").string();
+  EXPECT_TRUE(run_scene(o));
 }

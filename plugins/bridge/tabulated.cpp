@@ -8,6 +8,7 @@
 
 #include "pendular/error.hpp"
 #include "pendular/registry.hpp"
+#include "solution_branch.hpp"
 
 namespace pendular::bridge {
 
@@ -113,7 +114,7 @@ TabulatedBridge::Node TabulatedBridge::compute_node(double R) const {
   n.pair = source_->pair(R, R);
   if (!(n.pair.rupture_distance > 0.0) || !std::isfinite(n.pair.rupture_distance))
     throw BridgeError("tabulated: the source " + source_name_ + " gave rupture distance " +
-                      std::to_string(n.pair.rupture_distance) + " m for radius " + std::to_string(R) +
+                      num(n.pair.rupture_distance) + " m for radius " + num(R) +
                       " m; a table needs a positive one");
   n.log_rupture = std::log(n.pair.rupture_distance);
   refine_node(n, points_);
@@ -137,7 +138,7 @@ void TabulatedBridge::refine_node(Node& n, int count) const {
     // A table must not carry a value its source could not compute.
     if (!s.converged || !std::isfinite(s.force))
       throw BridgeError("tabulated: the source " + source_name_ + " did not converge at radius " +
-                        std::to_string(n.radius) + " m, gap " + std::to_string(gap) +
+                        num(n.radius) + " m, gap " + num(gap) +
                         " m; the table refuses an unconverged value");
     f[j] = s.force / n.radius;
   }
@@ -266,9 +267,8 @@ void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& r
 BridgePair TabulatedBridge::pair(double r1, double r2) const {
   const double R = 2.0 * r1 * r2 / (r1 + r2);
   if (!(R >= r_min_ * (1 - 1e-12) && R <= r_max_ * (1 + 1e-12)))
-    throw BridgeError("tabulated: effective radius " + std::to_string(R) + " m lies outside the table's range [" +
-                      std::to_string(r_min_) + ", " + std::to_string(r_max_) +
-                      "] m; the table covers the radius range given to prepare()");
+    throw BridgeError("tabulated: effective radius " + num(R) + " m lies outside the table's range [" + num(r_min_) +
+                      ", " + num(r_max_) + "] m; the table covers the radius range given to prepare()");
   BridgePair p;
   p.r1 = r1;
   p.r2 = r2;
