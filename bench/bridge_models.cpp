@@ -56,7 +56,9 @@ Accuracy accuracy_vs_young_laplace(const std::string& name, const std::vector<st
 
 void BM_force(benchmark::State& state, std::string name, std::vector<std::string> sets) {
   pendular::builtin_plugins_anchor();
-  pendular::setup_logging("warn");  // stderr: stdout carries the JSON report
+  // stderr: stdout carries the JSON report. Errors only: the coarse tables below
+  // warn, as they should, that they miss the default max_error.
+  pendular::setup_logging("error");
   // Google Benchmark calls this function several times; measure the accuracy once.
   static std::map<std::string, Accuracy> cache;
   std::string key = name;
@@ -83,7 +85,7 @@ void BM_force(benchmark::State& state, std::string name, std::vector<std::string
 // source over 200 effective radii spread over the range, and what the table logged.
 void BM_force_polydisperse(benchmark::State& state, std::vector<std::string> sets) {
   pendular::builtin_plugins_anchor();
-  pendular::setup_logging("warn");
+  pendular::setup_logging("error");
   const auto& reg = pendular::Registry::global();
   const double S = 100e3, ratio = 100.0;
   auto m = reg.create<BridgeModel>("tabulated",
