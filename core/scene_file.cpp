@@ -4,12 +4,91 @@
 #include <fstream>
 #include <numbers>
 
+#include <spdlog/spdlog.h>
+
 #include "pendular/error.hpp"
 #include "pendular/plugin_loader.hpp"
 
 namespace pendular {
+namespace {
 
-SceneFile SceneFile::load(const std::string& path) {
+// The model a slot names: `bridge: none` or `bridge: {model: none, ...}`; "" otherwise.
+std::string model_of(const YAML::Node& n) {
+  if (!n) return "";
+  if (n.IsScalar()) return n.Scalar();
+  if (n.IsMap() && n["model"] && n["model"].IsScalar()) return n["model"].Scalar();
+  return "";
+}
+
+std::vector<std::string> parameter_keys(const YAML::Node& n) {
+  std::vector<std::string> keys;
+  if (n && n.IsMap())
+    for (const auto& kv : n)
+      if (kv.first.as<std::string>() != "model") keys.push_back(kv.first.as<std::string>());
+  return keys;
+}
+
+void log_model_reset(const std::string& origin, const std::string& slot, const std::string& from, const std::string& to,
+                     const std::vector<std::string>& dropped) {
+  std::string list;
+  for (const auto& d : dropped) list += (list.empty() ? "" : ", ") + d;
+  spdlog::info("{}: {} changes model from '{}' to '{}': its parameters restart from the defaults of '{}'{}", origin, slot,
+               from, to, to, list.empty() ? std::string() : " (dropped: " + list + ")");
+}
+
+// A relative path written in a file in `from` as seen from `to` (absolute if `to` is empty).
+std::string rebased(const std::string& p, const std::filesystem::path& from, const std::filesystem::path& to) {
+  namespace fs = std::filesystem;
+  if (p.empty() || fs::path(p).is_absolute()) return p;
+  const fs::path abs = fs::absolute(from / p).lexically_normal();
+  if (to.empty()) return abs.string();
+  const fs::path rel = abs.lexically_relative(fs::absolute(to).lexically_normal());
+  return rel.empty() ? abs.string() : rel.string();
+}
+
+// The scene's own relative paths (particles.data_file, plugins[i]) rewritten.
+void rebase_paths(YAML::Node root, const std::filesystem::path& from, const std::filesystem::path& to) {
+  if (YAML::Node particles = root["particles"]; particles && particles.IsMap()) {
+    if (YAML::Node d = particles["data_file"]; d && d.IsScalar()) particles["data_file"] = rebased(d.Scalar(), from, to);
+  }
+  if (YAML::Node plugins = root["plugins"]; plugins && plugins.IsSequence()) {
+    for (size_t i = 0; i < plugins.size(); ++i)
+      if (plugins[i].IsScalar()) plugins[i] = rebased(plugins[i].Scalar(), from, to);
+  }
+}
+
+// Deep merge of `over` into `base` (both maps). `where` names `over`'s file for the log.
+void merge_into(YAML::Node base, const YAML::Node& over, const std::string& where, const std::string& prefix) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node value = kv.second;
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (value.IsNull()) {
+      base.remove(key);  // `capillary: ~` removes what the base set
+      continue;
+    }
+    YAML::Node old = base[key];
+    if (old && old.IsMap() && value.IsMap()) {
+      const std::string old_model = model_of(old), new_model = model_of(value);
+      if (new_model.empty() || new_model == old_model) {
+        merge_into(old, value, where, path);
+        continue;
+      }
+    }
+    if (old) {
+      const std::string old_model = model_of(old), new_model = model_of(value);
+      if (old.IsMap() && !old_model.empty() && !new_model.empty() && old_model != new_model)
+        log_model_reset(where, path, old_model, new_model, parameter_keys(old));
+    }
+    base[key] = value;
+  }
+}
+
+}  // namespace
+
+SceneFile SceneFile::load(const std::string& path) { return load(path, {}); }
+
+SceneFile SceneFile::load(const std::string& path, const std::vector<std::string>& chain) {
   std::ifstream in(path);
   if (!in) throw InputError("scene file '" + path + "' cannot be read; give the path of a YAML file.");
   SceneFile f;
@@ -22,7 +101,49 @@ SceneFile SceneFile::load(const std::string& path) {
   }
   if (!f.root_.IsMap())
     throw InputError(path + ": the top level must be a map of sections (bridge:, capillary:, ...).");
+  f.compose(chain);
   return f;
+}
+
+void SceneFile::compose(std::vector<std::string> chain) {
+  namespace fs = std::filesystem;
+  const std::string self = fs::weakly_canonical(fs::absolute(path_)).string();
+  chain.push_back(self);
+  if (const YAML::Node b = root_["base"]) {
+    const std::string where = path_ + ":" + std::to_string(b.Mark().line + 1) + ": base";
+    if (!b.IsScalar() || b.Scalar().empty())
+      throw InputError(where + " must be the path of another scene file (relative to this one).");
+    const fs::path dir = fs::path(path_).parent_path();
+    fs::path base_path(b.Scalar());
+    if (base_path.is_relative()) base_path = dir / base_path;
+    const std::string canonical = fs::weakly_canonical(fs::absolute(base_path)).string();
+    for (const auto& c : chain)
+      if (c == canonical) {
+        std::string cycle;
+        for (const auto& x : chain) cycle += fs::path(x).filename().string() + " -> ";
+        throw InputError(where + " = " + b.Scalar() + " makes a cycle (" + cycle + fs::path(canonical).filename().string() +
+                         "); allowed: a chain of bases that ends in a file without base:.");
+      }
+    if (!fs::exists(base_path))
+      throw InputError(where + " = " + b.Scalar() + ": " + base_path.string() +
+                       " does not exist; allowed: the path of a scene file, relative to " + path_ + ".");
+    SceneFile base = load(base_path.string(), chain);
+    rebase_paths(base.root_, base_path.parent_path(), dir);
+    const YAML::Node own_set = root_["set"];
+    root_.remove("set");
+    root_.remove("base");
+    merge_into(base.root_, root_, path_, "");
+    root_ = base.root_;
+    if (own_set) root_["set"] = own_set;
+  }
+  if (const YAML::Node s = root_["set"]) {
+    const std::string where = path_ + ":" + std::to_string(s.Mark().line + 1) + ": set";
+    if (!s.IsMap()) throw InputError(where + " must be a map of path.to.key: value (applied as --set).");
+    root_.remove("set");
+    for (const auto& kv : s)
+      set_value(kv.first.as<std::string>(), kv.second,
+                path_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": set." + kv.first.as<std::string>());
+  }
 }
 
 void SceneFile::require_known_keys(const std::vector<std::string>& allowed) const {
@@ -42,13 +163,31 @@ void SceneFile::set(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set '" + assignment + "' is refused; expected path.to.key=value.");
-  const std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  const std::string origin = "--set '" + assignment + "'";
+  YAML::Node value;
+  const auto first = text.find_first_not_of(" \t");
+  if (first != std::string::npos && (text[first] == '{' || text[first] == '[')) {
+    // A whole section or list as a YAML flow value: bridge={model: toroidal, solver: paper}.
+    try {
+      value = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw InputError(origin + " is refused: the value is not a well-formed YAML flow value (" + e.msg +
+                       "); allowed: a scalar, {key: value, ...} or [a, b, ...].");
+    }
+  } else {
+    value = YAML::Node(text);
+  }
+  set_value(path, value, origin);
+}
+
+void SceneFile::set_value(const std::string& path, const YAML::Node& value, const std::string& origin) {
   std::vector<std::string> keys;
   size_t start = 0;
   for (size_t dot; (dot = path.find('.', start)) != std::string::npos; start = dot + 1) keys.push_back(path.substr(start, dot - start));
   keys.push_back(path.substr(start));
   for (const auto& k : keys)
-    if (k.empty()) throw InputError("--set '" + assignment + "' is refused; expected path.to.key=value.");
+    if (k.empty()) throw InputError(origin + " is refused; expected path.to.key=value.");
   // yaml-cpp nodes are handles: walk down, creating maps where a key is missing. A
   // key that is a number indexes a list (stages.2.max_axial_strain=0.1).
   auto is_index = [](const std::string& k) { return k.find_first_not_of("0123456789") == std::string::npos; };
@@ -58,7 +197,7 @@ void SceneFile::set(const std::string& assignment) {
     const bool last = i + 1 == keys.size();
     if (here.IsSequence()) {
       if (!is_index(keys[i]) || std::stoul(keys[i]) >= here.size())
-        throw InputError("--set '" + assignment + "' is refused: " + (i ? keys[i - 1] : std::string("the scene")) +
+        throw InputError(origin + " is refused: " + (i ? keys[i - 1] : std::string("the scene")) +
                          " is a list of " + std::to_string(here.size()) + " in " + path_ + "; allowed: an index 0.." +
                          std::to_string(here.size() ? here.size() - 1 : 0) + " in place of '" + keys[i] + "'.");
       const size_t k = std::stoul(keys[i]);
@@ -71,16 +210,46 @@ void SceneFile::set(const std::string& assignment) {
     }
     if (last) break;
     YAML::Node next = here[keys[i]];
+    if (next && next.IsScalar() && keys[i + 1] == "model") {
+      // `bridge: none` given as a name: bridge.model=... turns it into a slot map.
+      const std::string name = next.Scalar();
+      here[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      next = here[keys[i]];
+      next["model"] = name;
+    }
     if (next && !next.IsMap() && !next.IsSequence())
-      throw InputError("--set '" + assignment + "' is refused: " + keys[i] + " is not a map in " + path_ + ".");
+      throw InputError(origin + " is refused: " + keys[i] + " is not a map in " + path_ + ".");
     if (!next) {
       here[keys[i]] = YAML::Node(YAML::NodeType::Map);
       next = here[keys[i]];
     }
     chain.push_back(next);
   }
-  chain.back()[keys.back()] = value;
+  YAML::Node parent = chain.back();
+  const std::string& key = keys.back();
+  if (key == "model" && keys.size() > 1 && value.IsScalar()) {
+    // A model slot given another model: its parameters belong to the old model, so the
+    // section restarts from the new model's defaults.
+    const std::string slot = path.substr(0, path.size() - 6);
+    const YAML::Node old = parent["model"];
+    if (old && old.IsScalar() && old.Scalar() != value.Scalar()) {
+      std::vector<std::string> dropped;
+      for (const auto& kv : parent)
+        if (kv.first.as<std::string>() != "model") dropped.push_back(kv.first.as<std::string>());
+      for (const auto& d : dropped) parent.remove(d);
+      log_model_reset(origin, slot, old.Scalar(), value.Scalar(), dropped);
+    }
+    parent["model"] = value;
+    return;
+  }
+  const YAML::Node old = parent[key];
+  const std::string old_model = model_of(old), new_model = model_of(value);
+  if (old && old.IsMap() && !old_model.empty() && !new_model.empty() && old_model != new_model)
+    log_model_reset(origin, path, old_model, new_model, parameter_keys(old));
+  parent[key] = value;
 }
+
+void SceneFile::make_paths_absolute() { rebase_paths(root_, std::filesystem::path(path_).parent_path(), ""); }
 
 std::vector<std::string> SceneFile::load_plugins() const {
   std::vector<std::string> names;

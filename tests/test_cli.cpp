@@ -98,20 +98,15 @@ TEST(Cli, EveryShippedConfigPassesCheckAndCheckWritesNothing) {
     EXPECT_NE(r.out.find("stages:"), std::string::npos) << entry.path() << ": no resolved config printed";
     ++checked;
   }
-  EXPECT_GE(checked, 16);  // quickstart, quickstart-dry, 14 paper runs
+  EXPECT_GE(checked, 18);  // quickstart, quickstart-dry, 14 paper runs, their two bases
   EXPECT_FALSE(fs::exists(out)) << "--check wrote " << out;
 }
 
 TEST(Cli, CheckRefusesABadStageParameterLikeTheRunWould) {
   namespace fs = std::filesystem;
-  const fs::path cfg = fs::temp_directory_path() / ("pendular_check_bad_" + std::to_string(::getpid()) + ".yaml");
-  {
-    std::ifstream in(fs::path(PENDULAR_SOURCE_DIR) / "configs" / "quickstart-dry.yaml");
-    std::ofstream o(cfg);
-    o << in.rdbuf();
-  }
+  // quickstart-dry.yaml composes quickstart.yaml: the stages come from its base.
+  const fs::path cfg = fs::path(PENDULAR_SOURCE_DIR) / "configs" / "quickstart-dry.yaml";
   const auto r = run_pendular("run " + cfg.string() + " --check --set stages.2.strain_rate=-1");
-  fs::remove(cfg);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("strain_rate"), std::string::npos) << r.err;
 }

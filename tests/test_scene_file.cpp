@@ -109,3 +109,95 @@ TEST(SceneFile, CommandLineOverridesIndexLists) {
   }
   EXPECT_THROW(f.set("stages.x.friction=0.5"), InputError);
 }
+
+// Composition: base chains, cycles, model slots, null removal, set:, relative paths.
+TEST(SceneFileComposition, BaseChainDeepMergesRelativeToEachFile) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pendular_compose_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "sub" / "deeper");
+  std::ofstream(dir / "sub" / "deeper" / "root.yaml")
+      << "particles:\n  data_file: packing.data\nmaterial:\n  density: 2500 kg/m^3\n  friction: 0.5\nthreads: 2\n"
+         "stages:\n  - {type: radius-expansion, friction: 0.0}\n  - {type: triaxial-compression}\n";
+  std::ofstream(dir / "sub" / "middle.yaml") << "base: deeper/root.yaml\nmaterial:\n  friction: 0.3\n";
+  std::ofstream(dir / "top.yaml") << "base: sub/middle.yaml\nmaterial:\n  restitution: 0.4\nthreads: 1\n"
+                                     "set:\n  stages.0.friction: 0.9\n";
+  const auto f = SceneFile::load((dir / "top.yaml").string());
+  EXPECT_FALSE(f.has("base"));
+  EXPECT_FALSE(f.has("set"));
+  EXPECT_EQ(f.section("material")["density"].as<std::string>(), "2500 kg/m^3");  // from root
+  EXPECT_EQ(f.section("material")["friction"].as<double>(), 0.3);                 // middle over root
+  EXPECT_EQ(f.section("material")["restitution"].as<double>(), 0.4);              // top's own
+  EXPECT_EQ(f.section("threads").as<int>(), 1);
+  EXPECT_EQ(f.section("stages")[0]["friction"].as<double>(), 0.9);  // set: indexes the base's list
+  EXPECT_EQ(f.section("stages").size(), 2u);
+  // The base's data file stays where the base said it is.
+  EXPECT_EQ(f.section("particles")["data_file"].as<std::string>(), "sub/deeper/packing.data");
+  auto g = f;
+  g.make_paths_absolute();
+  EXPECT_EQ(g.section("particles")["data_file"].as<std::string>(),
+            (std::filesystem::absolute(dir) / "sub" / "deeper" / "packing.data").lexically_normal().string());
+}
+
+TEST(SceneFileComposition, CyclesAndMissingBasesAreRefusedWithTheLine) {
+  write("cycle-a.yaml", "threads: 1\nbase: cycle-b.yaml\n");
+  const auto b = write("cycle-b.yaml", "base: cycle-a.yaml\n");
+  const std::string e = error_of([&] { SceneFile::load(b); });
+  EXPECT_NE(e.find("cycle-a.yaml:2: base = cycle-b.yaml makes a cycle (cycle-b.yaml -> cycle-a.yaml -> cycle-b.yaml)"),
+            std::string::npos)
+      << e;
+  const auto self = write("self.yaml", "base: self.yaml\n");
+  EXPECT_NE(error_of([&] { SceneFile::load(self); }).find("makes a cycle"), std::string::npos);
+  const auto missing = write("missing.yaml", "\nbase: nowhere.yaml\n");
+  const std::string m = error_of([&] { SceneFile::load(missing); });
+  EXPECT_NE(m.find("missing.yaml:2: base = nowhere.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("does not exist"), std::string::npos) << m;
+  EXPECT_NE(error_of([&] { SceneFile::load(write("list-base.yaml", "base: [a, b]\n")); }).find("must be the path"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { SceneFile::load(write("set-list2.yaml", "set: [a]\n")); }).find("set-list2.yaml:1: set must be a map"),
+            std::string::npos);
+}
+
+TEST(SceneFileComposition, AnotherModelInASlotStartsFromItsDefaults) {
+  const auto base = write("slot-base.yaml",
+                          "bridge:\n  model: tabulated\n  source: toroidal\n  points: 16\ncapillary:\n  suction: 20 kPa\n"
+                          "contact:\n  model: hertz-mindlin\n  damping: liggghts\n");
+  // Same model: merged key by key. Another model: the section is replaced. ~ removes.
+  const auto same = SceneFile::load(write("slot-same.yaml", "base: slot-base.yaml\nbridge:\n  model: tabulated\n  points: 64\n"));
+  EXPECT_EQ(same.section("bridge")["source"].as<std::string>(), "toroidal");
+  EXPECT_EQ(same.section("bridge")["points"].as<int>(), 64);
+  const auto other = SceneFile::load(write("slot-other.yaml", "base: slot-base.yaml\nbridge:\n  model: toroidal\n  solver: paper\n"
+                                                                 "contact: linear\ncapillary: ~\n"));
+  EXPECT_EQ(other.section("bridge")["model"].as<std::string>(), "toroidal");
+  EXPECT_EQ(other.section("bridge")["solver"].as<std::string>(), "paper");
+  EXPECT_FALSE(other.section("bridge")["source"]);
+  EXPECT_FALSE(other.section("bridge")["points"]);
+  EXPECT_EQ(other.section("contact").as<std::string>(), "linear");
+  EXPECT_FALSE(other.has("capillary"));
+  (void)base;
+}
+
+TEST(SceneFileComposition, SetFormsForAModelSlot) {
+  const std::string text = "bridge:\n  model: tabulated\n  source: toroidal\n  points: 16\n";
+  auto a = SceneFile::load(write("set-a.yaml", text));
+  a.set("bridge.model=none");
+  EXPECT_EQ(a.section("bridge")["model"].as<std::string>(), "none");
+  EXPECT_EQ(a.section("bridge").size(), 1u);  // source and points dropped
+  auto same = SceneFile::load(write("set-same.yaml", text));
+  same.set("bridge.model=tabulated");  // the same model keeps its parameters
+  EXPECT_EQ(same.section("bridge")["points"].as<int>(), 16);
+  auto b = SceneFile::load(write("set-b.yaml", text));
+  b.set("bridge=none");
+  EXPECT_EQ(b.section("bridge").as<std::string>(), "none");
+  b.set("bridge.model=toroidal");  // a model given by name becomes a slot map
+  EXPECT_EQ(b.section("bridge")["model"].as<std::string>(), "toroidal");
+  auto c = SceneFile::load(write("set-c.yaml", text));
+  c.set("bridge={model: toroidal, solver: paper}");
+  EXPECT_EQ(c.section("bridge")["model"].as<std::string>(), "toroidal");
+  EXPECT_EQ(c.section("bridge")["solver"].as<std::string>(), "paper");
+  EXPECT_FALSE(c.section("bridge")["source"]);
+  c.set("statistics=[fabric, sff]");
+  EXPECT_EQ(c.section("statistics").size(), 2u);
+  const std::string e = error_of([&] { c.set("bridge={model: toroidal"); });
+  EXPECT_NE(e.find("--set 'bridge={model: toroidal' is refused: the value is not a well-formed YAML flow value"),
+            std::string::npos)
+      << e;
+}

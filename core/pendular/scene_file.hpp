@@ -2,6 +2,15 @@
 // A scene's YAML file: parsed once, with errors that name the file and line, a check
 // of its top-level keys, and the `plugins: [lib.so, ...]` list that loads plugin
 // libraries before anything is created from the registry.
+//
+// Composition: `base: other.yaml` (relative to the file; chains allowed, cycles
+// refused) starts the scene from another file, deep-merged: maps merge key by key, a
+// list or a scalar replaces, a null (`capillary: ~`) removes the key, and a model slot
+// (a section with `model:`, or a model name as a scalar) given another model replaces
+// the whole section, so the new model starts from its defaults. Relative paths of the
+// base (particles.data_file, plugins) stay relative to the base's folder. After the
+// merge, `set: {path.to.key: value, ...}` applies overrides exactly as `--set` does
+// (e.g. into a list: `stages.0.friction: 0.9`). `base` and `set` are gone from root().
 #include <yaml-cpp/yaml.h>
 
 #include <string>
@@ -28,14 +37,30 @@ class SceneFile {
   void require_known_keys(const std::vector<std::string>& allowed) const;
 
   // Applies a command-line override `path.to.key=value` (`--set`): creates the maps on
-  // the way if needed. Throws InputError for a malformed assignment.
+  // the way if needed. A value starting with { or [ is a YAML flow value (a whole
+  // section: `bridge={model: toroidal, solver: paper}`). Setting a model slot to
+  // another model (`bridge.model=none`, `bridge=none`, `bridge={model: ...}`) replaces
+  // the slot's parameters by the new model's defaults and says so in the log. Throws
+  // InputError for a malformed assignment, naming the flag and its text.
   void set(const std::string& assignment);
+
+  // The same for a value already parsed: `origin` names it in errors and in the log
+  // (e.g. "--set 'bridge=none'" or "study.yaml:4: set.bridge").
+  void set_value(const std::string& path, const YAML::Node& value, const std::string& origin);
+
+  // Rewrites the relative paths the scene holds (particles.data_file, plugins) as
+  // absolute ones, so that root() can be written to a file in another folder.
+  void make_paths_absolute();
 
   // Loads every library listed under `plugins:` (paths relative to the file's
   // folder unless absolute). Returns the registered "kind/name" entries.
   std::vector<std::string> load_plugins() const;
 
  private:
+  static SceneFile load(const std::string& path, const std::vector<std::string>& chain);
+  // Composition (see above): merges the `base:` chain under root_ and applies `set:`.
+  void compose(std::vector<std::string> chain);
+
   std::string path_;
   YAML::Node root_;
 };
