@@ -12,5 +12,6 @@ Command add_bridge_command(CLI::App& app);
 Command add_verify_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
 Command add_sff_command(CLI::App& app);
+Command add_study_command(CLI::App& app);
 
 }  // namespace pendular::app

@@ -1,4 +1,4 @@
-// pendular: the single program. Subcommands: run, bridge, verify, sff, plugins.
+// pendular: the single program. Subcommands: run, bridge, verify, sff, plugins, study.
 #include <spdlog/spdlog.h>
 
 #include <iostream>
@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   add(&pendular::app::add_bridge_command);
   add(&pendular::app::add_verify_command);
   add(&pendular::app::add_sff_command);
+  add(&pendular::app::add_study_command);
 
   try {
     app.parse(argc, argv);

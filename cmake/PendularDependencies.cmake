@@ -21,3 +21,15 @@ if(NOT CLI11_FOUND)
   add_library(CLI11::CLI11 INTERFACE IMPORTED)
   target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
 endif()
+
+# MPI (Debian libopenmpi-dev + openmpi-bin) for `pendular study --mpi`: built in when
+# found; without it the build is complete and --mpi says it is not built in.
+option(PENDULAR_WITH_MPI "Build `pendular study --mpi` when MPI is found" ON)
+if(PENDULAR_WITH_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(MPI_C_FOUND)
+  message(STATUS "MPI found (${MPI_C_LIBRARIES}): pendular study --mpi built in; mpiexec: ${MPIEXEC_EXECUTABLE}")
+else()
+  message(STATUS "MPI not found or disabled: pendular study --mpi is not built in")
+endif()

@@ -25,6 +25,10 @@ add_library(pendular SHARED
   packing_generator.cpp
   scene.cpp
   cvode.cpp
+  study_file.cpp
+  study_collation.cpp
+  study_runner.cpp
+  mpi_world.cpp
 )
 add_library(Pendular::pendular ALIAS pendular)
 target_include_directories(pendular PUBLIC
@@ -34,3 +38,7 @@ target_link_libraries(pendular
   PUBLIC yaml-cpp OpenMP::OpenMP_CXX
   PRIVATE spdlog::spdlog GSL::gsl pendular_sundials nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 set_target_properties(pendular PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+if(MPI_C_FOUND)
+  target_link_libraries(pendular PRIVATE MPI::MPI_C)
+  set_source_files_properties(mpi_world.cpp PROPERTIES COMPILE_DEFINITIONS PENDULAR_HAVE_MPI)
+endif()

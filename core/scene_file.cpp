@@ -181,7 +181,10 @@ void SceneFile::set(const std::string& assignment) {
   set_value(path, value, origin);
 }
 
-void SceneFile::set_value(const std::string& path, const YAML::Node& value, const std::string& origin) {
+void SceneFile::set_value(const std::string& path, const YAML::Node& given, const std::string& origin) {
+  // A copy: assigning a yaml-cpp handle shares the node, and later overrides below it
+  // would write through into the caller's value.
+  const YAML::Node value = YAML::Clone(given);
   std::vector<std::string> keys;
   size_t start = 0;
   for (size_t dot; (dot = path.find('.', start)) != std::string::npos; start = dot + 1) keys.push_back(path.substr(start, dot - start));

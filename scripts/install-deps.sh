@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libsundials-dev libgsl-dev libyaml-cpp-dev libspdlog-dev
   libgtest-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev
   python3 python3-matplotlib
+  openmpi-bin libopenmpi-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,390 @@
+#include "pendular/study_collation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "pendular/checkpoint.hpp"
+#include "pendular/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pendular {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::stringstream ss(line);
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.8g", v);
+  return buf;
+}
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string r = "\"";
+  for (char c : s) r += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return r + "\"";
+}
+
+std::string fixed(double v, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+const std::vector<double>* Timeseries::column(const std::string& name) const {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return &columns[i];
+  return nullptr;
+}
+
+Timeseries read_timeseries(const std::string& path) {
+  Timeseries ts;
+  std::ifstream in(path);
+  if (!in) throw RunError(path + " cannot be read");
+  std::string line;
+  if (!std::getline(in, line)) return ts;
+  size_t stage_col = std::string::npos;
+  for (auto& h : split(line)) {
+    const auto sp = h.find(" [");
+    ts.names.push_back(sp == std::string::npos ? h : h.substr(0, sp));
+    if (ts.names.back() == "stage") stage_col = ts.names.size() - 1;
+  }
+  ts.columns.assign(ts.names.size(), {});
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const auto cells = split(line);
+    for (size_t c = 0; c < ts.names.size(); ++c) {
+      double v = kNaN;
+      if (c < cells.size() && !cells[c].empty() && c != stage_col) {
+        char* end = nullptr;
+        v = std::strtod(cells[c].c_str(), &end);
+        if (end == cells[c].c_str()) v = kNaN;
+      }
+      ts.columns[c].push_back(v);
+    }
+    ts.stage.push_back(stage_col < cells.size() ? cells[stage_col] : "");
+  }
+  return ts;
+}
+
+MetricValue case_metric(const StudyMetric& m, const nlohmann::json& summary, const Timeseries& ts) {
+  MetricValue r;
+  if (m.at == StudyMetric::At::Summary) {
+    if (!summary.contains(m.column) || !summary[m.column].is_number()) {
+      r.reason = m.text + ": summary.json has no number " + m.column;
+    } else {
+      r.value = summary[m.column].get<double>();
+    }
+    return r;
+  }
+  const std::vector<double>* col = ts.column(m.column);
+  const std::vector<double>* strain = ts.column("axial_strain");
+  const std::vector<double>* q = ts.column("q");
+  if (!col) return {std::nullopt, m.text + ": timeseries.csv has no column " + m.column};
+  if (!strain || !q) return {std::nullopt, m.text + ": timeseries.csv has no axial_strain or q column"};
+  if (!summary.contains("stages") || !summary["stages"].is_array() || summary["stages"].empty())
+    return {std::nullopt, m.text + ": summary.json names no stages"};
+  const std::string shearing = summary["stages"].back().value("stage", "");
+  std::vector<size_t> rows;
+  for (size_t k = 0; k < ts.stage.size(); ++k)
+    if (ts.stage[k] == shearing) rows.push_back(k);
+  if (rows.empty()) return {std::nullopt, m.text + ": timeseries.csv has no rows of the last stage " + shearing};
+  switch (m.at) {
+    case StudyMetric::At::Strain: {
+      // Linear interpolation between the rows (with a value) that bracket the strain.
+      long below = -1, above = -1;
+      for (size_t k : rows) {
+        if (std::isnan((*col)[k]) || std::isnan((*strain)[k])) continue;
+        if ((*strain)[k] <= m.strain) below = static_cast<long>(k);
+        if ((*strain)[k] >= m.strain && above < 0) above = static_cast<long>(k);
+      }
+      if (below < 0 || above < 0) {
+        double lo = kNaN, hi = kNaN;
+        for (size_t k : rows)
+          if (!std::isnan((*col)[k])) {
+            if (std::isnan(lo)) lo = (*strain)[k];
+            hi = (*strain)[k];
+          }
+        return {std::nullopt, m.text + ": " + shearing + " has " + m.column + " from axial strain " + fixed(lo, 4) + " to " +
+                                  fixed(hi, 4) + " only"};
+      }
+      const double s0 = (*strain)[below], s1 = (*strain)[above], v0 = (*col)[below], v1 = (*col)[above];
+      r.value = s1 > s0 ? v0 + (v1 - v0) * (m.strain - s0) / (s1 - s0) : v0;
+      return r;
+    }
+    case StudyMetric::At::Peak: {
+      size_t ip = rows.front();
+      for (size_t k : rows)
+        if ((*q)[k] > (*q)[ip]) ip = k;
+      if (std::isnan((*col)[ip])) return {std::nullopt, m.text + ": " + m.column + " is empty at the peak row"};
+      r.value = (*col)[ip];
+      return r;
+    }
+    case StudyMetric::At::Critical: {
+      if (!summary.contains("critical_window") || !summary["critical_window"].contains("axial_strain_from"))
+        return {std::nullopt, m.text + ": summary.json has no critical_window"};
+      const double from = summary["critical_window"]["axial_strain_from"].get<double>();
+      double sum = 0;
+      int n = 0;
+      for (size_t k : rows)
+        if ((*strain)[k] >= from && !std::isnan((*col)[k])) {
+          sum += (*col)[k];
+          ++n;
+        }
+      if (n == 0) return {std::nullopt, m.text + ": no row of " + m.column + " in the critical window"};
+      r.value = sum / n;
+      return r;
+    }
+    case StudyMetric::At::Summary:
+      break;
+  }
+  return r;
+}
+
+int collate_study(const Study& st, const std::string& out_dir, const std::vector<CaseOutcome>& outcomes) {
+  struct Row {
+    std::string status, reason;
+    std::vector<MetricValue> metrics;
+    std::optional<double> wall, rate;
+  };
+  std::vector<Row> rows(st.cases.size());
+  int done = 0;
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    Row& row = rows[i];
+    const fs::path dir = fs::path(out_dir) / "cases" / st.cases[i].name;
+    const fs::path summary_path = dir / "summary.json";
+    row.metrics.assign(st.metrics.size(), {});
+    if (i < outcomes.size() && !outcomes[i].failure.empty()) {
+      row.status = "failed";
+      row.reason = outcomes[i].failure;
+    } else if (!fs::exists(summary_path)) {
+      row.status = "pending";
+    } else {
+      row.status = "done";
+      ++done;
+      std::vector<std::string> reasons;
+      try {
+        const nlohmann::json summary = nlohmann::json::parse(std::ifstream(summary_path));
+        const Timeseries ts = read_timeseries((dir / "timeseries.csv").string());
+        for (size_t k = 0; k < st.metrics.size(); ++k) {
+          row.metrics[k] = case_metric(st.metrics[k], summary, ts);
+          if (!row.metrics[k].value) reasons.push_back(row.metrics[k].reason);
+        }
+        if (summary.contains("wall_time_s") && summary["wall_time_s"].is_number()) {
+          row.wall = summary["wall_time_s"].get<double>();
+          if (summary.contains("particles") && summary.contains("steps") && *row.wall > 0)
+            row.rate = summary["particles"].get<double>() * summary["steps"].get<double>() / *row.wall;
+        }
+      } catch (const std::exception& e) {
+        reasons.push_back(std::string("the run's outputs cannot be read: ") + e.what());
+      }
+      for (const auto& r : reasons) row.reason += (row.reason.empty() ? "" : "; ") + r;
+    }
+  }
+  // Relative errors against the reference.
+  auto error_of = [&](size_t i, size_t k) -> MetricValue {
+    if (st.reference < 0) return {std::nullopt, "no reference"};
+    const MetricValue& ref = rows[st.reference].metrics[k];
+    const MetricValue& v = rows[i].metrics[k];
+    if (!v.value) return {std::nullopt, ""};
+    if (!ref.value) return {std::nullopt, st.metrics[k].text + "_error: the reference has no value"};
+    if (*ref.value == 0) return {std::nullopt, st.metrics[k].text + "_error: the reference value is 0"};
+    return {(*v.value - *ref.value) / std::fabs(*ref.value), ""};
+  };
+
+  nlohmann::json cases = nlohmann::json::array();
+  std::string csv = "case";
+  for (const auto& a : st.axes) csv += "," + csv_cell(a);
+  csv += ",seed,status,reason";
+  for (const auto& m : st.metrics) csv += "," + csv_cell(m.text);
+  for (const auto& m : st.metrics) csv += "," + csv_cell(m.text + "_error");
+  csv += ",wall_time_s,particle_steps_per_s\n";
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    const StudyCase& c = st.cases[i];
+    Row& row = rows[i];
+    std::vector<MetricValue> errors;
+    for (size_t k = 0; k < st.metrics.size(); ++k) {
+      errors.push_back(error_of(i, k));
+      if (!errors.back().value && !errors.back().reason.empty() && errors.back().reason != "no reference" &&
+          row.status == "done")
+        row.reason += (row.reason.empty() ? "" : "; ") + errors.back().reason;
+    }
+    std::string line = csv_cell(c.name);
+    nlohmann::json values = nlohmann::json::object();
+    for (size_t a = 0; a < st.axes.size(); ++a) {
+      line += ',';
+      line += csv_cell(value_text(c.values[a]));
+      values[st.axes[a]] = value_text(c.values[a]);
+    }
+    line += "," + (c.seed ? std::to_string(*c.seed) : std::string()) + "," + row.status + "," + csv_cell(row.reason);
+    nlohmann::json metrics = nlohmann::json::object(), errs = nlohmann::json::object();
+    for (size_t k = 0; k < st.metrics.size(); ++k) {
+      line += ',';
+      if (row.metrics[k].value) line += num(*row.metrics[k].value);
+      metrics[st.metrics[k].text] = row.metrics[k].value ? nlohmann::json(*row.metrics[k].value) : nlohmann::json();
+    }
+    for (size_t k = 0; k < st.metrics.size(); ++k) {
+      line += ',';
+      if (errors[k].value) line += num(*errors[k].value);
+      errs[st.metrics[k].text] = errors[k].value ? nlohmann::json(*errors[k].value) : nlohmann::json();
+    }
+    line += "," + (row.wall ? num(*row.wall) : std::string()) + "," + (row.rate ? num(*row.rate) : std::string());
+    csv += line + "\n";
+    cases.push_back({{"case", c.name},
+                     {"values", values},
+                     {"seed", c.seed ? nlohmann::json(*c.seed) : nlohmann::json()},
+                     {"status", row.status},
+                     {"reason", row.reason},
+                     {"reference", static_cast<int>(i) == st.reference},
+                     {"metrics", metrics},
+                     {"errors", errs},
+                     {"wall_time_s", row.wall ? nlohmann::json(*row.wall) : nlohmann::json()},
+                     {"particle_steps_per_s", row.rate ? nlohmann::json(*row.rate) : nlohmann::json()}});
+  }
+
+  // Seed scatter: the cases with the same axis values and different seeds.
+  std::map<std::string, std::vector<size_t>> groups;
+  std::vector<std::string> group_order;
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    if (!st.cases[i].seed) continue;
+    std::string key;
+    for (const auto& v : st.cases[i].values) key += value_text(v) + "\x1f";
+    if (!groups.count(key)) group_order.push_back(key);
+    groups[key].push_back(i);
+  }
+  nlohmann::json scatter = nlohmann::json::array();
+  std::string scatter_md;
+  for (const auto& key : group_order) {
+    const auto& members = groups[key];
+    if (members.size() < 2) continue;
+    nlohmann::json g;
+    nlohmann::json names = nlohmann::json::array();
+    for (size_t i : members) names.push_back(st.cases[i].name);
+    g["cases"] = names;
+    g["values"] = cases[members.front()]["values"];
+    nlohmann::json per = nlohmann::json::object();
+    std::string md_line = "| " + st.cases[members.front()].name + " (" + std::to_string(members.size()) + " seeds) |";
+    for (size_t k = 0; k < st.metrics.size(); ++k) {
+      std::vector<double> v;
+      for (size_t i : members)
+        if (rows[i].metrics[k].value) v.push_back(*rows[i].metrics[k].value);
+      if (v.size() < 2) {
+        per[st.metrics[k].text] = {{"n", v.size()}, {"mean", nullptr}, {"std", nullptr}, {"relative_std", nullptr}};
+        md_line += " |";
+        continue;
+      }
+      double mean = 0, var = 0;
+      for (double x : v) mean += x;
+      mean /= static_cast<double>(v.size());
+      for (double x : v) var += (x - mean) * (x - mean);
+      const double sd = std::sqrt(var / static_cast<double>(v.size() - 1));  // sample standard deviation
+      per[st.metrics[k].text] = {{"n", v.size()},
+                                 {"mean", mean},
+                                 {"std", sd},
+                                 {"relative_std", mean != 0 ? nlohmann::json(sd / std::fabs(mean)) : nlohmann::json()}};
+      md_line += " " + fixed(mean, 4) + " +- " + fixed(sd, 2) + (mean != 0 ? " (" + fixed(100 * sd / std::fabs(mean), 2) + " %)" : "") + " |";
+    }
+    g["metrics"] = per;
+    scatter.push_back(g);
+    scatter_md += md_line + "\n";
+  }
+
+  nlohmann::json doc;
+  doc["study"] = st.path;
+  doc["base"] = st.base_path;
+  doc["axes"] = st.axes;
+  nlohmann::json mnames = nlohmann::json::array();
+  for (const auto& m : st.metrics) mnames.push_back(m.text);
+  doc["metrics"] = mnames;
+  doc["reference"] = st.reference >= 0 ? nlohmann::json(st.cases[st.reference].name) : nlohmann::json();
+  doc["cases"] = cases;
+  doc["seed_scatter"] = scatter;
+  doc["done"] = done;
+
+  // report.md: all cases, then per axis the cases that move only that knob, then the scatter.
+  std::string md = "# Study " + st.path + "\n\nBase: `" + st.base_path + "`; " + std::to_string(done) + " of " +
+                   std::to_string(st.cases.size()) + " cases done" +
+                   (st.reference >= 0 ? "; reference: `" + st.cases[st.reference].name + "`" : std::string()) +
+                   ". Errors are relative to the reference.\n\n## All cases\n\n| case | status |";
+  for (const auto& m : st.metrics) md += " " + m.text + " |";
+  md += " wall time [s] | particle-steps/s | reason |\n|---|---|";
+  for (size_t k = 0; k < st.metrics.size() + 3; ++k) md += "---|";
+  md += "\n";
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    md += "| " + st.cases[i].name + " | " + rows[i].status + " |";
+    for (const auto& v : rows[i].metrics) {
+      md += ' ';
+      if (v.value) md += fixed(*v.value, 5);
+      md += " |";
+    }
+    md += " " + (rows[i].wall ? fixed(*rows[i].wall, 4) : std::string()) + " | " +
+          (rows[i].rate ? fixed(*rows[i].rate, 3) : std::string()) + " | " + rows[i].reason + " |\n";
+  }
+  for (size_t a = 0; a < st.axes.size(); ++a) {
+    std::vector<size_t> members;
+    for (size_t i = 0; i < st.cases.size(); ++i) {
+      bool only_this = true;
+      for (size_t b = 0; b < st.axes.size(); ++b)
+        if (b != a && st.reference >= 0 && value_text(st.cases[i].values[b]) != value_text(st.cases[st.reference].values[b]))
+          only_this = false;
+      if (st.reference >= 0 && st.cases[i].seed != st.cases[st.reference].seed) only_this = false;
+      if (only_this) members.push_back(i);
+    }
+    md += "\n## " + st.axes[a] + "\n\n| value | wall-time factor |";
+    for (const auto& m : st.metrics) md += " " + m.text + " (error) |";
+    md += "\n|---|---|";
+    for (size_t k = 0; k < st.metrics.size(); ++k) md += "---|";
+    md += "\n";
+    const double ref_wall = st.reference >= 0 && rows[st.reference].wall ? *rows[st.reference].wall : 0.0;
+    for (size_t i : members) {
+      md += "| " + value_text(st.cases[i].values[a]) + (static_cast<int>(i) == st.reference ? " (reference)" : "") + " | " +
+            (rows[i].wall && ref_wall > 0 ? fixed(*rows[i].wall / ref_wall, 3) : std::string()) + " |";
+      for (size_t k = 0; k < st.metrics.size(); ++k) {
+        const auto& v = rows[i].metrics[k];
+        const MetricValue e = error_of(i, k);
+        // Appended piece by piece (GCC 12 warns falsely on long operator+ chains at -O3).
+        md += ' ';
+        md += v.value ? fixed(*v.value, 5) : std::string("-");
+        if (e.value) {
+          md += " (";
+          md += fixed(100 * *e.value, 3);
+          md += " %)";
+        }
+        md += " |";
+      }
+      md += "\n";
+    }
+  }
+  if (!scatter_md.empty()) {
+    md += "\n## Seed-to-seed scatter (mean +- sample standard deviation)\n\n| cases |";
+    for (const auto& m : st.metrics) md += " " + m.text + " |";
+    md += "\n|---|";
+    for (size_t k = 0; k < st.metrics.size(); ++k) md += "---|";
+    md += "\n" + scatter_md;
+  }
+
+  fs::create_directories(out_dir);
+  write_file_atomically((fs::path(out_dir) / "study.csv").string(), csv, false);
+  write_file_atomically((fs::path(out_dir) / "study.json").string(), doc.dump(2) + "\n", false);
+  write_file_atomically((fs::path(out_dir) / "report.md").string(), md, false);
+  return done;
+}
+
+}  // namespace pendular

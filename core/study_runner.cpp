@@ -1,0 +1,550 @@
+#include "pendular/study_runner.hpp"
+
+#include <fcntl.h>
+#include <sched.h>
+#include <signal.h>
+#include <spdlog/spdlog.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "pendular/checkpoint.hpp"
+#include "pendular/error.hpp"
+#include "pendular/mpi_world.hpp"
+#include "pendular/study_collation.hpp"
+#include "pendular/study_file.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace pendular {
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Starts `args` with stdout and stderr into files, OMP_NUM_THREADS=threads and
+// OMP_WAIT_POLICY=PASSIVE (idle OpenMP threads sleep instead of spinning on cores the
+// other cases need). The child gets SIGTERM if the study dies, so a killed study
+// leaves no case running behind it (the next study run resumes the case).
+pid_t spawn(const std::vector<std::string>& args, int threads, const std::string& out_file, const std::string& err_file) {
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string s(*e);
+    if (s.rfind("OMP_NUM_THREADS=", 0) == 0 || s.rfind("OMP_WAIT_POLICY=", 0) == 0) continue;
+    env.push_back(s);
+  }
+  env.push_back("OMP_NUM_THREADS=" + std::to_string(threads));
+  env.push_back("OMP_WAIT_POLICY=PASSIVE");
+  std::vector<char*> argv, envp;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw RunError(std::string("cannot start a case: fork failed (") + std::strerror(errno) + ")");
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(126);
+    const int out = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = err_file == out_file ? out : ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || err < 0) ::_exit(125);
+    ::dup2(out, 1);
+    ::dup2(err, 2);
+    ::execve(argv[0], argv.data(), envp.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Why a child failed: its last "error: ..." line, else how it ended.
+std::string failure_of(int status, const std::string& err_file) {
+  std::ifstream in(err_file);
+  std::string line, last_error, last;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    last = line;
+    if (line.rfind("error: ", 0) == 0) last_error = line.substr(7);
+  }
+  if (!last_error.empty()) return last_error;
+  std::string how = WIFEXITED(status)     ? "exit code " + std::to_string(WEXITSTATUS(status))
+                    : WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                          : "ended abnormally";
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) how += " (the program could not be started)";
+  return how + (last.empty() ? "" : " after: " + last);
+}
+
+int wait_child(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
+bool succeeded(int status) { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+
+// The resolved config without `threads`: a thread count changes no input (only the
+// summation order), so a case run with another one is the same case.
+std::string without_threads(const std::string& text) {
+  try {
+    YAML::Node n = YAML::Load(text);
+    if (n.IsMap()) n.remove("threads");
+    YAML::Emitter e;
+    e << n;
+    return e.c_str();
+  } catch (const YAML::Exception&) {
+    return text;
+  }
+}
+
+int threads_of(const std::string& resolved_text, int fallback) {
+  try {
+    const YAML::Node n = YAML::Load(resolved_text);
+    if (n["threads"]) return std::max(1, n["threads"].as<int>());
+  } catch (const YAML::Exception&) {
+  }
+  return fallback;
+}
+
+// The expected cost of a case in particle-steps, from its resolved config: particles x
+// (fixed-length stages' steps + strain / (strain rate x time step)). Consolidation
+// has no fixed length; the ETA measures wall time per unit of this estimate.
+double expected_cost(const std::string& resolved_text) {
+  try {
+    const YAML::Node n = YAML::Load(resolved_text);
+    double particles = 1000;
+    if (n["particles"] && n["particles"]["generate"] && n["particles"]["generate"]["count"])
+      particles = n["particles"]["generate"]["count"].as<double>();
+    const double dt = n["time_step"] && n["time_step"]["resolved_value"] ? n["time_step"]["resolved_value"].as<double>() : 0.0;
+    double steps = 0;
+    if (n["stages"])
+      for (const auto& s : n["stages"]) {
+        for (const char* k : {"growth_steps", "relax_steps"})
+          if (s[k]) steps += s[k].as<double>();
+        if (s["max_axial_strain"] && s["strain_rate"] && dt > 0 && s["strain_rate"].as<double>() > 0)
+          steps += s["max_axial_strain"].as<double>() / (s["strain_rate"].as<double>() * dt);
+      }
+    return particles * std::max(steps, 1.0);
+  } catch (const YAML::Exception&) {
+    return 1.0;
+  }
+}
+
+std::string duration_text(double s) {
+  char buf[64];
+  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 5400) std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+enum class State { Fresh, Done, Resume, Changed, Invalid };
+
+struct Plan {
+  State state = State::Fresh;
+  std::string reason;
+  int threads = 1;
+  double cost = 1;
+};
+
+struct Layout {
+  fs::path out, cases, configs, logs;
+  explicit Layout(const std::string& dir)
+      : out(dir), cases(fs::path(dir) / "cases"), configs(fs::path(dir) / "configs"), logs(fs::path(dir) / "logs") {}
+};
+
+// Checks every case with `run --check` (its composed config in `config_dir`) and
+// decides what the study does with it.
+std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& config_dir, const std::string& program,
+                             int threads) {
+  std::vector<Plan> plans(st.cases.size());
+  fs::create_directories(config_dir);
+  const fs::path scratch = config_dir / ".check";
+  fs::create_directories(scratch);
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    const StudyCase& c = st.cases[i];
+    Plan& p = plans[i];
+    p.threads = threads;
+    const fs::path cfg = config_dir / (c.name + ".yaml");
+    try {
+      write_file_atomically(cfg.string(), case_yaml(st, c), false);
+    } catch (const InputError& e) {
+      p.state = State::Invalid;
+      p.reason = e.what();
+      continue;
+    }
+    const std::string out = (scratch / (c.name + ".out")).string(), err = (scratch / (c.name + ".err")).string();
+    const int status = wait_child(spawn({program, "run", cfg.string(), "--check", "--set", "threads=" + std::to_string(threads)},
+                                        1, out, err));
+    if (!succeeded(status)) {
+      p.state = State::Invalid;
+      p.reason = failure_of(status, err);
+      continue;
+    }
+    const std::string resolved = read_text(out);
+    p.cost = expected_cost(resolved);
+    const fs::path dir = L.cases / c.name;
+    const fs::path old = dir / "config.resolved.yaml";
+    if (!fs::exists(old)) continue;  // never started (or nothing kept): a fresh run
+    const std::string old_text = read_text(old);
+    if (without_threads(old_text) != without_threads(resolved)) {
+      p.state = State::Changed;
+      p.reason = "its resolved config differs from " + old.string();
+      continue;
+    }
+    if (fs::exists(dir / "summary.json")) {
+      p.state = State::Done;
+    } else if (fs::exists(dir / "checkpoint.bin")) {
+      p.state = State::Resume;
+      p.threads = threads_of(old_text, threads);  // the checkpoint's fingerprint has its thread count
+    }
+  }
+  fs::remove_all(scratch);
+  return plans;
+}
+
+const char* state_name(State s) {
+  switch (s) {
+    case State::Fresh: return "to run";
+    case State::Done: return "done: skipped";
+    case State::Resume: return "interrupted: resumes from its checkpoint";
+    case State::Changed: return "changed";
+    case State::Invalid: return "invalid";
+  }
+  return "";
+}
+
+std::vector<std::string> run_args(const std::string& program, const Layout& L, const StudyCase& c, const Plan& p) {
+  std::vector<std::string> a{program, "run", (L.configs / (c.name + ".yaml")).string(), "--out", (L.cases / c.name).string(),
+                             "--set", "threads=" + std::to_string(p.threads)};
+  if (p.state == State::Resume) a.push_back("--resume");
+  return a;
+}
+
+// A case that starts from scratch starts in an empty directory: what is there is a
+// changed run (the user gave --force) or a start that never reached a checkpoint.
+void prepare_fresh(const Layout& L, const StudyCase& c, const Plan& p) {
+  if (p.state == State::Resume) return;
+  const fs::path dir = L.cases / c.name;
+  if (fs::exists(dir)) fs::remove_all(dir);
+}
+
+struct Progress {
+  size_t total = 0, done = 0, failed = 0, running = 0;
+  double done_cost = 0, done_wall = 0, left_cost = 0;
+  int jobs = 1;
+  std::chrono::steady_clock::time_point last{};
+  void print(bool force) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && now - last < std::chrono::seconds(60)) return;
+    last = now;
+    const size_t left = total - done - failed - running;
+    std::string eta = "ETA: after the first case";
+    if (done_cost > 0 && done_wall > 0) eta = "ETA " + duration_text(left_cost * (done_wall / done_cost) / jobs);
+    std::cerr << "study: " << done << " done, " << running << " running, " << left << " left, " << failed << " failed; "
+              << eta << std::endl;
+  }
+};
+
+double wall_time_of(const fs::path& dir) {
+  try {
+    const auto j = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+    return j.value("wall_time_s", 0.0);
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+}
+
+void validate_split(int jobs, int threads, int cpus) {
+  if (jobs < 1) throw InputError("--jobs " + std::to_string(jobs) + " is refused; allowed: 1 or more.");
+  if (threads < 1) throw InputError("--threads " + std::to_string(threads) + " is refused; allowed: 1 or more.");
+  if (jobs * threads > cpus)
+    throw InputError("--jobs " + std::to_string(jobs) + " --threads " + std::to_string(threads) + " asks for " +
+                     std::to_string(jobs * threads) + " threads on " + std::to_string(cpus) +
+                     " usable CPUs (cgroup quota included); allowed: jobs x threads <= " + std::to_string(cpus) + ".");
+}
+
+int list_cases(const Study& st, const Layout& L) {
+  std::cout << st.cases.size() << " cases of " << st.path << " (base " << st.base_path << ")";
+  if (st.reference >= 0) std::cout << "; reference: " << st.cases[st.reference].name;
+  std::cout << "\n";
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    const StudyCase& c = st.cases[i];
+    const fs::path dir = L.cases / c.name;
+    const char* state = fs::exists(dir / "summary.json")      ? "done"
+                        : fs::exists(dir / "checkpoint.bin")  ? "interrupted"
+                        : fs::exists(dir / "config.resolved.yaml") ? "started"
+                                                              : "pending";
+    std::cout << c.name << "  [" << state << "]";
+    for (size_t a = 0; a < st.axes.size(); ++a)
+      if (c.values[a]) std::cout << "  " << st.axes[a] << "=" << value_text(c.values[a]);
+    if (c.seed) std::cout << "  seed=" << *c.seed;
+    std::cout << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int usable_cpus() {
+  int n = static_cast<int>(std::thread::hardware_concurrency());
+  cpu_set_t set;
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) n = CPU_COUNT(&set);
+  std::ifstream quota("/sys/fs/cgroup/cpu.max");
+  std::string q;
+  long period = 0;
+  if (quota >> q >> period && q != "max" && period > 0) {
+    const long limit = (std::stol(q) + period - 1) / period;
+    if (limit < n) n = static_cast<int>(limit);
+  }
+  return std::max(n, 1);
+}
+
+int run_study(const StudyOptions& o) {
+  if (o.out_dir.empty() && !o.list && !o.check) throw InputError("--out is required; allowed: the study's output folder.");
+  std::unique_ptr<MpiWorld> world;
+  if (o.mpi) {
+    world = std::make_unique<MpiWorld>();
+    if (world->size() < 2)
+      throw InputError("--mpi with " + std::to_string(world->size()) +
+                       " rank is refused; allowed: mpirun -n K with K >= 2 (rank 0 deals the cases to the others).");
+  }
+  const int cpus = usable_cpus();
+  int jobs = o.jobs, threads = o.threads;
+  if (o.mpi) {
+    // One case at a time per rank; the ranks are placed by mpirun.
+    if (threads == 0) threads = 1;
+    validate_split(1, threads, cpus);
+  } else {
+    // The default split: measured on the 2-core VM, see README "Studies".
+    if (jobs == 0 && threads == 0) {
+      jobs = cpus;
+      threads = 1;
+    } else if (jobs == 0) {
+      jobs = std::max(1, cpus / std::max(threads, 1));
+    } else if (threads == 0) {
+      threads = std::max(1, cpus / std::max(jobs, 1));
+    }
+    validate_split(jobs, threads, cpus);
+  }
+
+  if (world && world->rank() != 0) {
+    // A worker: run what rank 0 deals until it says stop.
+    for (;;) {
+      int from = 0;
+      const std::string msg = world->receive(from);
+      if (msg == "stop") return 0;
+      // "run <index> <resume 0|1> <threads> <case name>"
+      std::istringstream in(msg);
+      std::string word, name;
+      size_t index = 0;
+      int resume = 0, t = 1;
+      in >> word >> index >> resume >> t >> name;
+      const Layout L(o.out_dir);
+      StudyCase c;
+      c.name = name;
+      Plan p;
+      p.state = resume ? State::Resume : State::Fresh;
+      p.threads = t;
+      const std::string log = (L.logs / (name + ".txt")).string();
+      const int status = wait_child(spawn(run_args(o.program, L, c, p), t, log, log));
+      const bool ok = succeeded(status) && fs::exists(L.cases / name / "summary.json");
+      world->send(0, "done " + std::to_string(index) + " " + (ok ? std::string() : failure_of(status, log)));
+    }
+  }
+
+  // Rank 0 (or the local study): a bad study file stops the workers too.
+  auto stop_workers = [&]() {
+    if (world)
+      for (int r = 1; r < world->size(); ++r) world->send(r, "stop");
+  };
+  const Study st = [&]() {
+    try {
+      return load_study(o.study);
+    } catch (...) {
+      stop_workers();
+      throw;
+    }
+  }();
+  const Layout L(o.out_dir.empty() ? fs::temp_directory_path().string() : o.out_dir);
+  if (o.list) {
+    stop_workers();
+    return list_cases(st, L);
+  }
+
+  std::vector<Plan> plans;
+  fs::path check_dir;
+  try {
+    if (o.check) {
+      check_dir = fs::temp_directory_path() / ("pendular-study-check-" + std::to_string(::getpid()));
+      plans = plan_cases(st, L, check_dir, o.program, threads);
+      fs::remove_all(check_dir);
+    } else {
+      fs::create_directories(L.cases);
+      fs::create_directories(L.logs);
+      plans = plan_cases(st, L, L.configs, o.program, threads);
+    }
+  } catch (...) {
+    if (!check_dir.empty()) fs::remove_all(check_dir);
+    stop_workers();
+    throw;
+  }
+
+  std::vector<std::string> changed;
+  size_t invalid = 0;
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    if (plans[i].state == State::Changed) changed.push_back(st.cases[i].name);
+    if (plans[i].state == State::Invalid) ++invalid;
+  }
+  if (o.check) {
+    for (size_t i = 0; i < st.cases.size(); ++i) {
+      const Plan& p = plans[i];
+      std::cout << st.cases[i].name << ": "
+                << (p.state == State::Invalid ? "invalid: " + p.reason
+                    : p.state == State::Changed ? std::string(o.force ? "changed: runs again (--force): "
+                                                                      : "changed: refused without --force: ") +
+                                                      p.reason
+                                                : std::string("valid, ") + state_name(p.state))
+                << "\n";
+    }
+    stop_workers();
+    return invalid > 0 || (!changed.empty() && !o.force) ? 2 : 0;
+  }
+  if (!changed.empty() && !o.force) {
+    stop_workers();
+    std::string list;
+    for (const auto& n : changed) list += (list.empty() ? "" : ", ") + n;
+    throw InputError(o.study + ": " + std::to_string(changed.size()) + " case(s) in " + L.cases.string() +
+                     " ran with another resolved config (" + list +
+                     "); refused: give --force to run them again from scratch, or another --out.");
+  }
+
+  std::vector<CaseOutcome> outcomes(st.cases.size());
+  Progress progress;
+  progress.total = st.cases.size();
+  progress.jobs = world ? world->size() - 1 : jobs;
+  std::vector<size_t> queue;
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    const Plan& p = plans[i];
+    if (p.state == State::Invalid) {
+      outcomes[i].failure = p.reason;
+      ++progress.failed;
+    } else if (p.state == State::Done) {
+      ++progress.done;
+      progress.done_cost += p.cost;
+      progress.done_wall += wall_time_of(L.cases / st.cases[i].name);
+    } else {
+      queue.push_back(i);
+      progress.left_cost += p.cost;
+    }
+  }
+  // Longest expected first: the last cases to finish are then the short ones.
+  std::stable_sort(queue.begin(), queue.end(), [&](size_t a, size_t b) { return plans[a].cost > plans[b].cost; });
+  collate_study(st, L.out.string(), outcomes);
+  progress.print(true);
+
+  auto finished = [&](size_t i, const std::string& failure) {
+    --progress.running;
+    if (failure.empty()) {
+      ++progress.done;
+      progress.done_cost += plans[i].cost;
+      progress.done_wall += wall_time_of(L.cases / st.cases[i].name);
+    } else {
+      outcomes[i].failure = failure;
+      ++progress.failed;
+      spdlog::warn("case {} failed: {}", st.cases[i].name, failure);
+    }
+    collate_study(st, L.out.string(), outcomes);
+    progress.print(true);
+  };
+  auto start = [&](size_t i) {
+    prepare_fresh(L, st.cases[i], plans[i]);
+    progress.left_cost -= plans[i].cost;
+    ++progress.running;
+  };
+
+  if (world) {
+    size_t next = 0;
+    int active = 0;
+    for (int r = 1; r < world->size(); ++r) {
+      if (next < queue.size()) {
+        const size_t i = queue[next++];
+        start(i);
+        world->send(r, "run " + std::to_string(i) + " " + (plans[i].state == State::Resume ? "1" : "0") + " " +
+                           std::to_string(plans[i].threads) + " " + st.cases[i].name);
+        ++active;
+      } else {
+        world->send(r, "stop");
+      }
+    }
+    while (active > 0) {
+      int from = 0;
+      const std::string msg = world->receive(from);
+      std::istringstream in(msg);
+      std::string word;
+      size_t i = 0;
+      in >> word >> i;
+      std::string failure;
+      std::getline(in, failure);
+      if (!failure.empty() && failure.front() == ' ') failure.erase(0, 1);
+      finished(i, failure);
+      if (next < queue.size()) {
+        const size_t k = queue[next++];
+        start(k);
+        world->send(from, "run " + std::to_string(k) + " " + (plans[k].state == State::Resume ? "1" : "0") + " " +
+                              std::to_string(plans[k].threads) + " " + st.cases[k].name);
+      } else {
+        world->send(from, "stop");
+        --active;
+      }
+    }
+  } else {
+    std::map<pid_t, size_t> running;
+    size_t next = 0;
+    while (next < queue.size() || !running.empty()) {
+      while (static_cast<int>(running.size()) < jobs && next < queue.size()) {
+        const size_t i = queue[next++];
+        start(i);
+        const std::string log = (L.logs / (st.cases[i].name + ".txt")).string();
+        running[spawn(run_args(o.program, L, st.cases[i], plans[i]), plans[i].threads, log, log)] = i;
+      }
+      int status = 0;
+      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+      if (pid > 0 && running.count(pid)) {
+        const size_t i = running[pid];
+        running.erase(pid);
+        const std::string log = (L.logs / (st.cases[i].name + ".txt")).string();
+        const bool ok = succeeded(status) && fs::exists(L.cases / st.cases[i].name / "summary.json");
+        finished(i, ok ? std::string() : failure_of(status, log));
+        continue;
+      }
+      if (pid < 0 && errno != EINTR && errno != ECHILD) throw RunError(std::string("waitpid: ") + std::strerror(errno));
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      progress.print(false);
+    }
+  }
+  const int done = collate_study(st, L.out.string(), outcomes);
+  std::cerr << "study: " << done << " of " << st.cases.size() << " cases done; " << (L.out / "study.csv").string()
+            << std::endl;
+  return done == static_cast<int>(st.cases.size()) ? 0 : 1;
+}
+
+}  // namespace pendular

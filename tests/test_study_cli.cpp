@@ -1,0 +1,208 @@
+// `pendular study` as a user runs it, on tiny cases (300 particles, seconds each):
+// skip / resume / refuse-changed / --force, a failing case, --list / --check, bad
+// study files, and (when built with MPI) the same study under mpirun.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "cli_runner.hpp"
+
+using test_support::run_pendular;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path data = fs::path(PENDULAR_SOURCE_DIR) / "tests" / "data" / "study";
+const fs::path tmp = fs::temp_directory_path() / ("pendular_study_cli_" + std::to_string(::getpid()));
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// study.csv as rows of cells by column name (no quoted commas in these tests' values).
+std::vector<std::map<std::string, std::string>> table(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  auto cells = [](const std::string& l) {
+    std::vector<std::string> c;
+    std::string cell;
+    bool quoted = false;
+    for (char ch : l) {
+      if (ch == '"') quoted = !quoted;
+      else if (ch == ',' && !quoted) {
+        c.push_back(cell);
+        cell.clear();
+      } else cell.push_back(ch);
+    }
+    c.push_back(cell);
+    return c;
+  };
+  if (std::getline(in, line)) header = cells(line);
+  while (std::getline(in, line)) {
+    const auto c = cells(line);
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size() && i < c.size(); ++i) row[header[i]] = c[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string study_file(const std::string& name, const std::string& body) {
+  fs::create_directories(tmp);
+  const fs::path p = tmp / name;
+  std::ofstream(p) << "base: " << (data / "tiny.yaml").string() << "\n" << body;
+  return p.string();
+}
+
+}  // namespace
+
+TEST(StudyCli, RunsSkipsResumesRefusesChangedAndForces) {
+  const fs::path out = tmp / "study";
+  fs::remove_all(out);
+  const std::string study = (data / "tiny-study.yaml").string();
+  auto r = run_pendular("study " + study + " --out " + out.string() + " --jobs 2 --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto rows = table(out / "study.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("status"), "done") << row.at("case") << ": " << row.at("reason");
+    EXPECT_FALSE(row.at("peak_q").empty());
+    EXPECT_FALSE(row.at("q@0.01").empty());
+    EXPECT_TRUE(row.at("q@0.5").empty());  // beyond the 2 % the runs reach: a reason, no number
+    EXPECT_NE(row.at("reason").find("q@0.5"), std::string::npos);
+    EXPECT_NE(row.at("reason").find("no column nothing"), std::string::npos);
+    EXPECT_FALSE(row.at("particle_steps_per_s").empty());
+  }
+  EXPECT_EQ(rows[0].at("case"), "strain_rate=1000+seed=1");
+  EXPECT_EQ(rows[0].at("peak_q_error"), "0");
+  EXPECT_EQ(rows[0].at("stages.2.strain_rate"), "1000");
+  EXPECT_EQ(rows[0].at("seed"), "1");
+  EXPECT_TRUE(fs::exists(out / "study.json"));
+  EXPECT_NE(slurp(out / "report.md").find("Seed-to-seed scatter"), std::string::npos);
+  EXPECT_NE(slurp(out / "study.json").find("\"seed_scatter\""), std::string::npos);
+  // Children ran with one thread each, idle threads sleeping.
+  EXPECT_NE(slurp(out / "cases" / "strain_rate=1000+seed=1" / "config.resolved.yaml").find("threads: 1"), std::string::npos);
+
+  // Again: every case finished and unchanged, so nothing runs.
+  const auto summary = out / "cases" / "strain_rate=2000+seed=2" / "summary.json";
+  const auto before = fs::last_write_time(summary);
+  r = run_pendular("study " + study + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(fs::last_write_time(summary), before);
+  EXPECT_NE(r.err.find("study: 4 done, 0 running, 0 left, 0 failed"), std::string::npos) << r.err;
+
+  // An interrupted case (no summary, its checkpoint kept) resumes from the checkpoint.
+  fs::remove(summary);
+  r = run_pendular("study " + study + " --out " + out.string() + " --check");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("strain_rate=2000+seed=2: valid, interrupted: resumes from its checkpoint"), std::string::npos)
+      << r.out;
+  r = run_pendular("study " + study + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(summary));
+  EXPECT_NE(slurp(out / "cases" / "strain_rate=2000+seed=2" / "log.txt").find("resumed from"), std::string::npos);
+  EXPECT_EQ(table(out / "study.csv")[3].at("peak_q"), rows[3].at("peak_q"));  // resumed exactly
+
+  // A changed study into the same folder: refused (exit 2, nothing run) unless --force.
+  std::string text = slurp(study);
+  text.erase(text.find("base: tiny.yaml\n"), 16);
+  text.replace(text.find("sample_interval: 200"), 20, "sample_interval: 250");
+  const std::string changed = study_file("changed.yaml", text);
+  r = run_pendular("study " + changed + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("4 case(s) in"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ran with another resolved config"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  const std::string kept = slurp(out / "cases" / "strain_rate=1000+seed=1" / "config.resolved.yaml");
+  EXPECT_NE(kept.find("sample_interval: 200"), std::string::npos);
+  r = run_pendular("study " + changed + " --out " + out.string() + " --force --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(out / "cases" / "strain_rate=1000+seed=1" / "config.resolved.yaml").find("sample_interval: 250"),
+            std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(StudyCli, AFailingCaseIsReportedAndTheOthersRun) {
+  const fs::path out = tmp / "failing";
+  fs::remove_all(out);
+  const std::string study = study_file("failing.yaml", "vary:\n  grid:\n    stages.2.strain_rate: [1000, -5]\nmetrics: [peak_q]\n");
+  const auto r = run_pendular("study " + study + " --out " + out.string() + " --jobs 1");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto rows = table(out / "study.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("status"), "done");
+  EXPECT_EQ(rows[1].at("case"), "strain_rate=-5");
+  EXPECT_EQ(rows[1].at("status"), "failed");
+  EXPECT_NE(rows[1].at("reason").find("strain_rate"), std::string::npos) << rows[1].at("reason");
+  EXPECT_TRUE(rows[1].at("peak_q").empty());
+  fs::remove_all(out);
+}
+
+TEST(StudyCli, ListAndCheckWriteNothing) {
+  const fs::path out = tmp / "listed";
+  fs::remove_all(out);
+  const std::string study = (data / "tiny-study.yaml").string();
+  auto r = run_pendular("study " + study + " --out " + out.string() + " --list");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("4 cases of"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("strain_rate=2000+seed=1  [pending]  stages.2.strain_rate=2000  seed=1"), std::string::npos) << r.out;
+  r = run_pendular("study " + study + " --out " + out.string() + " --check");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("strain_rate=1000+seed=1: valid, to run"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+  const std::string bad = study_file("bad-case.yaml", "vary:\n  grid:\n    stages.2.strain_rate: [-5]\n");
+  r = run_pendular("study " + bad + " --out " + out.string() + " --check");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("strain_rate=-5: invalid:"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(StudyCli, BadStudyFilesAndSplitsExitTwoWithASentence) {
+  const std::string bad = study_file("bad.yaml", "vary:\n  grid:\n    stages.2.strain_rate: 1000\n");
+  auto r = run_pendular("study " + bad + " --out " + (tmp / "x").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml:4: vary.grid.stages.2.strain_rate = 1000 is refused; allowed: a non-empty list"),
+            std::string::npos)
+      << r.err;
+  r = run_pendular("study " + (data / "tiny-study.yaml").string() + " --out " + (tmp / "x").string() + " --jobs 64 --threads 64");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--jobs 64 --threads 64 asks for 4096 threads on"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "x"));
+}
+
+#ifdef PENDULAR_MPIEXEC
+TEST(StudyCli, MpiRunGivesTheLocalMetrics) {
+  const fs::path local = tmp / "local", mpi = tmp / "mpi";
+  fs::remove_all(local);
+  fs::remove_all(mpi);
+  const std::string study = (data / "tiny-study.yaml").string();
+  auto r = run_pendular("study " + study + " --out " + local.string() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string mpirun = std::string(PENDULAR_MPIEXEC) + " -n 3 --oversubscribe --allow-run-as-root ";
+  // `run_pendular` prefixes the program; mpirun needs it after its own options.
+  const std::string cmd = mpirun + PENDULAR_BIN + " study " + study + " --out " + mpi.string() + " --mpi 2>" +
+                          (tmp / "mpi.err").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(tmp / "mpi.err");
+  const auto a = table(local / "study.csv"), b = table(mpi / "study.csv");
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i)
+    for (const auto& [k, v] : a[i]) {
+      if (k == "wall_time_s" || k == "particle_steps_per_s") continue;
+      EXPECT_EQ(b[i].at(k), v) << k << " of " << a[i].at("case");
+    }
+  // Run again: everything is done, nothing runs.
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(tmp / "mpi.err");
+  EXPECT_NE(slurp(tmp / "mpi.err").find("study: 4 done, 0 running, 0 left"), std::string::npos) << slurp(tmp / "mpi.err");
+  fs::remove_all(local);
+  fs::remove_all(mpi);
+}
+#endif
