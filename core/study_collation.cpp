@@ -87,10 +87,28 @@ Timeseries read_timeseries(const std::string& path) {
 MetricValue case_metric(const StudyMetric& m, const nlohmann::json& summary, const Timeseries& ts) {
   MetricValue r;
   if (m.at == StudyMetric::At::Summary) {
-    if (!summary.contains(m.column) || !summary[m.column].is_number()) {
+    // A key, or a dotted path into summary.json (stages.1.void_ratio: e after consolidation).
+    const nlohmann::json* node = &summary;
+    size_t start = 0;
+    for (;;) {
+      const size_t dot = m.column.find('.', start);
+      const std::string key = m.column.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      const bool index = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+      if (node->is_object() && node->contains(key)) {
+        node = &(*node)[key];
+      } else if (index && node->is_array() && std::stoul(key) < node->size()) {
+        node = &(*node)[std::stoul(key)];
+      } else {
+        node = nullptr;
+        break;
+      }
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    if (!node || !node->is_number()) {
       r.reason = m.text + ": summary.json has no number " + m.column;
     } else {
-      r.value = summary[m.column].get<double>();
+      r.value = node->get<double>();
     }
     return r;
   }

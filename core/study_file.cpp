@@ -115,7 +115,7 @@ void require_keys(const YAML::Node& map, const std::vector<std::string>& allowed
 }  // namespace
 
 std::string value_text(const YAML::Node& v) {
-  if (!v) return "";
+  if (!v || v.IsNull()) return "";
   if (v.IsScalar()) return v.Scalar();
   return flow(v);
 }
@@ -341,7 +341,7 @@ Study load_study(const std::string& path) {
     for (size_t i = 0; i < st.cases.size() && st.reference < 0; ++i) {
       bool match = true;
       for (size_t a = 0; a < st.axes.size(); ++a)
-        if (ref_values[a] && value_text(ref_values[a]) != value_text(st.cases[i].values[a])) match = false;
+        if (!ref_values[a].IsNull() && value_text(ref_values[a]) != value_text(st.cases[i].values[a])) match = false;
       if (ref_seed && st.cases[i].seed != ref_seed) match = false;
       if (match) st.reference = static_cast<int>(i);
     }
@@ -369,7 +369,7 @@ SceneFile compose_case(const Study& study, const StudyCase& c) {
   for (size_t i = 0; i < study.set.size(); ++i)
     f.set_value(study.set[i].first, YAML::Clone(study.set[i].second), study.set_origins[i]);
   for (size_t a = 0; a < study.axes.size(); ++a)
-    if (c.values[a]) f.set_value(study.axes[a], YAML::Clone(c.values[a]), study.path + ": case " + c.name + ": " + study.axes[a]);
+    if (!c.values[a].IsNull()) f.set_value(study.axes[a], YAML::Clone(c.values[a]), study.path + ": case " + c.name + ": " + study.axes[a]);
   if (c.seed) f.set_value("particles.generate.seed", YAML::Node(std::to_string(*c.seed)), study.path + ": case " + c.name + ": seed");
   f.make_paths_absolute();
   return f;

@@ -295,7 +295,7 @@ int list_cases(const Study& st, const Layout& L) {
                                                               : "pending";
     std::cout << c.name << "  [" << state << "]";
     for (size_t a = 0; a < st.axes.size(); ++a)
-      if (c.values[a]) std::cout << "  " << st.axes[a] << "=" << value_text(c.values[a]);
+      if (!c.values[a].IsNull()) std::cout << "  " << st.axes[a] << "=" << value_text(c.values[a]);
     if (c.seed) std::cout << "  seed=" << *c.seed;
     std::cout << "\n";
   }

@@ -131,6 +131,9 @@ TEST(StudyMetrics, InterpolatedAtAStrainAtThePeakAndOverTheCriticalWindow) {
   EXPECT_NEAR(*value("omega_s@critical").value, 5.4, 1e-12);  // rows at 0.08 and 0.10
   EXPECT_NEAR(*value("sff_p_error@0.06").value, 0.2, 1e-12);   // between the rows that have a value
   EXPECT_DOUBLE_EQ(*value("peak_q").value, 14.0);
+  EXPECT_FALSE(value("stages.1.void_ratio").value);
+  const nlohmann::json with_e = {{"stages", {{{"void_ratio", 0.7}}, {{"void_ratio", 0.65}}}}};
+  EXPECT_DOUBLE_EQ(*case_metric(parse_metric("stages.1.void_ratio", "t"), with_e, ts).value, 0.65);
   // No value: the reason, never a number.
   const MetricValue beyond = value("q@0.2");
   EXPECT_FALSE(beyond.value);

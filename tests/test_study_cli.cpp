@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "pendular/study_file.hpp"
 
 using test_support::run_pendular;
 namespace fs = std::filesystem;
@@ -206,3 +207,40 @@ TEST(StudyCli, MpiRunGivesTheLocalMetrics) {
   fs::remove_all(mpi);
 }
 #endif
+
+// studies/paper.yaml: its 14 cases are the scenes of configs/paper/*.yaml, exactly
+// (the same resolved config), and each passes --check.
+TEST(StudyCli, PaperStudyCasesAreThePaperConfigs) {
+  const pendular::Study st = pendular::load_study((fs::path(PENDULAR_SOURCE_DIR) / "studies" / "paper.yaml").string());
+  ASSERT_EQ(st.cases.size(), 14u);
+  fs::create_directories(tmp);
+  for (const auto& c : st.cases) {
+    const std::string density = pendular::value_text(c.values[0]) == "0.0" ? "dense" : "loose";
+    std::string suction = pendular::value_text(c.values[2]);
+    suction = suction.empty() ? "dry" : suction.substr(0, suction.find(' ')) + "kPa";
+    const fs::path cfg = tmp / (c.name + ".yaml");
+    std::ofstream(cfg) << pendular::case_yaml(st, c);
+    const auto a = run_pendular("run '" + cfg.string() + "' --check");
+    const auto b = run_pendular("run " + (fs::path(PENDULAR_SOURCE_DIR) / "configs" / "paper" / (density + "-" + suction + ".yaml")).string() +
+                                " --check");
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    EXPECT_EQ(a.out, b.out) << c.name << " against " << density << "-" << suction;
+  }
+}
+
+// Every shipped study parses; suction-onset.yaml passes --check (speed-accuracy.yaml's
+// --check builds 18 scenes with their tables, ~30 s: checked by hand, see README).
+TEST(StudyCli, ShippedStudiesAreValid) {
+  const fs::path studies = fs::path(PENDULAR_SOURCE_DIR) / "studies";
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(studies)) {
+    if (e.path().extension() != ".yaml") continue;
+    const auto r = run_pendular("study " + e.path().string() + " --list");
+    EXPECT_EQ(r.exit_code, 0) << e.path() << ": " << r.err;
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+  const auto r = run_pendular("study " + (studies / "suction-onset.yaml").string() + " --check");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.find("invalid"), std::string::npos) << r.out;
+}

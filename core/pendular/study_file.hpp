@@ -30,7 +30,7 @@ namespace pendular {
 
 struct StudyCase {
   std::string name;  // stable, readable, file-system safe
-  // One value per study axis (Study::axes order); an invalid node: the base's value.
+  // One value per study axis (Study::axes order); a null node: the base's value.
   std::vector<YAML::Node> values;
   std::optional<long> seed;
 };
