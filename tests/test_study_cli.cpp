@@ -244,3 +244,20 @@ TEST(StudyCli, ShippedStudiesAreValid) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_EQ(r.out.find("invalid"), std::string::npos) << r.out;
 }
+
+// The suction-onset protocols: with stages.1.bridges false the sample consolidates dry
+// (no bridge at the end of stage 1) and is wetted at 10 kPa in stage 2.
+TEST(StudyCli, WetAfterADryConsolidation) {
+  const fs::path out = tmp / "onset";
+  fs::remove_all(out);
+  const auto r = run_pendular("study " + (data / "tiny-onset.yaml").string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = table(out / "study.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("case"), "bridges=true");
+  EXPECT_GT(std::stod(rows[0].at("stages.1.omega_w")), 1.0);
+  EXPECT_EQ(rows[1].at("case"), "bridges=false");
+  EXPECT_EQ(std::stod(rows[1].at("stages.1.omega_w")), 0.0);  // consolidated dry
+  EXPECT_GT(std::stod(rows[1].at("stages.2.omega_w")), 1.0);  // wetted at 10 kPa
+  fs::remove_all(out);
+}
