@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <unordered_map>
 
@@ -24,6 +25,24 @@ inline void cross(const double a[3], const double b[3], double out[3]) {
 
 constexpr int kBuf = 6;  // fx fy fz tx ty tz per particle in the thread buffers
 
+// Pairs per chunk: enough to amortise the laws' one virtual call per chunk, few
+// enough that a chunk's arrays (~12 kB) stay in L1.
+constexpr int kChunk = 64;
+
+// The interacting pairs of one chunk between the geometry pass and the force scatter:
+// every pair (j < 0: wall -1 - j) with its normal, gap and arms; the contacts among
+// them as the contact law's batch, the bridges as the bridge model's.
+struct PairChunk {
+  int size = 0, nc = 0, nb = 0;
+  int i[kChunk], j[kChunk], contact[kChunk], bridge[kChunk];  // slot in the sub-batch, -1: none
+  double gap[kChunk], ai[kChunk], aj[kChunk], n[3][kChunk];
+  double overlap[kChunk], cn[3][kChunk], v_rel[3][kChunk], fn[kChunk], f[3][kChunk];
+  const double* constants[kChunk];
+  double* history[kChunk];
+  const BridgePair* pairs[kChunk];
+  double bgap[kChunk], bforce[kChunk];
+};
+
 }  // namespace
 
 Simulation::Simulation(Particles particles, WallBox walls, const Material& material, SimulationModels models,
@@ -43,6 +62,12 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
   if (p_.size() == 0) throw InputError("the scene has no particles");
   if (!(dt_ > 0.0)) throw InputError("time_step must be positive");
   models_.contact->prepare(material_);
+  constants_size_ = models_.contact->constants_size();
+  history_size_ = models_.contact->history_size();
+  if (constants_size_ < 0 || history_size_ < 0 || history_size_ > PairHistoryRecord::capacity)
+    throw InputError("the contact law declares " + std::to_string(history_size_) +
+                     " doubles of history per contact; the engine's checkpoints hold 0 to " +
+                     std::to_string(PairHistoryRecord::capacity));
   min_radius_ = *std::min_element(p_.radius.begin(), p_.radius.end());
   const double max_radius = *std::max_element(p_.radius.begin(), p_.radius.end());
   double mean_d = 0.0;
@@ -70,14 +95,22 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
 #endif
   buffers_.assign(threads_, std::vector<double>(p_.size() * kBuf, 0.0));
   if (wall_friction_ > 0.0) {
-    wall_history_.assign(p_.size() * 6 * ContactLaw::history_size, 0.0);
+    wall_history_.assign(p_.size() * 6 * history_size_, 0.0);
     wall_touching_.assign(p_.size() * 6, 0);
   }
   rebuild_neighbors();
 }
 
+void Simulation::compute_wall_constants() {
+  const size_t cs = static_cast<size_t>(constants_size_);
+  wall_constants_.resize(p_.size() * cs);
+  for (size_t i = 0; i < p_.size(); ++i)
+    models_.contact->write_wall_constants(p_.radius[i], p_.mass[i], wall_friction_, &wall_constants_[i * cs]);
+}
+
 void Simulation::compute_pair_constants(size_t e, int i, int j) {
-  contact_constants_[e] = models_.contact->pair_constants(p_.radius[i], p_.radius[j], p_.mass[i], p_.mass[j]);
+  models_.contact->write_pair_constants(p_.radius[i], p_.radius[j], p_.mass[i], p_.mass[j],
+                                        &contact_constants_[e * constants_size_]);
   // Bridge constants only while bridges act: a stage without them (radius expansion)
   // may have radii outside the range the bridge model was prepared for.
   if (wet_ && bridges_active_) bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[j]);
@@ -86,8 +119,9 @@ void Simulation::compute_pair_constants(size_t e, int i, int j) {
 void Simulation::rebuild_neighbors() {
   const std::vector<std::int64_t> old = nlist_.build(p_);
   const size_t n = nlist_.entries();
-  const int h = ContactLaw::history_size;
-  std::vector<ContactPairConstants> cc(n);
+  const int h = history_size_;
+  const int cs = constants_size_;
+  std::vector<double> cc(n * cs);
   std::vector<double> hist(n * h, 0.0);
   std::vector<unsigned char> touch(n, 0);
   std::vector<BridgePair> bp(wet_ ? n : 0);
@@ -99,7 +133,7 @@ void Simulation::rebuild_neighbors() {
     for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
       const std::int64_t o = old[e];
       if (o >= 0) {
-        contact_constants_[e] = cc[o];
+        for (int k = 0; k < cs; ++k) contact_constants_[e * cs + k] = cc[o * cs + k];
         if (wet_) bridge_pairs_[e] = bp[o];
         for (int k = 0; k < h; ++k) hist[e * h + k] = history_[o * h + k];
         touch[e] = touching_[o];
@@ -110,6 +144,7 @@ void Simulation::rebuild_neighbors() {
   }
   history_ = std::move(hist);
   touching_ = std::move(touch);
+  compute_wall_constants();
 }
 
 void Simulation::set_material(const Material& m) {
@@ -119,7 +154,9 @@ void Simulation::set_material(const Material& m) {
   const auto& nb = nlist_.neighbors();
   for (size_t i = 0; i + 1 < off.size(); ++i)
     for (std::int64_t e = off[i]; e < off[i + 1]; ++e)
-      contact_constants_[e] = models_.contact->pair_constants(p_.radius[i], p_.radius[nb[e]], p_.mass[i], p_.mass[nb[e]]);
+      models_.contact->write_pair_constants(p_.radius[i], p_.radius[nb[e]], p_.mass[i], p_.mass[nb[e]],
+                                            &contact_constants_[e * constants_size_]);
+  compute_wall_constants();
   // The forces of the last step stay valid for the next half kick; the new material
   // acts from the next force computation.
 }
@@ -147,9 +184,11 @@ void Simulation::set_bridges_active(bool active) {
 
 void Simulation::compute_forces(bool update_history) {
   const size_t n = p_.size();
-  const int h = ContactLaw::history_size;
+  const int h = history_size_;
+  const int cs = constants_size_;
   const bool wet = wet_ && bridges_active_;
   const bool records = want_interactions_;
+  const bool smooth_walls = !(wall_friction_ > 0.0);
   const ContactLaw& law = *models_.contact;
   const BridgeModel* bridge = wet ? models_.bridge.get() : nullptr;
   const auto& off = nlist_.offsets();
@@ -164,6 +203,8 @@ void Simulation::compute_forces(bool update_history) {
   const double* wy = p_.angular_velocity.y.data();
   const double* wz = p_.angular_velocity.z.data();
   const double* rad = p_.radius.data();
+  const double* pair_constants = contact_constants_.data();
+  const double* wall_constants = wall_constants_.data();
   const double dt = dt_;
 
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
@@ -182,6 +223,152 @@ void Simulation::compute_forces(bool update_history) {
     StepCounts cnt;
     std::array<double, 18> wall_f{};
     std::vector<Interaction>* rec = records ? &thread_records[tid] : nullptr;
+    auto chunk_ptr = std::make_unique<PairChunk>();
+    PairChunk& ch = *chunk_ptr;
+    // Contacts whose history is not advanced (diagnostic evaluations, smooth walls)
+    // work on copies here.
+    std::vector<double> scratch(static_cast<size_t>(kChunk) * std::max(h, 1), 0.0);
+
+    // One interacting pair (particle pair or particle-wall pair) into the chunk: the
+    // shared geometry (arms to the point of action, the relative velocity there).
+    // `hist` is the stored history (null: none kept), `fresh` whether the contact
+    // just formed; `bp` the bridge's pair constants when a bridge acts.
+    auto add = [&](int i, int j, double gap, const double nrm[3], double ai, double aj, const double vj[3],
+                   const double wj[3], const double* constants, double* hist, bool fresh, const BridgePair* bp) {
+      const int k = ch.size++;
+      ch.i[k] = i;
+      ch.j[k] = j;
+      ch.gap[k] = gap;
+      ch.ai[k] = ai;
+      ch.aj[k] = aj;
+      for (int c = 0; c < 3; ++c) ch.n[c][k] = nrm[c];
+      ch.contact[k] = -1;
+      ch.bridge[k] = -1;
+      if (constants) {
+        const int c = ch.nc++;
+        ch.contact[k] = c;
+        ch.overlap[c] = -gap;
+        // Velocity of i relative to j at the point of action, rotation included.
+        const double wi[3] = {wx[i], wy[i], wz[i]};
+        const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
+        const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
+        double ci[3], cj[3];
+        cross(wi, arm_i, ci);
+        cross(wj, arm_j, cj);
+        ch.v_rel[0][c] = vx[i] + ci[0] - vj[0] - cj[0];
+        ch.v_rel[1][c] = vy[i] + ci[1] - vj[1] - cj[1];
+        ch.v_rel[2][c] = vz[i] + ci[2] - vj[2] - cj[2];
+        for (int a = 0; a < 3; ++a) ch.cn[a][c] = nrm[a];
+        ch.constants[c] = constants;
+        double* work = &scratch[static_cast<size_t>(c) * h];
+        if (hist && update_history) {
+          if (fresh)
+            for (int q = 0; q < h; ++q) hist[q] = 0.0;
+          work = hist;
+        } else {
+          for (int q = 0; q < h; ++q) work[q] = (hist && !fresh) ? hist[q] : 0.0;
+        }
+        ch.history[c] = work;
+      }
+      if (bp) {
+        const int b = ch.nb++;
+        ch.bridge[k] = b;
+        ch.pairs[b] = bp;
+        ch.bgap[b] = gap;
+      }
+    };
+
+    // The chunk's laws, one call each, then the forces and torques into the buffers
+    // in pair order (so a fixed thread count gives identical sums).
+    auto flush = [&]() {
+      if (ch.nc > 0) {
+        ContactBatch b;
+        b.size = ch.nc;
+        b.dt = dt;
+        b.overlap = ch.overlap;
+        for (int c = 0; c < 3; ++c) {
+          b.n[c] = ch.cn[c];
+          b.v_rel[c] = ch.v_rel[c];
+          b.f[c] = ch.f[c];
+        }
+        b.constants = ch.constants;
+        b.history = ch.history;
+        b.fn = ch.fn;
+        law.compute_batch(b);
+      }
+      if (ch.nb > 0) bridge->force_batch(ch.pairs, ch.bgap, ch.bforce, ch.nb);
+      for (int k = 0; k < ch.size; ++k) {
+        const int i = ch.i[k], j = ch.j[k];
+        const double nrm[3] = {ch.n[0][k], ch.n[1][k], ch.n[2][k]};
+        const int c = ch.contact[k], bb = ch.bridge[k];
+        double fc[3] = {0, 0, 0}, fw[3] = {0, 0, 0};
+        double* bi = buf + static_cast<size_t>(i) * kBuf;
+        const double arm_i[3] = {ch.ai[k] * nrm[0], ch.ai[k] * nrm[1], ch.ai[k] * nrm[2]};
+        if (c >= 0) {
+          for (int a = 0; a < 3; ++a) fc[a] = ch.f[a][c];
+          cnt.contact_force_sum += std::fabs(ch.fn[c]);
+        }
+        if (j < 0) {
+          // A wall: smooth (the paper) keeps the normal component only.
+          const int w = -1 - j;
+          const int axis = walls_.walls[w].axis;
+          if (smooth_walls)
+            for (int a = 0; a < 3; ++a)
+              if (a != axis) fc[a] = 0.0;
+          double t[3];
+          cross(arm_i, fc, t);
+          for (int a = 0; a < 3; ++a) {
+            bi[a] += fc[a];
+            bi[3 + a] += t[a];
+            wall_f[3 * w + a] -= fc[a];
+          }
+          ++cnt.wall_contacts;
+        } else {
+          double* bj = buf + static_cast<size_t>(j) * kBuf;
+          if (c >= 0) {
+            // Torques: the tangential part about each centre (the normal part has no arm).
+            const double arm_j[3] = {-ch.aj[k] * nrm[0], -ch.aj[k] * nrm[1], -ch.aj[k] * nrm[2]};
+            double ti[3], tj[3];
+            cross(arm_i, fc, ti);
+            const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
+            cross(arm_j, mfc, tj);
+            for (int a = 0; a < 3; ++a) {
+              bi[3 + a] += ti[a];
+              bj[3 + a] += tj[a];
+            }
+            ++cnt.contacts;
+          }
+          if (bb >= 0) {
+            // Eq. (1): attractive, along the line of centres, at max(D, 0).
+            const double f = ch.bforce[bb];
+            for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
+            ++cnt.bridges;
+          }
+          for (int a = 0; a < 3; ++a) {
+            const double f = fc[a] + fw[a];
+            bi[a] += f;
+            bj[a] -= f;
+          }
+        }
+        if (rec) {
+          Interaction it;
+          it.i = i;
+          it.j = j;
+          it.gap = ch.gap[k];
+          it.contact = c >= 0;
+          it.bridge = bb >= 0;
+          const double pos_i[3] = {x[i], y[i], z[i]};
+          for (int a = 0; a < 3; ++a) {
+            it.normal[a] = nrm[a];
+            it.point[a] = pos_i[a] + ch.ai[k] * nrm[a];
+            it.contact_force[a] = fc[a];
+            it.capillary_force[a] = fw[a];
+          }
+          rec->push_back(it);
+        }
+      }
+      ch.size = ch.nc = ch.nb = 0;
+    };
 
 #pragma omp for schedule(static)
     for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
@@ -201,94 +388,23 @@ void Simulation::compute_forces(bool update_history) {
         const double gap = dist - sum_r;
         const double inv = 1.0 / dist;
         const double nrm[3] = {dx * inv, dy * inv, dz * inv};
-        double fc[3] = {0, 0, 0}, fw[3] = {0, 0, 0};
         const bool contact = gap < 0.0;
-        // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
-        const double ai = ri + 0.5 * gap, aj = rad[j] + 0.5 * gap;
-        if (contact) {
-          double hist_copy[ContactLaw::history_size];
-          double* hist = &history_[e * h];
-          const bool fresh = !touching_[e];
-          if (!update_history) {
-            for (int k = 0; k < h; ++k) hist_copy[k] = fresh ? 0.0 : hist[k];
-            hist = hist_copy;
-          } else if (fresh) {
-            for (int k = 0; k < h; ++k) hist[k] = 0.0;
-            touching_[e] = 1;
-          }
-          ContactKinematics k;
-          k.overlap = -gap;
-          k.dt = dt;
-          for (int c = 0; c < 3; ++c) k.n[c] = nrm[c];
-          // Velocity of i relative to j at the contact point, rotation included.
-          const double wi[3] = {wx[i], wy[i], wz[i]}, wj[3] = {wx[j], wy[j], wz[j]};
-          const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
-          const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
-          double ci[3], cj[3];
-          cross(wi, arm_i, ci);
-          cross(wj, arm_j, cj);
-          k.v_rel[0] = vx[i] + ci[0] - vx[j] - cj[0];
-          k.v_rel[1] = vy[i] + ci[1] - vy[j] - cj[1];
-          k.v_rel[2] = vz[i] + ci[2] - vz[j] - cj[2];
-          ContactForce out;
-          law.compute(contact_constants_[e], k, hist, out);
-          fc[0] = out.f[0];
-          fc[1] = out.f[1];
-          fc[2] = out.f[2];
-          cnt.contact_force_sum += std::fabs(out.fn);
-          // Torques: the tangential part about each centre (the normal part has no arm).
-          double ti[3], tj[3];
-          cross(arm_i, fc, ti);
-          const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
-          cross(arm_j, mfc, tj);
-          double* bi = buf + static_cast<size_t>(i) * kBuf;
-          double* bj = buf + static_cast<size_t>(j) * kBuf;
-          for (int c = 0; c < 3; ++c) {
-            bi[3 + c] += ti[c];
-            bj[3 + c] += tj[c];
-          }
-          ++cnt.contacts;
-        } else if (update_history) {
-          touching_[e] = 0;
-        }
-        bool has_bridge = false;
-        if (bridge && gap <= bridge_pairs_[e].rupture_distance) {
-          // Eq. (1): attractive, along the line of centres, at max(D, 0).
-          const double f = bridge->force(bridge_pairs_[e], gap);
-          fw[0] = f * nrm[0];
-          fw[1] = f * nrm[1];
-          fw[2] = f * nrm[2];
-          has_bridge = true;
-          ++cnt.bridges;
-        }
+        const bool has_bridge = bridge && gap <= bridge_pairs_[e].rupture_distance;
+        const bool fresh = !touching_[e];
+        if (update_history) touching_[e] = contact ? 1 : 0;
         if (!contact && !has_bridge) continue;
-        double* bi = buf + static_cast<size_t>(i) * kBuf;
-        double* bj = buf + static_cast<size_t>(j) * kBuf;
-        for (int c = 0; c < 3; ++c) {
-          const double f = fc[c] + fw[c];
-          bi[c] += f;
-          bj[c] -= f;
-        }
-        if (rec) {
-          Interaction it;
-          it.i = i;
-          it.j = j;
-          it.gap = gap;
-          it.contact = contact;
-          it.bridge = has_bridge;
-          const double pos_i[3] = {xi, yi, zi};
-          for (int c = 0; c < 3; ++c) {
-            it.normal[c] = nrm[c];
-            it.point[c] = pos_i[c] + ai * nrm[c];
-            it.contact_force[c] = fc[c];
-            it.capillary_force[c] = fw[c];
-          }
-          rec->push_back(it);
-        }
+        const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
+        // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
+        add(i, j, gap, nrm, ri + 0.5 * gap, rad[j] + 0.5 * gap, vj, wj,
+            contact ? pair_constants + e * cs : nullptr, contact ? &history_[e * h] : nullptr, fresh,
+            has_bridge ? &bridge_pairs_[e] : nullptr);
+        if (ch.size == kChunk) flush();
       }
-      // Planar walls: Hertz contact; smooth (the paper) unless wall_friction > 0.
+      // Planar walls, through the same geometry: the wall is the pair's j, moving
+      // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.
       if (walls_.enabled) {
         const double pos_i[3] = {xi, yi, zi};
+        const double still[3] = {0, 0, 0};
         for (int w = 0; w < 6; ++w) {
           const Wall& wall = walls_.walls[w];
           // Signed distance from the centre to the plane, toward the wall.
@@ -296,74 +412,26 @@ void Simulation::compute_forces(bool update_history) {
           const double gap = dist - ri;
           const size_t wi = static_cast<size_t>(i) * 6 + w;
           if (gap >= 0.0) {
-            if (wall_friction_ > 0.0 && update_history) wall_touching_[wi] = 0;
+            if (!smooth_walls && update_history) wall_touching_[wi] = 0;
             continue;
           }
-          ContactKinematics k;
-          k.overlap = -gap;
-          k.dt = dt;
-          k.n[wall.axis] = wall.side > 0 ? 1.0 : -1.0;
-          const double a = ri + 0.5 * gap;
-          const double arm[3] = {a * k.n[0], a * k.n[1], a * k.n[2]};
-          const double wv[3] = {wx[i], wy[i], wz[i]};
-          double rot[3];
-          cross(wv, arm, rot);
-          k.v_rel[0] = vx[i] + rot[0];
-          k.v_rel[1] = vy[i] + rot[1];
-          k.v_rel[2] = vz[i] + rot[2];
-          k.v_rel[wall.axis] -= wall.velocity;
-          ContactPairConstants pc = law.wall_constants(ri, p_.mass[i]);
-          double scratch[ContactLaw::history_size] = {0, 0, 0};
-          double* hist = scratch;
-          if (wall_friction_ > 0.0) {
-            pc.friction = wall_friction_;
-            double* stored = &wall_history_[wi * ContactLaw::history_size];
-            const bool fresh = !wall_touching_[wi];
-            if (update_history) {
-              if (fresh) {
-                for (int c = 0; c < ContactLaw::history_size; ++c) stored[c] = 0.0;
-                wall_touching_[wi] = 1;
-              }
-              hist = stored;
-            } else if (!fresh) {
-              for (int c = 0; c < ContactLaw::history_size; ++c) scratch[c] = stored[c];
-            }
+          double nrm[3] = {0, 0, 0}, vw[3] = {0, 0, 0};
+          nrm[wall.axis] = wall.side > 0 ? 1.0 : -1.0;
+          vw[wall.axis] = wall.velocity;
+          double* hist = nullptr;
+          bool fresh = true;
+          if (!smooth_walls) {
+            hist = &wall_history_[wi * h];
+            fresh = !wall_touching_[wi];
+            if (update_history) wall_touching_[wi] = 1;
           }
-          ContactForce out;
-          law.compute(pc, k, hist, out);
-          double f[3] = {out.f[0], out.f[1], out.f[2]};
-          if (wall_friction_ <= 0.0) {
-            // Smooth wall: the normal component only.
-            for (int c = 0; c < 3; ++c)
-              if (c != wall.axis) f[c] = 0.0;
-          }
-          double t[3];
-          cross(arm, f, t);
-          double* bi = buf + static_cast<size_t>(i) * kBuf;
-          for (int c = 0; c < 3; ++c) {
-            bi[c] += f[c];
-            bi[3 + c] += t[c];
-            wall_f[3 * w + c] -= f[c];
-          }
-          ++cnt.wall_contacts;
-          cnt.contact_force_sum += std::fabs(out.fn);
-          if (rec) {
-            Interaction it;
-            it.i = i;
-            it.j = -1 - w;
-            it.gap = gap;
-            it.contact = true;
-            for (int c = 0; c < 3; ++c) {
-              it.normal[c] = k.n[c];
-              it.point[c] = pos_i[c] + a * k.n[c];
-              it.contact_force[c] = f[c];
-              it.capillary_force[c] = 0.0;
-            }
-            rec->push_back(it);
-          }
+          add(i, -1 - w, gap, nrm, ri + 0.5 * gap, 0.0, vw, still, wall_constants + static_cast<size_t>(i) * cs, hist,
+              fresh, nullptr);
+          if (ch.size == kChunk) flush();
         }
       }
     }
+    flush();
     thread_counts[tid] = cnt;
     thread_wall[tid] = wall_f;
 
@@ -438,7 +506,7 @@ void Simulation::run(long steps) {
 
 std::vector<PairHistoryRecord> Simulation::export_contact_history() const {
   std::vector<PairHistoryRecord> out;
-  const int h = ContactLaw::history_size;
+  const int h = history_size_;
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
   for (size_t i = 0; i + 1 < off.size(); ++i) {
@@ -467,7 +535,7 @@ std::vector<PairHistoryRecord> Simulation::export_contact_history() const {
 }
 
 void Simulation::import_contact_history(const std::vector<PairHistoryRecord>& records) {
-  const int h = ContactLaw::history_size;
+  const int h = history_size_;
   std::unordered_map<std::int64_t, int> index;
   for (size_t i = 0; i < p_.size(); ++i) index[p_.id[i]] = static_cast<int>(i);
   std::fill(touching_.begin(), touching_.end(), 0);

@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "anchor.hpp"
+#include "contact/elastic_contact_law.hpp"
 #include "pendular/contact_law.hpp"
 #include "pendular/error.hpp"
 #include "pendular/integrator.hpp"
@@ -39,9 +41,17 @@ std::unique_ptr<Interface> create(const std::string& name, const std::vector<std
   return reg.create<Interface>(name, parse_parameter_overrides(info.parameters, sets, "--set"));
 }
 
-std::unique_ptr<ContactLaw> make_law(const std::string& name, double restitution = 0.2,
+// The built-in laws' typed interface (their pair constants as a struct).
+std::unique_ptr<contact::ElasticContactLaw> elastic(std::unique_ptr<ContactLaw> law) {
+  auto* typed = dynamic_cast<contact::ElasticContactLaw*>(law.get());
+  if (!typed) throw std::logic_error("not one of the built-in elastic contact laws");
+  law.release();
+  return std::unique_ptr<contact::ElasticContactLaw>(typed);
+}
+
+std::unique_ptr<contact::ElasticContactLaw> make_law(const std::string& name, double restitution = 0.2,
                                      const std::vector<std::string>& sets = {}, double friction = 0.5) {
-  auto law = create<ContactLaw>(name, sets);
+  auto law = elastic(create<ContactLaw>(name, sets));
   Material m;
   m.restitution = restitution;
   m.friction = friction;
@@ -74,7 +84,7 @@ double dot(const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] 
 // jumps at both ends (gamma_n v at zero overlap): the start is evaluated at overlap 0,
 // and the step that would cross 0 is halved down to 1e-7 h, then the speed is
 // interpolated at the crossing.
-double rk4_restitution(const ContactLaw& law, const ContactPairConstants& pc, double v, double h) {
+double rk4_restitution(const contact::ElasticContactLaw& law, const contact::ElasticPairConstants& pc, double v, double h) {
   const double n[3] = {1, 0, 0};
   auto accel = [&](double d, double w) {
     if (d < 0.0) return 0.0;
@@ -107,7 +117,7 @@ double rk4_restitution(const ContactLaw& law, const ContactPairConstants& pc, do
 }
 
 // A step of ~1e-6 of the undamped Hertz contact duration at speed v.
-double hertz_rk4_step(const ContactPairConstants& pc, double v) {
+double hertz_rk4_step(const contact::ElasticPairConstants& pc, double v) {
   const double dmax = std::pow(15.0 * pc.m_eff * v * v / (16.0 * pc.e_eff * std::sqrt(pc.r_eff)), 0.4);
   return 2.9432 * dmax / v / 1e6;
 }

@@ -9,5 +9,5 @@ add_library(pendular_verification STATIC
   statistics_checks.cpp
   sff_checks.cpp
 )
-target_include_directories(pendular_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pendular_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 target_link_libraries(pendular_verification PUBLIC pendular PRIVATE yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)

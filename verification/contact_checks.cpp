@@ -12,10 +12,12 @@
 #include <memory>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "checks.hpp"
+#include "contact/elastic_contact_law.hpp"
 #include "pendular/contact_law.hpp"
 #include "pendular/error.hpp"
 #include "pendular/integrator.hpp"
@@ -37,9 +39,17 @@ std::unique_ptr<Interface> make(const std::string& name, const std::vector<std::
   return reg.create<Interface>(name, parse_parameter_overrides(reg.info(Interface::kind, name).parameters, sets, "--set"));
 }
 
-std::unique_ptr<ContactLaw> make_law(const std::string& name, double restitution,
+// The built-in laws' typed interface (their pair constants as a struct).
+std::unique_ptr<contact::ElasticContactLaw> elastic(std::unique_ptr<ContactLaw> law) {
+  auto* typed = dynamic_cast<contact::ElasticContactLaw*>(law.get());
+  if (!typed) throw std::logic_error("not one of the built-in elastic contact laws");
+  law.release();
+  return std::unique_ptr<contact::ElasticContactLaw>(typed);
+}
+
+std::unique_ptr<contact::ElasticContactLaw> make_law(const std::string& name, double restitution,
                                      const std::vector<std::string>& sets = {}) {
-  auto law = make<ContactLaw>(name, sets);
+  auto law = elastic(make<ContactLaw>(name, sets));
   Material m;  // Table 1
   m.restitution = restitution;
   law->prepare(m);
@@ -67,7 +77,7 @@ struct Impact {
 // Head-on impact of two equal paper particles at closing speed v, time step dt.
 // clip_tension: zero the normal force where it turns tensile (LIGGGHTS' limitForce).
 // phase in (0, 1]: where inside the first step the particles touch.
-Impact verlet_impact(const ContactLaw& law, const Integrator& integ, double v, double dt,
+Impact verlet_impact(const contact::ElasticContactLaw& law, const Integrator& integ, double v, double dt,
                      bool clip_tension = false, double phase = 0.37) {
   Particles p;
   const double rho = Material{}.density;
@@ -76,8 +86,8 @@ Impact verlet_impact(const ContactLaw& law, const Integrator& integ, double v, d
   p.add(R + 0.5 * gap0, 0, 0, R, rho);
   p.velocity.x[0] = 0.5 * v;
   p.velocity.x[1] = -0.5 * v;
-  const ContactPairConstants pc = law.pair_constants(R, R, p.mass[0], p.mass[1]);
-  double history[ContactLaw::history_size] = {0, 0, 0};
+  const contact::ElasticPairConstants pc = law.pair_constants(R, R, p.mass[0], p.mass[1]);
+  double history[contact::kTangentialHistory] = {0, 0, 0};
   Impact r;
   double t = 0.0, gap_prev = gap0, t_start = 0.0;
   double d_m2 = 0.0, d_m1 = 0.0;  // overlaps of the two previous steps
@@ -140,7 +150,7 @@ Impact verlet_impact(const ContactLaw& law, const Integrator& integ, double v, d
 
 // The mean over 16 start phases (the result of one impact depends a little on where
 // inside a step the contact begins; the mean is the scheme's systematic behaviour).
-Impact averaged_impact(const ContactLaw& law, const Integrator& integ, double v, double dt, bool clip_tension = false) {
+Impact averaged_impact(const contact::ElasticContactLaw& law, const Integrator& integ, double v, double dt, bool clip_tension = false) {
   Impact m;
   m.separated = true;
   m.restitution_min = 1e300;
@@ -168,10 +178,10 @@ struct Reference {
 // The same two-body equations, m* delta'' = -F_n(delta, delta') from the law's
 // compute(), integrated by CVODE (rtol 1e-12) in units delta_H (the undamped Hertz
 // peak overlap) and delta_H / v, stopped where the overlap returns to 0.
-Reference cvode_impact(const ContactLaw& law, double v) {
+Reference cvode_impact(const contact::ElasticContactLaw& law, double v) {
   const auto t0 = std::chrono::steady_clock::now();
   const double m = particle_mass();
-  const ContactPairConstants pc = law.pair_constants(R, R, m, m);
+  const contact::ElasticPairConstants pc = law.pair_constants(R, R, m, m);
   const double L = std::pow(15.0 * pc.m_eff * v * v / (16.0 * pc.e_eff * std::sqrt(pc.r_eff)), 0.4);
   const double T = L / v;
   auto rhs = [&](double, const double* y, double* yd) {
@@ -235,7 +245,7 @@ struct Sweep {
 };
 
 // Seconds per impact (repeated until `budget` seconds have passed).
-double time_impact(const ContactLaw& law, const Integrator& integ, double v, double dt, double budget) {
+double time_impact(const contact::ElasticContactLaw& law, const Integrator& integ, double v, double dt, double budget) {
   const auto t0 = std::chrono::steady_clock::now();
   long n = 0;
   double elapsed = 0.0, sink = 0.0;
@@ -248,7 +258,7 @@ double time_impact(const ContactLaw& law, const Integrator& integ, double v, dou
   return elapsed / n;
 }
 
-double hertz_peak_overlap(const ContactPairConstants& pc, double v) {
+double hertz_peak_overlap(const contact::ElasticPairConstants& pc, double v) {
   return std::pow(15.0 * pc.m_eff * v * v / (16.0 * pc.e_eff * std::sqrt(pc.r_eff)), 0.4);
 }
 
@@ -354,7 +364,7 @@ void linear_impacts(Suite& suite, const Integrator& integ) {
   const Material mat;
   const double dt = 0.05 * rayleigh_time_step(mat, R);
   const double m = particle_mass();
-  auto damped = make<ContactLaw>("linear");
+  auto damped = elastic(make<ContactLaw>("linear"));
   damped->prepare(mat);
   auto elastic = make_law("linear", 1.0);
   // kn of the default (Hertz secant stiffness at delta_ref = 1e-3 R*), from the constants.

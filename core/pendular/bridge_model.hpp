@@ -66,8 +66,15 @@ class BridgeModel : public Plugin {
   // no answer for these inputs.
   virtual BridgeState evaluate(const BridgePair& pair, double gap) const = 0;
 
-  // Attractive force magnitude only: the hot path in a scene.
+  // Attractive force magnitude only (one pair).
   virtual double force(const BridgePair& pair, double gap) const { return evaluate(pair, gap).force; }
+
+  // The hot path in a scene: a chunk of bridges, out[k] = force(*pairs[k], gaps[k]),
+  // one virtual call per chunk. The default loops over force(); a fast model
+  // overrides it with a loop that inlines its own force.
+  virtual void force_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count) const {
+    for (int k = 0; k < count; ++k) out[k] = force(*pairs[k], gaps[k]);
+  }
 
   // A line for the log about what prepare() did (table sizes, measured errors).
   virtual std::string preparation_report() const { return ""; }

@@ -5,21 +5,21 @@
 //
 // Sign conventions: n is the unit vector from particle i to particle j (for a wall:
 // from the particle to the wall); the force returned acts on i; fn > 0 is repulsive.
+//
+// The engine knows a law only through this interface: the law declares how many
+// doubles of pair constants and of history it keeps per contact (constants_size(),
+// history_size()), writes its constants into the engine's block, and computes chunks
+// of contacts at once (compute_batch: one virtual call per chunk, not per pair). A law
+// written against the per-pair compute() alone (e.g. loaded at run time) gets the
+// default batch loop; the built-in laws derive from ContactLawOf below, whose batch
+// loop calls the law's own inline force() (no virtual call per pair).
+#include <cstring>
+#include <type_traits>
+
 #include "pendular/material.hpp"
 #include "pendular/plugin.hpp"
 
 namespace pendular {
-
-// Computed once per pair when it first comes into the neighbour list.
-struct ContactPairConstants {
-  double r_eff = 0.0;     // R* = Ri Rj / (Ri + Rj); a wall: Ri
-  double m_eff = 0.0;     // m* = mi mj / (mi + mj); a wall: mi
-  double e_eff = 0.0;     // E* (contact modulus)
-  double g_eff = 0.0;     // G* (tangential modulus)
-  double damping = 0.0;   // the law's damping prefactor
-  double friction = 0.0;  // Coulomb coefficient (0 against smooth walls)
-  double damping_ratio_t = 0.0;  // the law's tangential / normal damping ratio
-};
 
 // Relative motion at the contact point, this step.
 struct ContactKinematics {
@@ -34,24 +34,111 @@ struct ContactForce {
   double f[3] = {0, 0, 0};  // total contact force on i (normal + tangential)
 };
 
+// A chunk of contacts in structure-of-arrays form: entry k has its kinematics in the
+// k-th element of each input array, its constants and history behind the k-th
+// pointers, and receives its force in the k-th element of each output array.
+struct ContactBatch {
+  int size = 0;
+  double dt = 0.0;
+  const double* overlap = nullptr;
+  const double* n[3] = {nullptr, nullptr, nullptr};
+  const double* v_rel[3] = {nullptr, nullptr, nullptr};
+  const double* const* constants = nullptr;  // constants_size() doubles each
+  double* const* history = nullptr;          // history_size() doubles each, updated
+  double* fn = nullptr;
+  double* f[3] = {nullptr, nullptr, nullptr};
+};
+
 class ContactLaw : public Plugin {
  public:
   static constexpr const char* kind = "contact";
-  // Doubles of per-contact history kept by the engine (zeroed when a contact forms,
-  // carried across neighbour-list rebuilds).
-  static constexpr int history_size = 3;
 
   virtual void prepare(const Material& material) = 0;
-  virtual ContactPairConstants pair_constants(double ri, double rj, double mi, double mj) const = 0;
-  // A rigid, smooth (frictionless) plane against a particle of radius ri, mass mi.
-  virtual ContactPairConstants wall_constants(double ri, double mi) const = 0;
-  // Force of one contact; updates `history` (tangential spring, rotated into the
-  // current tangent plane).
-  virtual void compute(const ContactPairConstants& pc, const ContactKinematics& k, double* history,
-                       ContactForce& out) const = 0;
-  // The largest stable time step this law allows for the given pair (e.g. from its
-  // stiffness at a representative overlap); the engine refuses a larger step.
-  virtual double critical_time_step(const ContactPairConstants& pc, double typical_velocity) const = 0;
+  // Doubles of constants per pair, and of history per contact (history is zeroed when
+  // a contact forms and carried across neighbour-list rebuilds).
+  virtual int constants_size() const = 0;
+  virtual int history_size() const = 0;
+  // The constants of a particle pair, written into `out` (constants_size() doubles).
+  virtual void write_pair_constants(double ri, double rj, double mi, double mj, double* out) const = 0;
+  // A rigid plane against a particle of radius ri, mass mi, with Coulomb coefficient
+  // `friction` (0: a smooth wall, the paper's).
+  virtual void write_wall_constants(double ri, double mi, double friction, double* out) const = 0;
+  // Force of one contact; updates `history` (e.g. the tangential spring).
+  virtual void compute_pair(const double* constants, const ContactKinematics& k, double* history,
+                            ContactForce& out) const = 0;
+  // A chunk of contacts. The default loops over compute_pair().
+  virtual void compute_batch(const ContactBatch& b) const {
+    for (int e = 0; e < b.size; ++e) {
+      ContactKinematics k;
+      k.overlap = b.overlap[e];
+      k.dt = b.dt;
+      for (int c = 0; c < 3; ++c) {
+        k.n[c] = b.n[c][e];
+        k.v_rel[c] = b.v_rel[c][e];
+      }
+      ContactForce out;
+      compute_pair(b.constants[e], k, b.history[e], out);
+      b.fn[e] = out.fn;
+      for (int c = 0; c < 3; ++c) b.f[c][e] = out.f[c];
+    }
+  }
+};
+
+// The built-in laws' base: Law (the final class deriving from it) defines
+//   Constants make_pair(double ri, double rj, double mi, double mj) const;
+//   Constants make_wall(double ri, double mi, double friction) const;
+//   void force(const Constants&, const ContactKinematics&, double* history, ContactForce&) const;  // inline
+// with Constants a trivially copyable struct of doubles; the generic members are
+// implemented once here, and compute_batch inlines force() into its loop.
+template <class Law, class Constants, int HistorySize, class Base = ContactLaw>
+class ContactLawOf : public Base {
+  static_assert(std::is_trivially_copyable_v<Constants> && sizeof(Constants) % sizeof(double) == 0,
+                "contact constants must be a plain struct of doubles");
+
+ public:
+  static constexpr int kConstants = static_cast<int>(sizeof(Constants) / sizeof(double));
+  static constexpr int kHistory = HistorySize;
+
+  int constants_size() const final { return kConstants; }
+  int history_size() const final { return kHistory; }
+  void write_pair_constants(double ri, double rj, double mi, double mj, double* out) const final {
+    const Constants c = law().make_pair(ri, rj, mi, mj);
+    std::memcpy(out, &c, sizeof c);
+  }
+  void write_wall_constants(double ri, double mi, double friction, double* out) const final {
+    const Constants c = law().make_wall(ri, mi, friction);
+    std::memcpy(out, &c, sizeof c);
+  }
+  void compute_pair(const double* constants, const ContactKinematics& k, double* history,
+                    ContactForce& out) const final {
+    law().force(load(constants), k, history, out);
+  }
+  void compute_batch(const ContactBatch& b) const final {
+    const Law& l = law();
+    for (int e = 0; e < b.size; ++e) {
+      ContactKinematics k;
+      k.overlap = b.overlap[e];
+      k.dt = b.dt;
+      for (int c = 0; c < 3; ++c) {
+        k.n[c] = b.n[c][e];
+        k.v_rel[c] = b.v_rel[c][e];
+      }
+      ContactForce out;
+      l.force(load(b.constants[e]), k, b.history[e], out);
+      b.fn[e] = out.fn;
+      for (int c = 0; c < 3; ++c) b.f[c][e] = out.f[c];
+    }
+  }
+
+ private:
+  const Law& law() const { return static_cast<const Law&>(*this); }
+  // memcpy, not a cast: the engine's block is an array of doubles (no aliasing
+  // question); the compiler turns it into plain loads.
+  static Constants load(const double* p) {
+    Constants c;
+    std::memcpy(static_cast<void*>(&c), p, sizeof c);
+    return c;
+  }
 };
 
 }  // namespace pendular

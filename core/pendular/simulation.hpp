@@ -8,6 +8,9 @@
 //
 // Pair constants (contact moduli, the bridge's rupture distance) are computed once
 // per pair when it enters the neighbour list; contact history survives rebuilds.
+// The laws are called per chunk of pairs (ContactLaw::compute_batch,
+// BridgeModel::force_batch), never per pair through a virtual call; particle pairs
+// and particle-wall pairs share one geometry and one chunk.
 // The force loop runs on OpenMP threads with per-thread accumulation buffers reduced
 // in thread order, so results are identical from run to run for a fixed thread count.
 #include <array>
@@ -51,8 +54,11 @@ struct SimulationOptions {
 
 // The tangential history of one touching pair, keyed by particle ids, for checkpoints.
 struct PairHistoryRecord {
+  // The most history doubles a checkpoint holds per contact (a law declaring more is
+  // refused at setup until the checkpoint format grows).
+  static constexpr int capacity = 3;
   std::int64_t id_i = 0, id_j = 0;  // id_i < id_j; id_j < 0: wall -1 - w (frictional walls)
-  double history[3] = {0, 0, 0};
+  double history[capacity] = {0, 0, 0};
 };
 
 struct StepCounts {
@@ -125,6 +131,7 @@ class Simulation {
   // update_history: advance the tangential springs (a real step) or work on copies.
   void compute_forces(bool update_history);
   void compute_pair_constants(size_t entry, int i, int j);
+  void compute_wall_constants();
   void check_health() const;
 
   Particles p_;
@@ -144,13 +151,16 @@ class Simulation {
   bool forces_valid_ = false;
 
   NeighborList nlist_;
+  int constants_size_ = 0;  // the contact law's doubles of constants per pair
+  int history_size_ = 0;    // ... and of history per contact
   // Per neighbour-list entry (aligned with nlist_.neighbors()).
-  std::vector<ContactPairConstants> contact_constants_;
-  std::vector<double> history_;          // ContactLaw::history_size per entry
+  std::vector<double> contact_constants_;  // constants_size_ per entry
+  std::vector<double> history_;            // history_size_ per entry
   std::vector<unsigned char> touching_;  // in contact at the last step
   std::vector<BridgePair> bridge_pairs_;
   // Frictional walls only: tangential history per particle and wall.
   double wall_friction_ = 0.0;
+  std::vector<double> wall_constants_;  // constants_size_ per particle (one set for all six walls)
   std::vector<double> wall_history_;
   std::vector<unsigned char> wall_touching_;
   double gravity_[3] = {0.0, 0.0, 0.0};

@@ -186,6 +186,11 @@ double TabulatedBridge::force(const BridgePair& p, double gap) const {
   return table_force(static_cast<int>(p.aux[0]), p.aux[1], u);
 }
 
+void TabulatedBridge::force_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count) const {
+  // The qualified call is not virtual: the table lookup inlines into this loop.
+  for (int k = 0; k < count; ++k) out[k] = TabulatedBridge::force(*pairs[k], gaps[k]);
+}
+
 BridgeState TabulatedBridge::evaluate(const BridgePair& p, double gap) const {
   BridgeState s;
   s.gap = std::max(gap, 0.0);

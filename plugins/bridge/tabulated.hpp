@@ -27,6 +27,7 @@ class TabulatedBridge : public BridgeModel {
   BridgePair pair(double r1, double r2) const override;
   BridgeState evaluate(const BridgePair& pair, double gap) const override;
   double force(const BridgePair& pair, double gap) const override;
+  void force_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count) const override;
   std::string preparation_report() const override { return report_; }
   double measured_force_error() const override { return max_force_error_; }
 

@@ -9,7 +9,6 @@
 #include "pendular/numerics/cvode.hpp"
 #include "pendular/numerics/gsl_solvers.hpp"
 #include "pendular/registry.hpp"
-#include "tangential_history.hpp"
 
 namespace pendular::contact {
 
@@ -128,9 +127,9 @@ void HertzMindlin::prepare(const Material& m) {
   prepared_ = true;
 }
 
-ContactPairConstants HertzMindlin::constants(double r_eff, double m_eff, double friction) const {
+ElasticPairConstants HertzMindlin::constants(double r_eff, double m_eff, double friction) const {
   if (!prepared_) throw std::logic_error("HertzMindlin: pair constants asked for before prepare()");
-  ContactPairConstants pc;
+  ElasticPairConstants pc;
   pc.r_eff = r_eff;
   pc.m_eff = m_eff;
   pc.e_eff = e_star_;
@@ -141,32 +140,11 @@ ContactPairConstants HertzMindlin::constants(double r_eff, double m_eff, double 
   return pc;
 }
 
-ContactPairConstants HertzMindlin::pair_constants(double ri, double rj, double mi, double mj) const {
+ElasticPairConstants HertzMindlin::make_pair(double ri, double rj, double mi, double mj) const {
   return constants(ri * rj / (ri + rj), mi * mj / (mi + mj), material_.friction);
 }
 
-ContactPairConstants HertzMindlin::wall_constants(double ri, double mi) const { return constants(ri, mi, 0.0); }
-
-void HertzMindlin::compute(const ContactPairConstants& pc, const ContactKinematics& k, double* history,
-                           ContactForce& out) const {
-  const double d = k.overlap;
-  const double sq = std::sqrt(pc.r_eff * d);  // sqrt(R* delta)
-  const double q = std::sqrt(sq);             // (R* delta)^(1/4)
-  const double kn = 4.0 / 3.0 * pc.e_eff * sq;
-  const double kt = 8.0 * pc.g_eff * sq;
-  const double gamma_n = pc.damping * q;
-  // sqrt(S_t / S_n) = 2 sqrt(G* / E*): pair constants, so the ratio is taken from them
-  // once per pair rather than per step (a sqrt and a division per contact).
-  const double gamma_t = gamma_n * pc.damping_ratio_t;
-  const double vn = k.v_rel[0] * k.n[0] + k.v_rel[1] * k.n[1] + k.v_rel[2] * k.n[2];
-  const double fn = kn * d + gamma_n * vn;
-  double ft[3];
-  tangential_with_history(k, vn, kt, gamma_t, pc.friction, fn, history, ft);
-  out.fn = fn;
-  for (int a = 0; a < 3; ++a) out.f[a] = -fn * k.n[a] + ft[a];
-}
-
-double HertzMindlin::critical_time_step(const ContactPairConstants& pc, double v) const {
+double HertzMindlin::critical_time_step(const ElasticPairConstants& pc, double v) const {
   if (!(v > 0.0)) throw std::invalid_argument("hertz-mindlin: critical_time_step needs a typical velocity above 0");
   const double dmax = std::pow(15.0 * pc.m_eff * v * v / (16.0 * pc.e_eff * std::sqrt(pc.r_eff)), 0.4);
   return 2.9432 * dmax / v / 20.0;

@@ -21,12 +21,16 @@
 // returns to 0. (Clipping it would raise the restitution at e = 0.2 to 0.325.)
 #include <vector>
 
-#include "pendular/contact_law.hpp"
+#include <cmath>
+
+#include "elastic_contact_law.hpp"
 #include "pendular/parameters.hpp"
+#include "tangential_history.hpp"
 
 namespace pendular::contact {
 
-class HertzMindlin : public ContactLaw {
+class HertzMindlin final
+    : public ContactLawOf<HertzMindlin, ElasticPairConstants, kTangentialHistory, ElasticContactLaw> {
  public:
   explicit HertzMindlin(const ParameterSet& p);
   static std::string summary();
@@ -34,20 +38,47 @@ class HertzMindlin : public ContactLaw {
 
   void prepare(const Material& material) override;
   // pc.damping = A sqrt(2 E* m*), so that gamma_n = pc.damping (R* delta)^(1/4).
-  ContactPairConstants pair_constants(double ri, double rj, double mi, double mj) const override;
+  ElasticPairConstants pair_constants(double ri, double rj, double mi, double mj) const override {
+    return make_pair(ri, rj, mi, mj);
+  }
   // A wall carries the particles' material (as LIGGGHTS' walls do, for comparisons):
   // the same-material E* = E/(2(1-nu^2)) and G* = G/(2(2-nu)), with R* = ri, m* = mi,
   // and no friction (smooth walls).
-  ContactPairConstants wall_constants(double ri, double mi) const override;
-  void compute(const ContactPairConstants& pc, const ContactKinematics& k, double* history,
-               ContactForce& out) const override;
+  ElasticPairConstants wall_constants(double ri, double mi) const override { return make_wall(ri, mi, 0.0); }
+  void compute(const ElasticPairConstants& pc, const ContactKinematics& k, double* history,
+               ContactForce& out) const override {
+    force(pc, k, history, out);
+  }
   // The undamped Hertz contact duration t_c = 2.9432 delta_max / v, with
   // delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), divided by 20 (about 20 steps
   // per impact at `typical_velocity`; damping lengthens the contact, so this is on
   // the safe side). typical_velocity must be > 0. This is a stability bound, not an
   // accuracy target: with velocity Verlet, ~25 steps per impact miss the restitution
   // by ~5 % (e = 0.2); 1 % needs ~150 steps (verification, integrator group).
-  double critical_time_step(const ContactPairConstants& pc, double typical_velocity) const override;
+  double critical_time_step(const ElasticPairConstants& pc, double typical_velocity) const override;
+
+  // ContactLawOf's hooks (the engine's path). A wall's friction is the engine's
+  // wall_friction (0: smooth).
+  ElasticPairConstants make_pair(double ri, double rj, double mi, double mj) const;
+  ElasticPairConstants make_wall(double ri, double mi, double friction) const { return constants(ri, mi, friction); }
+  // Inline: the batch loop calls it per contact.
+  void force(const ElasticPairConstants& pc, const ContactKinematics& k, double* history, ContactForce& out) const {
+    const double d = k.overlap;
+    const double sq = std::sqrt(pc.r_eff * d);  // sqrt(R* delta)
+    const double q = std::sqrt(sq);             // (R* delta)^(1/4)
+    const double kn = 4.0 / 3.0 * pc.e_eff * sq;
+    const double kt = 8.0 * pc.g_eff * sq;
+    const double gamma_n = pc.damping * q;
+    // sqrt(S_t / S_n) = 2 sqrt(G* / E*): pair constants, so the ratio is taken from them
+    // once per pair rather than per step (a sqrt and a division per contact).
+    const double gamma_t = gamma_n * pc.damping_ratio_t;
+    const double vn = k.v_rel[0] * k.n[0] + k.v_rel[1] * k.n[1] + k.v_rel[2] * k.n[2];
+    const double fn = kn * d + gamma_n * vn;
+    double ft[3];
+    tangential_with_history(k, vn, kt, gamma_t, pc.friction, fn, history, ft);
+    out.fn = fn;
+    for (int a = 0; a < 3; ++a) out.f[a] = -fn * k.n[a] + ft[a];
+  }
 
   // The dimensionless prefactor A in use (after prepare()).
   double damping_prefactor() const { return prefactor_; }
@@ -59,7 +90,7 @@ class HertzMindlin : public ContactLaw {
   static double calibrate(double e);
 
  private:
-  ContactPairConstants constants(double r_eff, double m_eff, double friction) const;
+  ElasticPairConstants constants(double r_eff, double m_eff, double friction) const;
 
   bool exact_ = true;
   Material material_;

@@ -7,7 +7,6 @@
 
 #include "pendular/error.hpp"
 #include "pendular/registry.hpp"
-#include "tangential_history.hpp"
 
 namespace pendular::contact {
 
@@ -54,9 +53,9 @@ void LinearSpringDashpot::prepare(const Material& m) {
   prepared_ = true;
 }
 
-ContactPairConstants LinearSpringDashpot::constants(double r_eff, double m_eff, double friction) const {
+ElasticPairConstants LinearSpringDashpot::constants(double r_eff, double m_eff, double friction) const {
   if (!prepared_) throw std::logic_error("LinearSpringDashpot: pair constants asked for before prepare()");
-  ContactPairConstants pc;
+  ElasticPairConstants pc;
   pc.r_eff = r_eff;
   pc.m_eff = m_eff;
   pc.e_eff = e_star_;
@@ -66,26 +65,11 @@ ContactPairConstants LinearSpringDashpot::constants(double r_eff, double m_eff, 
   return pc;
 }
 
-ContactPairConstants LinearSpringDashpot::pair_constants(double ri, double rj, double mi, double mj) const {
+ElasticPairConstants LinearSpringDashpot::make_pair(double ri, double rj, double mi, double mj) const {
   return constants(ri * rj / (ri + rj), mi * mj / (mi + mj), material_.friction);
 }
 
-ContactPairConstants LinearSpringDashpot::wall_constants(double ri, double mi) const {
-  return constants(ri, mi, 0.0);
-}
-
-void LinearSpringDashpot::compute(const ContactPairConstants& pc, const ContactKinematics& k, double* history,
-                                  ContactForce& out) const {
-  const double kn = normal_stiffness(pc);
-  const double vn = k.v_rel[0] * k.n[0] + k.v_rel[1] * k.n[1] + k.v_rel[2] * k.n[2];
-  const double fn = kn * k.overlap + pc.damping * vn;
-  double ft[3];
-  tangential_with_history(k, vn, kt_ratio_ * kn, pc.damping * sqrt_kt_ratio_, pc.friction, fn, history, ft);
-  out.fn = fn;
-  for (int a = 0; a < 3; ++a) out.f[a] = -fn * k.n[a] + ft[a];
-}
-
-double LinearSpringDashpot::critical_time_step(const ContactPairConstants& pc, double) const {
+double LinearSpringDashpot::critical_time_step(const ElasticPairConstants& pc, double) const {
   const double w0sq = normal_stiffness(pc) / pc.m_eff;
   const double zeta_w = pc.damping / (2.0 * pc.m_eff);
   return std::numbers::pi / std::sqrt(w0sq - zeta_w * zeta_w) / 20.0;

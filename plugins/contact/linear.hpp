@@ -12,12 +12,14 @@
 // so that both laws give the same force at delta_ref. kt = kt_ratio x kn (2/7 default).
 #include <vector>
 
-#include "pendular/contact_law.hpp"
+#include "elastic_contact_law.hpp"
 #include "pendular/parameters.hpp"
+#include "tangential_history.hpp"
 
 namespace pendular::contact {
 
-class LinearSpringDashpot : public ContactLaw {
+class LinearSpringDashpot final
+    : public ContactLawOf<LinearSpringDashpot, ElasticPairConstants, kTangentialHistory, ElasticContactLaw> {
  public:
   explicit LinearSpringDashpot(const ParameterSet& p);
   static std::string summary();
@@ -25,22 +27,39 @@ class LinearSpringDashpot : public ContactLaw {
 
   void prepare(const Material& material) override;
   // pc.damping = gamma_n of the pair (kg/s).
-  ContactPairConstants pair_constants(double ri, double rj, double mi, double mj) const override;
+  ElasticPairConstants pair_constants(double ri, double rj, double mi, double mj) const override {
+    return make_pair(ri, rj, mi, mj);
+  }
   // A wall carries the particles' material (E*, G* as for two spheres), R* = ri,
   // m* = mi, no friction.
-  ContactPairConstants wall_constants(double ri, double mi) const override;
-  void compute(const ContactPairConstants& pc, const ContactKinematics& k, double* history,
-               ContactForce& out) const override;
+  ElasticPairConstants wall_constants(double ri, double mi) const override { return make_wall(ri, mi, 0.0); }
+  void compute(const ElasticPairConstants& pc, const ContactKinematics& k, double* history,
+               ContactForce& out) const override {
+    force(pc, k, history, out);
+  }
   // The damped contact duration pi / omega_d over 20 (independent of the velocity).
-  double critical_time_step(const ContactPairConstants& pc, double typical_velocity) const override;
+  double critical_time_step(const ElasticPairConstants& pc, double typical_velocity) const override;
+
+  // ContactLawOf's hooks (the engine's path); a wall's friction is the engine's.
+  ElasticPairConstants make_pair(double ri, double rj, double mi, double mj) const;
+  ElasticPairConstants make_wall(double ri, double mi, double friction) const { return constants(ri, mi, friction); }
+  void force(const ElasticPairConstants& pc, const ContactKinematics& k, double* history, ContactForce& out) const {
+    const double kn = normal_stiffness(pc);
+    const double vn = k.v_rel[0] * k.n[0] + k.v_rel[1] * k.n[1] + k.v_rel[2] * k.n[2];
+    const double fn = kn * k.overlap + pc.damping * vn;
+    double ft[3];
+    tangential_with_history(k, vn, kt_ratio_ * kn, pc.damping * sqrt_kt_ratio_, pc.friction, fn, history, ft);
+    out.fn = fn;
+    for (int a = 0; a < 3; ++a) out.f[a] = -fn * k.n[a] + ft[a];
+  }
 
   // The normal stiffness of a pair with these constants.
-  double normal_stiffness(const ContactPairConstants& pc) const {
+  double normal_stiffness(const ElasticPairConstants& pc) const {
     return kn_given_ > 0.0 ? kn_given_ : secant_factor_ * pc.e_eff * pc.r_eff;
   }
 
  private:
-  ContactPairConstants constants(double r_eff, double m_eff, double friction) const;
+  ElasticPairConstants constants(double r_eff, double m_eff, double friction) const;
 
   double kn_given_ = 0.0;      // N/m; 0: Hertz-equivalent per pair
   double kt_ratio_ = 2.0 / 7.0;
