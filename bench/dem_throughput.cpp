@@ -1,8 +1,12 @@
 // Whole-run throughput of the DEM engine on a scene file: builds the scene, runs a
 // warm-up, then times N steps and prints particle-steps per second with the scene's
-// contact and bridge counts. Used by bench/vs-liggghts.sh.
+// contact and bridge counts. Used by bench/vs-liggghts.sh and bench/engine-ab.sh.
+// Also the process CPU time of the timed steps (cpu_particle_steps_per_s): on a machine
+// shared with other work a one-thread run gets a varying share of a core, and its CPU
+// time is then the steadier figure (for several threads it sums over them).
 //   bench_dem_throughput SCENE.yaml [--steps N] [--warmup N] [--set path.key=value ...]
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -41,15 +45,18 @@ int main(int argc, char** argv) {
     auto& sim = *scene.simulation;
     sim.run(warmup);
     const long builds0 = sim.neighbor_list().builds();
+    const std::clock_t c0 = std::clock();
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(steps);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double n = static_cast<double>(sim.particles().size());
     std::printf("particles=%ld steps=%ld seconds=%.4f contacts_per_particle=%.3f bridges_per_particle=%.3f "
                 "wall_contacts=%ld rebuilds=%ld neighbour_entries=%zu dt=%.4g\n",
                 static_cast<long>(n), steps, secs, 2.0 * sim.counts().contacts / n, 2.0 * sim.counts().bridges / n,
                 sim.counts().wall_contacts, sim.neighbor_list().builds() - builds0, sim.neighbor_list().entries(),
                 sim.time_step());
+    std::printf("cpu_seconds=%.4f cpu_particle_steps_per_s=%.6g\n", cpu, n * static_cast<double>(steps) / cpu);
     std::printf("particle_steps_per_s=%.6g\n", n * static_cast<double>(steps) / secs);
   } catch (const pendular::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
