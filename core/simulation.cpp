@@ -205,6 +205,16 @@ void Simulation::compute_forces(bool update_history) {
   const double* rad = p_.radius.data();
   const double* pair_constants = contact_constants_.data();
   const double* wall_constants = wall_constants_.data();
+  // Raw pointers in locals: the loops store bytes (touching flags), which may alias
+  // anything reachable through `this`; locals keep the compiler from reloading every
+  // vector's data pointer after each such store.
+  const std::int64_t* offsets = off.data();
+  const int* neighbors = nb.data();
+  const BridgePair* bridge_pairs = bridge_pairs_.data();
+  double* history = history_.data();
+  unsigned char* touching = touching_.data();
+  double* wall_history = wall_history_.data();
+  unsigned char* wall_touching = wall_touching_.data();
   const double dt = dt_;
 
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
@@ -374,14 +384,14 @@ void Simulation::compute_forces(bool update_history) {
     for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
       const int i = static_cast<int>(ii);
       const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-      for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
-        const int j = nb[e];
+      for (std::int64_t e = offsets[i], e_end = offsets[i + 1]; e < e_end; ++e) {
+        const int j = neighbors[e];
         const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
         const double d2 = dx * dx + dy * dy + dz * dz;
         const double sum_r = ri + rad[j];
-        const double reach = sum_r + (bridge ? bridge_pairs_[e].rupture_distance : 0.0);
+        const double reach = sum_r + (bridge ? bridge_pairs[e].rupture_distance : 0.0);
         if (d2 >= reach * reach) {
-          if (update_history) touching_[e] = 0;
+          if (update_history && touching[e]) touching[e] = 0;
           continue;
         }
         const double dist = std::sqrt(d2);
@@ -389,15 +399,15 @@ void Simulation::compute_forces(bool update_history) {
         const double inv = 1.0 / dist;
         const double nrm[3] = {dx * inv, dy * inv, dz * inv};
         const bool contact = gap < 0.0;
-        const bool has_bridge = bridge && gap <= bridge_pairs_[e].rupture_distance;
-        const bool fresh = !touching_[e];
-        if (update_history) touching_[e] = contact ? 1 : 0;
+        const bool has_bridge = bridge && gap <= bridge_pairs[e].rupture_distance;
+        const bool fresh = !touching[e];
+        if (update_history && fresh == contact) touching[e] = contact ? 1 : 0;
         if (!contact && !has_bridge) continue;
         const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
         // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
         add(i, j, gap, nrm, ri + 0.5 * gap, rad[j] + 0.5 * gap, vj, wj,
-            contact ? pair_constants + e * cs : nullptr, contact ? &history_[e * h] : nullptr, fresh,
-            has_bridge ? &bridge_pairs_[e] : nullptr);
+            contact ? pair_constants + e * cs : nullptr, contact ? history + e * h : nullptr, fresh,
+            has_bridge ? bridge_pairs + e : nullptr);
         if (ch.size == kChunk) flush();
       }
       // Planar walls, through the same geometry: the wall is the pair's j, moving
@@ -412,7 +422,7 @@ void Simulation::compute_forces(bool update_history) {
           const double gap = dist - ri;
           const size_t wi = static_cast<size_t>(i) * 6 + w;
           if (gap >= 0.0) {
-            if (!smooth_walls && update_history) wall_touching_[wi] = 0;
+            if (!smooth_walls && update_history) wall_touching[wi] = 0;
             continue;
           }
           double nrm[3] = {0, 0, 0}, vw[3] = {0, 0, 0};
@@ -421,9 +431,9 @@ void Simulation::compute_forces(bool update_history) {
           double* hist = nullptr;
           bool fresh = true;
           if (!smooth_walls) {
-            hist = &wall_history_[wi * h];
-            fresh = !wall_touching_[wi];
-            if (update_history) wall_touching_[wi] = 1;
+            hist = wall_history + wi * h;
+            fresh = !wall_touching[wi];
+            if (update_history) wall_touching[wi] = 1;
           }
           add(i, -1 - w, gap, nrm, ri + 0.5 * gap, 0.0, vw, still, wall_constants + static_cast<size_t>(i) * cs, hist,
               fresh, nullptr);
