@@ -383,7 +383,7 @@ TEST(Statistics, PrincipalValuesReachTheOutputs) {
       }
   EXPECT_TRUE(directions);
   // The timeseries columns: the principal values of the total stress and the angle.
-  const auto h = set.headers();
+  const auto h = set.headers(true);
   for (const char* c : {"sigma_1 [Pa]", "sigma_2 [Pa]", "sigma_3 [Pa]", "sigma_1_angle_z [deg]"})
     EXPECT_NE(std::find(h.begin(), h.end(), c), h.end()) << c;
   EXPECT_EQ(std::find(h.begin(), h.end(), "D_s_1"), h.end());  // JSON only
