@@ -26,6 +26,7 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
   summary["time_s"] = sim.time();
   summary["stages"] = in.stage_ends;
   summary["wall_time_s"] = in.wall_time_s;
+  summary["cpu_time_s"] = in.cpu_time_s;
   const auto& curve = in.curve;
   if (curve.empty()) return summary;
   size_t ip = 0;

@@ -4,6 +4,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +34,18 @@
 namespace fs = std::filesystem;
 
 namespace pendular {
+namespace {
+
+// User + system time of every thread of this process so far.
+double process_cpu_seconds() {
+  rusage ru{};
+  ::getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+}  // namespace
+
 namespace {
 
 std::vector<ParameterSpec> output_parameters() {
@@ -368,6 +382,7 @@ RunResult run_scene(const RunOptions& opt) {
   si.curve = curve;
   si.critical_window = out_p.real("critical_window");
   si.wall_time_s = wall_s;
+  si.cpu_time_s = process_cpu_seconds();
   write_file_atomically((out / "summary.json").string(), run_summary(sim, si).dump(2) + "\n", true);
   return {RunEnd::finished, 0, sim.step_count()};
 }

@@ -180,7 +180,7 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
   struct Row {
     std::string status, reason;
     std::vector<MetricValue> metrics;
-    std::optional<double> wall, rate;
+    std::optional<double> wall, cpu, rate;
   };
   std::vector<Row> rows(st.cases.size());
   int done = 0;
@@ -207,6 +207,8 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
         }
         if (summary.contains("wall_time_s") && summary["wall_time_s"].is_number()) {
           row.wall = summary["wall_time_s"].get<double>();
+          if (summary.contains("cpu_time_s") && summary["cpu_time_s"].is_number())
+            row.cpu = summary["cpu_time_s"].get<double>();
           if (summary.contains("particles") && summary.contains("steps") && *row.wall > 0)
             row.rate = summary["particles"].get<double>() * summary["steps"].get<double>() / *row.wall;
         }
@@ -233,7 +235,7 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
   csv += ",seed,status,reason";
   for (const auto& m : st.metrics) csv += "," + csv_cell(m.text);
   for (const auto& m : st.metrics) csv += "," + csv_cell(m.text + "_error");
-  csv += ",wall_time_s,particle_steps_per_s\n";
+  csv += ",wall_time_s,cpu_time_s,particle_steps_per_s\n";
   for (size_t i = 0; i < st.cases.size(); ++i) {
     const StudyCase& c = st.cases[i];
     Row& row = rows[i];
@@ -263,7 +265,8 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
       if (errors[k].value) line += num(*errors[k].value);
       errs[st.metrics[k].text] = errors[k].value ? nlohmann::json(*errors[k].value) : nlohmann::json();
     }
-    line += "," + (row.wall ? num(*row.wall) : std::string()) + "," + (row.rate ? num(*row.rate) : std::string());
+    line += "," + (row.wall ? num(*row.wall) : std::string()) + "," + (row.cpu ? num(*row.cpu) : std::string()) + "," +
+            (row.rate ? num(*row.rate) : std::string());
     csv += line + "\n";
     cases.push_back({{"case", c.name},
                      {"values", values},
@@ -274,6 +277,7 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
                      {"metrics", metrics},
                      {"errors", errs},
                      {"wall_time_s", row.wall ? nlohmann::json(*row.wall) : nlohmann::json()},
+                     {"cpu_time_s", row.cpu ? nlohmann::json(*row.cpu) : nlohmann::json()},
                      {"particle_steps_per_s", row.rate ? nlohmann::json(*row.rate) : nlohmann::json()}});
   }
 
@@ -342,8 +346,8 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
                    (st.reference >= 0 ? "; reference: `" + st.cases[st.reference].name + "`" : std::string()) +
                    ". Errors are relative to the reference.\n\n## All cases\n\n| case | status |";
   for (const auto& m : st.metrics) md += " " + m.text + " |";
-  md += " wall time [s] | particle-steps/s | reason |\n|---|---|";
-  for (size_t k = 0; k < st.metrics.size() + 3; ++k) md += "---|";
+  md += " wall time [s] | CPU time [s] | particle-steps/s | reason |\n|---|---|";
+  for (size_t k = 0; k < st.metrics.size() + 4; ++k) md += "---|";
   md += "\n";
   for (size_t i = 0; i < st.cases.size(); ++i) {
     md += "| " + st.cases[i].name + " | " + rows[i].status + " |";
@@ -353,7 +357,7 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
       md += " |";
     }
     md += " " + (rows[i].wall ? fixed(*rows[i].wall, 4) : std::string()) + " | " +
-          (rows[i].rate ? fixed(*rows[i].rate, 3) : std::string()) + " | " + rows[i].reason + " |\n";
+          (rows[i].cpu ? fixed(*rows[i].cpu, 4) : std::string()) + " | " + (rows[i].rate ? fixed(*rows[i].rate, 3) : std::string()) + " | " + rows[i].reason + " |\n";
   }
   for (size_t a = 0; a < st.axes.size(); ++a) {
     std::vector<size_t> members;
@@ -365,15 +369,17 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
       if (st.reference >= 0 && st.cases[i].seed != st.cases[st.reference].seed) only_this = false;
       if (only_this) members.push_back(i);
     }
-    md += "\n## " + st.axes[a] + "\n\n| value | wall-time factor |";
+    md += "\n## " + st.axes[a] + "\n\n| value | wall-time factor | CPU-time factor |";
     for (const auto& m : st.metrics) md += " " + m.text + " (error) |";
-    md += "\n|---|---|";
+    md += "\n|---|---|---|";
     for (size_t k = 0; k < st.metrics.size(); ++k) md += "---|";
     md += "\n";
     const double ref_wall = st.reference >= 0 && rows[st.reference].wall ? *rows[st.reference].wall : 0.0;
+    const double ref_cpu = st.reference >= 0 && rows[st.reference].cpu ? *rows[st.reference].cpu : 0.0;
     for (size_t i : members) {
       md += "| " + value_text(st.cases[i].values[a]) + (static_cast<int>(i) == st.reference ? " (reference)" : "") + " | " +
-            (rows[i].wall && ref_wall > 0 ? fixed(*rows[i].wall / ref_wall, 3) : std::string()) + " |";
+            (rows[i].wall && ref_wall > 0 ? fixed(*rows[i].wall / ref_wall, 3) : std::string()) + " | " +
+            (rows[i].cpu && ref_cpu > 0 ? fixed(*rows[i].cpu / ref_cpu, 3) : std::string()) + " |";
       for (size_t k = 0; k < st.metrics.size(); ++k) {
         const auto& v = rows[i].metrics[k];
         const MetricValue e = error_of(i, k);

@@ -99,7 +99,7 @@ TEST(Runner, WetSampleThroughAllStagesWritesTheContract) {
   }
   EXPECT_GT(shear_rows, 1);
   const auto s = nlohmann::json::parse(slurp(dir / "wet" / "summary.json"));
-  for (const char* k : {"peak_q", "axial_strain_at_peak", "critical_q", "critical_e", "critical_window", "wall_time_s",
+  for (const char* k : {"peak_q", "axial_strain_at_peak", "critical_q", "critical_e", "critical_window", "wall_time_s", "cpu_time_s",
                         "stages"})
     EXPECT_TRUE(s.contains(k)) << k;
   ASSERT_EQ(s["stages"].size(), 3u);
@@ -190,6 +190,7 @@ std::string boundary_scene() {
 
 nlohmann::json without_wall_time(nlohmann::json j) {
   j.erase("wall_time_s");
+  j.erase("cpu_time_s");
   return j;
 }
 

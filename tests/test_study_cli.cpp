@@ -197,7 +197,7 @@ TEST(StudyCli, MpiRunGivesTheLocalMetrics) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i)
     for (const auto& [k, v] : a[i]) {
-      if (k == "wall_time_s" || k == "particle_steps_per_s") continue;
+      if (k == "wall_time_s" || k == "cpu_time_s" || k == "particle_steps_per_s") continue;
       EXPECT_EQ(b[i].at(k), v) << k << " of " << a[i].at("case");
     }
   // Run again: everything is done, nothing runs.

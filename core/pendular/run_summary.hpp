@@ -24,6 +24,9 @@ struct RunSummaryInputs {
   std::vector<CurvePoint> curve;  // the shearing stages' rows
   double critical_window = 0.05;  // of axial strain
   double wall_time_s = 0.0;
+  // CPU time of this process (all threads): the cost on a shared machine, where wall
+  // time also counts what other work took.
+  double cpu_time_s = 0.0;
 };
 
 // peak_q (the largest q of the curve), critical_q and critical_e (means over the last
