@@ -27,6 +27,15 @@ pendular_test(test_scene test_scene.cpp)
 pendular_test(test_runner test_runner.cpp)
 pendular_test(test_cli test_cli.cpp)
 add_dependencies(test_cli pendular_app)
+# The bad-input corpus: cases are read from tests/bad_inputs/ when ctest runs (PRE_TEST
+# discovery), so a new case file needs no rebuild.
+add_executable(test_bad_inputs test_bad_inputs.cpp)
+target_link_libraries(test_bad_inputs PRIVATE GTest::gtest GTest::gtest_main)
+target_include_directories(test_bad_inputs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_bad_inputs PRIVATE PENDULAR_BIN="$<TARGET_FILE:pendular_app>"
+  PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_bad_inputs pendular_app)
+gtest_discover_tests(test_bad_inputs DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 pendular_test(test_lammps_data test_lammps_data.cpp)
 pendular_test(test_checkpoint test_checkpoint.cpp)
 pendular_test(test_vtk_output test_vtk_output.cpp)

@@ -14,10 +14,11 @@ struct CommandResult {
   std::string err;  // stderr
 };
 
-inline CommandResult run_pendular(const std::string& args) {
+// `prefix` goes before the program (for example "timeout 60 ").
+inline CommandResult run_pendular(const std::string& args, const std::string& prefix = "") {
   static int counter = 0;
   const std::string err_file = "/tmp/pendular_test_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const std::string cmd = std::string(PENDULAR_BIN) + " " + args + " 2>" + err_file;
+  const std::string cmd = prefix + std::string(PENDULAR_BIN) + " " + args + " 2>" + err_file;
   CommandResult r;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf{};
