@@ -6,6 +6,7 @@
 #include <iostream>
 #include <numbers>
 #include <optional>
+#include <sstream>
 
 #include "commands.hpp"
 #include "pendular/bridge_model.hpp"
@@ -27,20 +28,26 @@ struct BridgeArgs {
   std::string config;
 };
 
-double quantity(const std::string& flag, const std::string& text, const std::string& unit, double min,
-                bool min_open, double max, bool max_open) {
-  const UnitParse p = parse_quantity(text, unit);
-  auto allowed = [&] {
-    return std::string("a number in ") + unit + " in " + (min_open ? "(" : "[") +
-           (std::isinf(min) ? "-inf" : (std::ostringstream() << min).str()) + ", " +
-           (std::isinf(max) ? "inf" : (std::ostringstream() << max).str()) + (max_open ? ")" : "]");
-  };
-  if (!p.value) throw InputError(flag + " '" + text + "' is refused (" + p.error + "); allowed: " + allowed() + ".");
-  const double v = *p.value;
-  if ((min_open ? !(v > min) : !(v >= min)) || (max_open ? !(v < max) : !(v <= max)))
-    throw InputError(flag + " '" + text + "' is out of range; allowed: " + allowed() + ".");
-  return v;
+// The flags share the scene's parameter tables (capillary: suction, surface_tension,
+// contact_angle), so that they accept and refuse exactly what a scene does.
+double flag_value(const std::string& flag, const std::string& text, ParameterSpec spec) {
+  spec.name = flag;
+  return std::get<double>(parse_parameter_value(spec, text, InputLocation{"", 0, flag}));
 }
+
+const ParameterSpec& capillary_spec(const std::string& name) {
+  static const std::vector<ParameterSpec> specs = capillary_parameters();
+  for (const auto& s : specs)
+    if (s.name == name) return s;
+  throw std::logic_error("no capillary parameter " + name);
+}
+
+// Sphere radii from 0.5 nm to 5 m, the scene's diameter range.
+ParameterSpec radius_spec() { return ParameterSpec::real("radius", "m").at_least(0.5e-9).at_most(5); }
+// Gaps: any finite distance up to 10 m (D < 0 is evaluated at D = 0).
+ParameterSpec gap_spec() { return ParameterSpec::real("gap", "m").at_least(-10).at_most(10); }
+// --curve: each point is a few hundred bytes of JSON; a million is a 1e-6 resolution.
+constexpr int kMaxCurvePoints = 1000000;
 
 nlohmann::json point_json(const BridgeState& s, double gap) {
   nlohmann::json j;
@@ -75,9 +82,8 @@ Command add_bridge_command(CLI::App& app) {
   cmd->add_flag("--json", a->json, "print JSON");
   cmd->add_option("--set", a->sets, "model parameter key=value (repeatable), e.g. solver=paper");
   return [a]() {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    const double r1 = quantity("--r1", a->r1, "m", 0, true, inf, false);
-    const double r2 = quantity("--r2", a->r2, "m", 0, true, inf, false);
+    const double r1 = flag_value("--r1", a->r1, radius_spec());
+    const double r2 = flag_value("--r2", a->r2, radius_spec());
     // A scene file, if given, supplies the model, its parameters and the capillary
     // conditions; flags given as well take precedence.
     std::optional<SceneFile> scene;
@@ -102,16 +108,18 @@ Command add_bridge_command(CLI::App& app) {
       return !value.empty();
     };
     if (a->model.empty()) throw InputError("--model is required (or a bridge: section with model: in --config).");
-    if (need("--suction", a->suction)) c.suction = quantity("--suction", a->suction, "Pa", 0, true, inf, false);
+    if (need("--suction", a->suction)) c.suction = flag_value("--suction", a->suction, capillary_spec("suction"));
     if (need("--tension", a->tension))
-      c.surface_tension = quantity("--tension", a->tension, "N/m", 0, true, inf, false);
+      c.surface_tension = flag_value("--tension", a->tension, capillary_spec("surface_tension"));
     if (!a->theta.empty() || !have_capillary)
-      c.contact_angle = quantity("--theta", a->theta.empty() ? "0" : a->theta, "deg", 0, false, 90, true) *
+      c.contact_angle = flag_value("--theta", a->theta.empty() ? "0" : a->theta, capillary_spec("contact_angle")) *
                         std::numbers::pi / 180.0;
     const double theta_deg = c.contact_angle * 180.0 / std::numbers::pi;
-    if (a->curve < 0) throw InputError("--curve '" + std::to_string(a->curve) + "' is refused; allowed: an integer >= 0.");
+    if (a->curve < 0 || a->curve > kMaxCurvePoints)
+      throw InputError("--curve '" + std::to_string(a->curve) + "' is refused; allowed: an integer in [0, " +
+                       std::to_string(kMaxCurvePoints) + "].");
     std::vector<double> gaps;
-    for (const auto& g : a->gaps) gaps.push_back(quantity("--gap", g, "m", -inf, false, inf, false));
+    for (const auto& g : a->gaps) gaps.push_back(flag_value("--gap", g, gap_spec()));
 
     const Registry& reg = Registry::global();
     const PluginInfo& info = reg.info("bridge", a->model);
@@ -142,6 +150,14 @@ Command add_bridge_command(CLI::App& app) {
     out["tension"] = c.surface_tension;
     out["theta_deg"] = theta_deg;
     const BridgePair pair = model->pair(r1, r2);
+    // A distance the model could not compute is a failure, never a number passed on.
+    if (!std::isfinite(pair.rupture_distance) || pair.rupture_distance < 0) {
+      std::ostringstream os;
+      os << "bridge model '" << a->model << "' gave the rupture distance " << pair.rupture_distance << " m for R1 = " << r1
+         << " m, R2 = " << r2 << " m, S = " << c.suction << " Pa, T = " << c.surface_tension
+         << " N/m; it has no answer for these conditions";
+      throw BridgeError(os.str());
+    }
     out["rupture_distance"] = pair.rupture_distance;
     if (!report.empty()) out["preparation"] = report;
     if (a->curve > 0) {

@@ -4,7 +4,10 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "pendular/error.hpp"
 #include "pendular/registry.hpp"
+#include "pendular/runner.hpp"
+#include "pendular/scene.hpp"
 
 namespace pendular::app {
 
@@ -12,27 +15,54 @@ Command add_plugins_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("plugins", "list every registered plugin and its parameters");
   auto kind = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  cmd->add_option("--kind", *kind, "only this kind (contact, bridge, integrator, statistics)");
+  cmd->add_option("--kind", *kind, "only this kind (scene, contact, bridge, integrator, statistics, stage)");
   cmd->add_flag("--json", *json, "print JSON");
   return [kind, json]() {
     const Registry& r = Registry::global();
+    // The scene's own sections (material, time_step, ...) are tables too: listed as
+    // the kind "scene", before the plugins.
+    std::vector<SectionTable> sections = scene_section_tables();
+    sections.push_back({"output", "what a run writes and how often", output_table()});
     if (!kind->empty()) {
-      bool ok = false;
-      for (const auto& k : Registry::kinds()) ok = ok || k == *kind;
-      if (!ok) throw InputError("--kind '" + *kind + "' is refused; allowed: contact, bridge, integrator, statistics.");
+      bool ok = *kind == "scene";
+      std::string list = "scene";
+      for (const auto& k : Registry::kinds()) {
+        ok = ok || k == *kind;
+        list += ", " + k;
+      }
+      if (!ok) throw InputError("--kind '" + *kind + "' is refused; allowed: " + list + ".");
     }
+    const bool show_scene = kind->empty() || *kind == "scene";
     if (*json) {
       nlohmann::json out = nlohmann::json::array();
+      for (const auto& t : show_scene ? sections : std::vector<SectionTable>{}) {
+        nlohmann::json params = nlohmann::json::array();
+        for (const auto& p : t.parameters)
+          params.push_back({{"name", p.name}, {"unit", p.unit}, {"default", p.default_text ? *p.default_text : ""},
+                            {"required", !p.default_text && !p.optional}, {"optional", p.optional},
+                            {"allowed", p.allowed()}, {"help", p.help}});
+        out.push_back({{"kind", "scene"}, {"name", t.section}, {"summary", t.summary}, {"origin", "built-in"},
+                       {"parameters", params}});
+      }
       for (const auto& info : r.list(*kind)) {
         nlohmann::json params = nlohmann::json::array();
         for (const auto& p : info.parameters)
           params.push_back({{"name", p.name}, {"unit", p.unit}, {"default", p.default_text ? *p.default_text : ""},
-                            {"required", !p.default_text}, {"allowed", p.allowed()}, {"help", p.help}});
+                            {"required", !p.default_text && !p.optional}, {"optional", p.optional}, {"allowed", p.allowed()}, {"help", p.help}});
         out.push_back({{"kind", info.kind}, {"name", info.name}, {"summary", info.summary},
                        {"origin", info.origin}, {"parameters", params}});
       }
       std::cout << out.dump(2) << "\n";
       return 0;
+    }
+    if (show_scene) {
+      std::cout << "scene (sections of a scene file that are not plugins):\n";
+      for (const auto& t : sections) {
+        std::cout << "  " << t.section << " - " << t.summary << "\n";
+        for (const auto& p : t.parameters)
+          std::cout << "      " << p.name << " (" << (p.unit == "1" ? "-" : p.unit) << ", " << p.default_description()
+                    << "): " << p.help << "; allowed: " << p.allowed() << "\n";
+      }
     }
     for (const auto& k : Registry::kinds()) {
       if (!kind->empty() && k != *kind) continue;
@@ -45,7 +75,7 @@ Command add_plugins_command(CLI::App& app) {
         std::cout << "\n";
         for (const auto& p : info.parameters) {
           std::cout << "      " << p.name << " (" << (p.unit == "1" ? "-" : p.unit) << ", "
-                    << (p.default_text ? "default " + *p.default_text : std::string("required")) << "): "
+                    << p.default_description() << "): "
                     << p.help << "; allowed: " << p.allowed() << "\n";
         }
       }

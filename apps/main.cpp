@@ -2,6 +2,7 @@
 #include <spdlog/spdlog.h>
 
 #include <iostream>
+#include <new>
 #include <map>
 
 #include "commands.hpp"
@@ -42,6 +43,25 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // The first word that is not an option (nor an option's value) names the command:
+    // say so when it is not one, instead of CLI11's "A subcommand is required".
+    std::string names;
+    for (const auto* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--log-level" || a == "--log-file" || a == "--plugin") {
+        ++i;
+        continue;
+      }
+      if (a.rfind("-", 0) == 0) continue;
+      bool known = false;
+      for (const auto* sub : app.get_subcommands({})) known = known || sub->get_name() == a;
+      if (!known) {
+        std::cerr << "error: '" << a << "' is not a pendular command; allowed: " << names << " (see pendular --help).\n";
+        return 2;
+      }
+      break;
+    }
     std::cerr << "error: " << e.what() << " (see pendular --help)\n";
     return 2;
   }
@@ -54,6 +74,11 @@ int main(int argc, char** argv) {
   } catch (const pendular::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // A size the program should have refused with its limit; never the raw "std::bad_alloc".
+    std::cerr << "error: the run needs more memory than this machine can give it; allowed: smaller sizes (particle "
+                 "counts, table points, curve points).\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

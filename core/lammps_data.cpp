@@ -293,6 +293,26 @@ class Reader {
         fail(std::string("the header has no '") + "xyz"[d] + "lo " + "xyz"[d] + "hi' line; give the box bounds.");
     if (velocities_section_line_ && !atoms_section_line_) fail("there is a Velocities section but no Atoms section.");
 
+    // Walls stand on the box bounds: an atom outside them would be pushed by a wall
+    // from the far side (or indexed outside every cell). The box itself must have a
+    // finite extent for the same reason.
+    for (int d = 0; d < 3; ++d)
+      if (!std::isfinite(hi_[d] - lo_[d]))
+        fail(std::string("the box (line ") + std::to_string(box_line_[d]) + ") has an extent along " + "xyz"[d] +
+             " that is not a finite number; allowed: bounds whose difference is finite.");
+    if (!std::isfinite((hi_[0] - lo_[0]) * (hi_[1] - lo_[1]) * (hi_[2] - lo_[2])))
+      fail("the box (lines " + std::to_string(box_line_[0]) + " to " + std::to_string(box_line_[2]) +
+           ") has a volume that is not a finite number; allowed: a box whose volume is below 1e308 m^3.");
+    for (const AtomLine& a : atoms)
+      for (int d = 0; d < 3; ++d)
+        if (!(a.x[d] >= lo_[d] && a.x[d] <= hi_[d])) {
+          char text[160];
+          std::snprintf(text, sizeof text, "%c = %.17g is outside the box [%.17g, %.17g] (line %zu)", "xyz"[d], a.x[d],
+                        lo_[d], hi_[d], box_line_[d]);
+          throw InputError(at(a.line) + ": atom id " + std::to_string(a.id) + " has " + text +
+                           "; allowed: a position inside the box bounds.");
+        }
+
     std::vector<size_t> order(atoms.size());
     std::iota(order.begin(), order.end(), size_t{0});
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return atoms[a].id < atoms[b].id; });

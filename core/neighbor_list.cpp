@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "pendular/error.hpp"
 
 namespace pendular {
 
@@ -23,9 +27,28 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
   return any;
 }
 
-std::vector<std::int64_t> NeighborList::build(const Particles& p) {
+std::optional<size_t> first_non_finite(const Particles& p) {
+  const double* pos[3] = {p.position.x.data(), p.position.y.data(), p.position.z.data()};
+  for (size_t i = 0; i < p.size(); ++i)
+    if (!std::isfinite(pos[0][i]) || !std::isfinite(pos[1][i]) || !std::isfinite(pos[2][i]) ||
+        !std::isfinite(p.radius[i]))
+      return i;
+  return std::nullopt;
+}
+
+std::vector<std::int64_t> NeighborList::build(const Particles& p, long step) {
   const size_t n = p.size();
   ++builds_;
+  // A position that is not a number has no cell; name it before anything indexes with it.
+  if (const auto bad = first_non_finite(p)) {
+    const size_t i = *bad;
+    std::ostringstream os;
+    os << "the run blew up" << (step >= 0 ? " at step " + std::to_string(step) : std::string()) << ": particle "
+       << p.id[i] << " (index " << i << ") has a non-finite position (" << p.position.x[i] << ", " << p.position.y[i]
+       << ", " << p.position.z[i] << ") m or radius " << p.radius[i]
+       << " m at the neighbour-list build; reduce the time step or check the forces";
+    throw RunError(os.str());
+  }
   // Cells at least as wide as the largest interaction distance.
   double r_max = 0.0, lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
   const double* pos[3] = {p.position.x.data(), p.position.y.data(), p.position.z.data()};
@@ -37,13 +60,37 @@ std::vector<std::int64_t> NeighborList::build(const Particles& p) {
     }
   }
   const double cell = std::max(2.0 * r_max + range_ + skin_, 1e-300);
+  if (!std::isfinite(cell)) {
+    std::ostringstream os;
+    os << "the neighbour search has a cutoff that is not finite (largest radius " << r_max << " m, interaction range "
+       << range_ << " m, skin " << skin_ << " m); the bridge model or the particle sizes gave no usable distance";
+    throw RunError(os.str());
+  }
+  // The number of cells per axis is computed in floating point and bounded before any
+  // conversion to int (a tiny cell or a huge extent would overflow it), and the total
+  // is bounded by the particle count: a sparse or far-flung set gets wider cells, which
+  // is still exact (a cell is never narrower than the cutoff), only slower.
+  const double max_cells = std::max(64.0, 8.0 * static_cast<double>(n));
+  double want[3], total = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    want[a] = std::clamp(std::floor((hi[a] - lo[a]) / cell) + 1.0, 1.0, 1024.0);
+    if (!std::isfinite(want[a])) want[a] = 1024.0;
+    total *= want[a];
+  }
+  const double shrink = total > max_cells ? std::cbrt(max_cells / total) : 1.0;
   int dims[3];
-  for (int a = 0; a < 3; ++a) dims[a] = std::max(1, std::min(1024, static_cast<int>((hi[a] - lo[a]) / cell) + 1));
+  double width[3];
+  for (int a = 0; a < 3; ++a) {
+    dims[a] = static_cast<int>(std::max(1.0, std::floor(want[a] * shrink)));
+    const double w = (hi[a] - lo[a]) / dims[a];
+    width[a] = std::isfinite(w) ? std::max(cell, w) : std::numeric_limits<double>::infinity();
+  }
   const size_t ncells = static_cast<size_t>(dims[0]) * dims[1] * dims[2];
   std::vector<int> cell_of(n), count(ncells + 1, 0);
   for (size_t i = 0; i < n; ++i) {
     int c[3];
-    for (int a = 0; a < 3; ++a) c[a] = std::min(dims[a] - 1, static_cast<int>((pos[a][i] - lo[a]) / cell));
+    for (int a = 0; a < 3; ++a)
+      c[a] = static_cast<int>(std::clamp(std::floor((pos[a][i] - lo[a]) / width[a]), 0.0, dims[a] - 1.0));
     cell_of[i] = (c[2] * dims[1] + c[1]) * dims[0] + c[0];
     ++count[cell_of[i] + 1];
   }

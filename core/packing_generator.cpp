@@ -1,6 +1,9 @@
 #include "pendular/packing_generator.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <unordered_map>
@@ -12,9 +15,11 @@ namespace pendular {
 std::vector<ParameterSpec> generator_parameters() {
   return {
       ParameterSpec::integer("count").defaults_to(10000.0).at_least(2).at_most(1e8).described("number of spheres"),
-      ParameterSpec::real("diameter_min", "m").defaults_to(0.018e-3).above(0).described(
+      // Grains from 1 nm to 10 m: the range a DEM of spheres in the pendular state
+      // means; beyond it a cell index or a Rayleigh time step is no longer a number.
+      ParameterSpec::real("diameter_min", "m").defaults_to(0.018e-3).at_least(1e-9).at_most(10).described(
           "smallest diameter of the uniform distribution (paper: 0.018 mm)"),
-      ParameterSpec::real("diameter_max", "m").defaults_to(0.022e-3).above(0).described(
+      ParameterSpec::real("diameter_max", "m").defaults_to(0.022e-3).at_least(1e-9).at_most(10).described(
           "largest diameter (paper: 0.022 mm)"),
       ParameterSpec::real("solid_fraction", "1")
           .defaults_to(0.5)
@@ -28,6 +33,24 @@ std::vector<ParameterSpec> generator_parameters() {
           .described("radii at placement, as a fraction of the drawn radii (radius expansion grows them to 1)"),
       ParameterSpec::integer("seed").defaults_to(1.0).at_least(0).described("random seed"),
   };
+}
+
+// A run holds about 0.45 KB per particle at its start (measured on the 2-core VM:
+// 42 MB at 80,000 particles, 90 MB for --check at 200,000) and more once contacts,
+// bridges and their history fill the neighbour list; 2 KB per particle is the budget.
+// A count above what the memory holds would be killed (or swap for hours) after
+// minutes of packing generation, under --check too: refuse it at once.
+void refuse_unaffordable_count(long long count, const InputLocation& where) {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return;  // unknown memory: the declared maximum holds
+  const double memory = static_cast<double>(pages) * static_cast<double>(page);
+  const auto limit = static_cast<long long>(memory / kRunBytesPerParticle);
+  if (count <= limit) return;
+  char gib[32];
+  std::snprintf(gib, sizeof gib, "%.1f", memory / (1024.0 * 1024.0 * 1024.0));
+  throw InputError(where.describe() + " = " + std::to_string(count) + " particles is more than this machine can hold (" +
+                   gib + " GiB of memory, a run needs about 2 KB per particle); allowed: at most " +
+                   std::to_string(limit) + " here.");
 }
 
 GeneratedPacking generate_packing(const ParameterSet& p, double density) {

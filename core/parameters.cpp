@@ -10,7 +10,6 @@
 #include "pendular/units.hpp"
 
 namespace pendular {
-namespace {
 
 std::string number_text(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -19,6 +18,16 @@ std::string number_text(double v) {
   os << v;
   return os.str();
 }
+
+InputLocation locate(const std::string& file, const YAML::Node& node, const std::string& path) {
+  // Only values and keys come from `--set`; a map without a position may also be one
+  // the program made (a missing section filled with defaults): name the file then.
+  if (node.IsDefined() && node.IsScalar() && node.Mark().is_null() && !file.empty())
+    return InputLocation{"", 0, "--set " + path};
+  return InputLocation{file, node.IsDefined() && !node.Mark().is_null() ? node.Mark().line + 1 : 0, path};
+}
+
+namespace {
 
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -107,6 +116,11 @@ std::string ParameterSpec::allowed() const {
   return "";
 }
 
+std::string ParameterSpec::default_description() const {
+  if (default_text) return "default " + (default_text->empty() ? std::string("''") : *default_text);
+  return optional ? "optional" : "required";
+}
+
 std::string InputLocation::describe() const {
   std::string s;
   if (!file.empty()) s += file + (line > 0 ? ":" + std::to_string(line) : "") + ": ";
@@ -135,7 +149,9 @@ ParameterValue parse_parameter_value(const ParameterSpec& spec, const std::strin
     case ParameterType::integer: {
       const UnitParse p = parse_quantity(text, "1");
       if (!p.value) throw refuse(p.error);
-      if (std::floor(*p.value) != *p.value || std::fabs(*p.value) > 9.0e15) throw refuse("not an integer");
+      if (std::floor(*p.value) != *p.value) throw refuse("not an integer");
+      // Beyond 9e15 a double no longer holds every integer (and 1e30 has no long long).
+      if (std::fabs(*p.value) > 9.0e15) throw refuse("out of range");
       check_range(*p.value);
       return static_cast<long long>(*p.value);
     }
@@ -166,27 +182,32 @@ ParameterSet parse_parameters(const std::vector<ParameterSpec>& specs, const YAM
   };
   const int map_line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
   if (node && !node.IsNull() && !node.IsMap())
-    throw InputError(InputLocation{file, map_line, path}.describe() +
-                     " must be a map of parameters (key: value).");
+    throw InputError(locate(file, node, path).describe() + " must be a map of parameters (key: value).");
   ParameterSet set;
   std::map<std::string, bool> known;
   for (const auto& s : specs) known[s.name] = true;
   if (node && node.IsMap()) {
     for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      const int line = kv.first.Mark().line + 1;
+      if (!kv.first.IsScalar())
+        throw InputError(locate(file, kv.first, path).describe() +
+                         " has a key that is not a plain name (a list or a map); allowed keys: " + [&] {
+                           std::string list;
+                           for (const auto& s : specs) list += (list.empty() ? "" : ", ") + s.name;
+                           return list.empty() ? std::string("none") : list;
+                         }() + ".");
+      const std::string key = kv.first.Scalar();
       bool is_reserved = false;
       for (const auto& r : reserved) is_reserved = is_reserved || r == key;
       if (is_reserved) continue;
       if (!known.count(key)) {
         std::string list;
         for (const auto& s : specs) list += (list.empty() ? "" : ", ") + s.name;
-        throw InputError(InputLocation{file, line, child_path(key)}.describe() +
+        throw InputError(locate(file, kv.first, child_path(key)).describe() +
                          " is not a known key; allowed keys: " + (list.empty() ? "none" : list) + ".");
       }
       const ParameterSpec& spec = *std::find_if(specs.begin(), specs.end(),
                                                 [&](const ParameterSpec& s) { return s.name == key; });
-      const InputLocation where{file, kv.second.Mark().line + 1, child_path(key)};
+      const InputLocation where = locate(file, kv.second, child_path(key));
       if (!kv.second.IsScalar()) {
         throw InputError(where.describe() + " must be a single value; allowed: " + spec.allowed() + ".");
       }
@@ -194,7 +215,7 @@ ParameterSet parse_parameters(const std::vector<ParameterSpec>& specs, const YAM
     }
   }
   for (const auto& spec : specs) {
-    if (set.has(spec.name)) continue;
+    if (set.has(spec.name) || (spec.optional && !spec.default_text)) continue;
     if (!spec.default_text) {
       throw InputError(InputLocation{file, map_line, child_path(spec.name)}.describe() +
                        " is required and missing; allowed: " + spec.allowed() + ".");

@@ -98,7 +98,10 @@ std::vector<size_t> spatial_order(const Particles& p) {
   std::vector<std::uint64_t> key(n);
   for (size_t i = 0; i < n; ++i) {
     std::uint64_t c[3];
-    for (int a = 0; a < 3; ++a) c[a] = static_cast<std::uint64_t>(std::max(0.0, ((*X[a])[i] - lo[a]) / cell));
+    // Clamped in floating point before the conversion (a huge extent or a tiny cell
+    // would overflow it); the Morton code keeps 21 bits per axis anyway.
+    for (int a = 0; a < 3; ++a)
+      c[a] = static_cast<std::uint64_t>(std::clamp(((*X[a])[i] - lo[a]) / cell, 0.0, 2097151.0));
     key[i] = morton(c[0], c[1], c[2]);
   }
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key[a] < key[b]; });

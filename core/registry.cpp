@@ -74,7 +74,7 @@ std::unique_ptr<Plugin> Registry::make(const std::string& kind, const std::strin
 
 std::string Registry::name_from_yaml(const std::string& kind, const YAML::Node& node, const std::string& file,
                                      const std::string& path, const std::string& key) const {
-  const InputLocation where{file, node.Mark().line + 1, path.empty() ? key : path + "." + key};
+  const InputLocation where = locate(file, node, path.empty() ? key : path + "." + key);
   if (!node.IsMap() || !node[key] || !node[key].IsScalar()) {
     std::string list;
     for (const auto& n : names(kind)) list += (list.empty() ? "" : ", ") + n;
@@ -84,7 +84,7 @@ std::string Registry::name_from_yaml(const std::string& kind, const YAML::Node& 
   if (!contains(kind, name)) {
     std::string list;
     for (const auto& n : names(kind)) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(InputLocation{file, node[key].Mark().line + 1, where.path}.describe() + " = '" + name +
+    throw InputError(locate(file, node[key], where.path).describe() + " = '" + name +
                      "' is not a known " + kind + " plugin; allowed: one of " + list + ".");
   }
   return name;

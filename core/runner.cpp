@@ -84,6 +84,8 @@ std::vector<std::string> truncate_csv(const std::string& path, long rows) {
 
 std::vector<std::string> run_sections() { return {"stages", "output", "statistics"}; }
 
+std::vector<ParameterSpec> output_table() { return output_parameters(); }
+
 bool run_scene(const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   SceneFile file = SceneFile::load(opt.config);

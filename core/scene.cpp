@@ -2,10 +2,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "pendular/error.hpp"
 #include "pendular/lammps_data.hpp"
+#include "pendular/material.hpp"
+#include "pendular/neighbor_list.hpp"
 #include "pendular/packing_generator.hpp"
 #include "pendular/registry.hpp"
 
@@ -22,21 +26,69 @@ std::vector<ParameterSpec> walls_parameters() {
       "six smooth rigid planes on the data file's box bounds")};
 }
 
+// The smallest time step a scene may ask for, as a fraction of the Rayleigh time step.
+// Below it a run needs more than a million times the steps of the stability limit to
+// cover the same time, and gains nothing: the integration error of velocity Verlet is
+// already far below the round-off of the positions. A value like 1e-300 s would never
+// end; it is refused with this bound in the sentence.
+constexpr double kMinRayleighFraction = 1e-6;
+
 std::vector<ParameterSpec> time_step_parameters() {
   return {
-      ParameterSpec::real("value", "s").defaults_to(0.0).at_least(0).described(
-          "time step; 0: rayleigh_fraction x the Rayleigh time step of the smallest particle"),
+      ParameterSpec::real("value", "s").defaults_to(0.0).at_least(0).at_most(1).described(
+          "time step; 0: rayleigh_fraction x the Rayleigh time step of the smallest particle (allowed: 1e-6 to 1 "
+          "x that step)"),
       ParameterSpec::real("rayleigh_fraction", "1")
           .defaults_to(0.2)
-          .above(0)
+          .at_least(kMinRayleighFraction)
           .at_most(1)
           .described("time step as a fraction of the Rayleigh time step (stability limit: 1)"),
   };
 }
 
 std::vector<ParameterSpec> neighbor_parameters() {
-  return {ParameterSpec::real("skin", "m").defaults_to(0.0).at_least(0).described(
+  return {ParameterSpec::real("skin", "m").defaults_to(0.0).at_least(0).at_most(10).described(
       "Verlet skin; 0: 0.1 x the mean particle diameter")};
+}
+
+// Overlaps in a data file: Hertz-Mindlin is a law for overlaps of a few per cent of
+// the radius at most (the paper's samples stay below 1 %); a file whose spheres
+// interpenetrate deeply would explode in its first steps or run on forces outside the
+// model. Say so loudly with the numbers (the file may be meant as a stress test).
+void warn_about_overlaps(const Particles& p, const std::string& path) {
+  constexpr double kDeep = 0.05;  // overlap / smaller radius above which a pair is "deep"
+  NeighborList list;
+  list.configure(0.0, 0.0);
+  list.build(p);
+  const auto& off = list.offsets();
+  const auto& nb = list.neighbors();
+  std::vector<char> deep(p.size(), 0);
+  long pairs = 0;
+  double worst = 0.0;
+  size_t wi = 0, wj = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (auto k = off[i]; k < off[i + 1]; ++k) {
+      const size_t j = static_cast<size_t>(nb[k]);
+      const double dx = p.position.x[j] - p.position.x[i], dy = p.position.y[j] - p.position.y[i],
+                   dz = p.position.z[j] - p.position.z[i];
+      const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double rel = overlap / std::min(p.radius[i], p.radius[j]);
+      if (rel <= kDeep) continue;
+      ++pairs;
+      deep[i] = deep[j] = 1;
+      if (rel > worst) {
+        worst = rel;
+        wi = i;
+        wj = j;
+      }
+    }
+  if (pairs == 0) return;
+  const long particles = std::count(deep.begin(), deep.end(), 1);
+  spdlog::warn("{}: {} of {} particles ({:.3g} %) overlap a neighbour by more than {:g} % of the smaller radius ({} "
+               "pairs; deepest {:.3g} % between ids {} and {}): Hertz-Mindlin is not meant for such overlaps and the "
+               "first steps will push them apart violently; check the file's units and diameters",
+               path, particles, p.size(), 100.0 * particles / static_cast<double>(p.size()), 100 * kDeep, pairs,
+               100 * worst, p.id[wi], p.id[wj]);
 }
 
 YAML::Node to_yaml(const ParameterSet& p, const std::string& model = "") {
@@ -74,6 +126,22 @@ std::unique_ptr<Interface> create_plugin(const SceneFile& f, const std::string& 
 
 }  // namespace
 
+std::vector<SectionTable> scene_section_tables() {
+  return {
+      {"particles", "the particles from a LAMMPS/LIGGGHTS data file (or particles.generate)", particles_parameters()},
+      {"particles.generate", "a random packing at reduced radii, for radius expansion", generator_parameters()},
+      {"material", "one material for every particle (paper Table 1)", material_parameters()},
+      {"capillary", "constant-suction conditions of the bridges (required when the bridge model is wet)",
+       capillary_parameters()},
+      {"walls", "six rigid planes on the box bounds", walls_parameters()},
+      {"time_step", "the integration time step", time_step_parameters()},
+      {"neighbor", "the Verlet list", neighbor_parameters()},
+      {"threads", "a number, not a map: OpenMP threads of the run",
+       {ParameterSpec::integer("threads").defaults_to(0.0).at_least(0).at_most(1024).described(
+           "OpenMP threads; 0: the OpenMP default")}},
+  };
+}
+
 std::vector<std::string> engine_sections() {
   return {"plugins", "particles", "material", "contact", "bridge", "capillary",
           "integrator", "walls", "time_step", "neighbor", "threads"};
@@ -97,11 +165,20 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   const YAML::Node psec = section_or_empty(f, "particles");
   if (psec.IsMap() && psec["generate"]) {
     for (const auto& kv : psec) {
-      if (kv.first.as<std::string>() != "generate")
-        throw InputError(f.path() + ":" + std::to_string(kv.first.Mark().line + 1) + ": particles." +
-                         kv.first.as<std::string>() + " cannot be combined with particles.generate; allowed: generate or data_file.");
+      if (kv.first.Scalar() != "generate")
+        throw InputError(locate(f.path(), kv.first, "particles." + kv.first.Scalar()).describe() +
+                         " cannot be combined with particles.generate; allowed: generate or data_file.");
     }
     const ParameterSet gp = parse_parameters(generator_parameters(), psec["generate"], f.path(), "particles.generate");
+    if (gp.real("diameter_max") < gp.real("diameter_min")) {
+      const YAML::Node at = psec["generate"]["diameter_max"] ? psec["generate"]["diameter_max"] : psec["generate"];
+      throw InputError(locate(f.path(), at, "particles.generate.diameter_max").describe() + " = " +
+                       gp.to_text("diameter_max") + " m is below diameter_min = " + gp.to_text("diameter_min") +
+                       " m; allowed: diameter_max >= diameter_min.");
+    }
+    refuse_unaffordable_count(gp.integer("count"), locate(f.path(), psec["generate"]["count"] ? psec["generate"]["count"]
+                                                                                         : psec["generate"],
+                                                          "particles.generate.count"));
     GeneratedPacking g = generate_packing(gp, material.density);
     df.particles = std::move(g.particles);
     for (int a = 0; a < 3; ++a) {
@@ -119,6 +196,16 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
     std::filesystem::path data = pp.text("data_file");
     if (data.is_relative()) data = std::filesystem::path(f.path()).parent_path() / data;
     df = read_lammps_data(data.string());
+    // The same physical range as particles.generate (1 nm to 10 m): a diameter of 1e300
+    // gives an infinite mass, one of 1e-300 a time step that never ends a stage.
+    const ParameterSpec dspec = generator_parameters()[1];
+    for (size_t i = 0; i < df.particles.size(); ++i) {
+      const double d = 2.0 * df.particles.radius[i];
+      if (!(d >= dspec.min && d <= dspec.max))
+        throw InputError(data.string() + ": atom id " + std::to_string(df.particles.id[i]) + " has the diameter " +
+                         number_text(d) + " m; allowed: a diameter in m in " + dspec.range_text() + ".");
+    }
+    warn_about_overlaps(df.particles, data.string());
     out.resolved["particles"] = to_yaml(pp);
   }
   // One material per scene: the particles' masses follow its density.
@@ -163,19 +250,33 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   for (double r : out.full_radius) r_min = std::min(r_min, r);
   if (out.full_radius.empty()) r_min = r_now;
   out.rayleigh_time_step = rayleigh_time_step(material, r_min);
-  const ParameterSet tp = parse_parameters(time_step_parameters(), section_or_empty(f, "time_step"), f.path(), "time_step");
+  // Every input is finite and in its physical range; a Rayleigh step that is not a
+  // positive finite number would still be a bug of ours, named as such.
+  if (!(out.rayleigh_time_step > 0.0) || !std::isfinite(out.rayleigh_time_step))
+    throw InputError(f.path() + ": the Rayleigh time step of the material and the smallest radius (" + number_text(r_min) +
+                     " m) is " + number_text(out.rayleigh_time_step) +
+                     " s, not a positive finite time; allowed: material and particle sizes within their ranges.");
+  const YAML::Node tsec = section_or_empty(f, "time_step");
+  const ParameterSet tp = parse_parameters(time_step_parameters(), tsec, f.path(), "time_step");
   double dt = tp.real("value");
+  const InputLocation dt_at = locate(f.path(), tsec["value"] ? tsec["value"] : tsec, "time_step.value");
+  const double dt_lo = kMinRayleighFraction * out.rayleigh_time_step;
+  std::string dt_range = "[";
+  dt_range += number_text(dt_lo);
+  dt_range += ", ";
+  dt_range += number_text(out.rayleigh_time_step);
+  dt_range += "] s (1e-6 to 1 x the Rayleigh time step of the smallest particle), or 0";
   if (dt == 0.0) dt = tp.real("rayleigh_fraction") * out.rayleigh_time_step;
-  if (dt > out.rayleigh_time_step) {
-    throw InputError(f.path() + ": time_step.value = " + tp.to_text("value") + " s exceeds the stability limit " +
-                     std::to_string(out.rayleigh_time_step) +
-                     " s (the Rayleigh time step of the smallest particle); allowed: (0, " +
-                     std::to_string(out.rayleigh_time_step) + "] s.");
-  }
+  if (dt > out.rayleigh_time_step)
+    throw InputError(dt_at.describe() + " = " + tp.to_text("value") + " s exceeds the stability limit " +
+                     number_text(out.rayleigh_time_step) + " s; allowed: " + dt_range + ".");
+  if (dt < dt_lo)
+    throw InputError(dt_at.describe() + " = " + tp.to_text("value") + " s would need more than 1e6 times the steps of " +
+                     "the stability limit to cover the same time; allowed: " + dt_range + ".");
   if (dt > rayleigh_time_step(material, r_now))
-    throw InputError(f.path() + ": time_step gives " + std::to_string(dt) +
+    throw InputError(f.path() + ": time_step gives " + number_text(dt) +
                      " s, above the Rayleigh time step of the particles as generated (" +
-                     std::to_string(rayleigh_time_step(material, r_now)) +
+                     number_text(rayleigh_time_step(material, r_now)) +
                      " s); allowed: a larger particles.generate.initial_scale or a smaller time_step.");
   out.resolved["time_step"] = to_yaml(tp);
   out.resolved["time_step"]["resolved_value"] = dt;
@@ -188,9 +289,13 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   opt.bridge_radii = bridge_radii;
   opt.bridges_initially_active = out.full_radius.empty();
   if (f.has("threads")) {
-    const auto spec = ParameterSpec::integer("threads").at_least(0).at_most(1024);
-    opt.threads = static_cast<int>(std::get<long long>(parse_parameter_value(
-        spec, f.section("threads").Scalar(), InputLocation{f.path(), f.section("threads").Mark().line + 1, "threads"})));
+    const auto spec = scene_section_tables().back().parameters.front();
+    const YAML::Node t = f.section("threads");
+    if (!t.IsScalar())
+      throw InputError(locate(f.path(), t, "threads").describe() + " must be a single value; allowed: " + spec.allowed() +
+                       ".");
+    opt.threads = static_cast<int>(
+        std::get<long long>(parse_parameter_value(spec, t.Scalar(), locate(f.path(), t, "threads"))));
   }
   out.resolved["threads"] = opt.threads;
   spdlog::info("scene {}: {} particles, contact {}, bridge {}, time step {:.4g} s ({:.3g} x Rayleigh)", f.path(),

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 
 #include "pendular/error.hpp"
@@ -9,7 +10,39 @@
 
 namespace pendular {
 
+namespace {
+
+// yaml-cpp keeps every entry of a map with a repeated key (and its operator[] returns
+// one of them), and accepts keys that are lists or maps: refuse both where the file
+// was written, so that no value of a scene is silently dropped.
+void check_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  auto line_of = [](const YAML::Node& n) { return std::to_string(n.Mark().line + 1); };
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) check_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Node> seen;
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar())
+      throw InputError(file + ":" + line_of(kv.first) + ": " + (path.empty() ? "the top level" : path) +
+                       " has a key that is a list or a map; allowed: a plain name as key.");
+    const std::string key = kv.first.Scalar();
+    const std::string child = path.empty() ? key : path + "." + key;
+    const auto [it, fresh] = seen.emplace(key, kv.first);
+    if (!fresh)
+      throw InputError(file + ":" + line_of(kv.first) + ": " + child + " is given twice (also on line " +
+                       line_of(it->second) + "); allowed: each key once per map.");
+    check_keys(kv.second, file, child);
+  }
+}
+
+}  // namespace
+
 SceneFile SceneFile::load(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("scene file '" + path + "' is a directory; give the path of a YAML file.");
   std::ifstream in(path);
   if (!in) throw InputError("scene file '" + path + "' cannot be read; give the path of a YAML file.");
   SceneFile f;
@@ -22,19 +55,19 @@ SceneFile SceneFile::load(const std::string& path) {
   }
   if (!f.root_.IsMap())
     throw InputError(path + ": the top level must be a map of sections (bridge:, capillary:, ...).");
+  check_keys(f.root_, path, "");
   return f;
 }
 
 void SceneFile::require_known_keys(const std::vector<std::string>& allowed) const {
   for (const auto& kv : root_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = kv.first.Scalar();  // load() refused keys that are not scalars
     bool ok = false;
     for (const auto& a : allowed) ok = ok || a == key;
     if (ok) continue;
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    throw InputError(path_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + key +
-                     " is not a known section; allowed: " + list + ".");
+    throw InputError(locate(path_, kv.first, key).describe() + " is not a known section; allowed: " + list + ".");
   }
 }
 
@@ -57,13 +90,13 @@ void SceneFile::set(const std::string& assignment) {
     YAML::Node here = chain.back();
     const bool last = i + 1 == keys.size();
     if (here.IsSequence()) {
-      if (!is_index(keys[i]) || std::stoul(keys[i]) >= here.size())
+      if (!is_index(keys[i]) || keys[i].size() > 9 || std::stoul(keys[i]) >= here.size())
         throw InputError("--set '" + assignment + "' is refused: " + (i ? keys[i - 1] : std::string("the scene")) +
                          " is a list of " + std::to_string(here.size()) + " in " + path_ + "; allowed: an index 0.." +
                          std::to_string(here.size() ? here.size() - 1 : 0) + " in place of '" + keys[i] + "'.");
       const size_t k = std::stoul(keys[i]);
       if (last) {
-        here[k] = value;
+        here[k] = YAML::Node(value);  // a fresh node: errors name --set, not a line of the file
         return;
       }
       chain.push_back(here[k]);
@@ -79,7 +112,7 @@ void SceneFile::set(const std::string& assignment) {
     }
     chain.push_back(next);
   }
-  chain.back()[keys.back()] = value;
+  chain.back()[keys.back()] = YAML::Node(value);  // a fresh node: errors name --set, not a line of the file
 }
 
 std::vector<std::string> SceneFile::load_plugins() const {
@@ -102,10 +135,13 @@ std::vector<std::string> SceneFile::load_plugins() const {
 
 std::vector<ParameterSpec> capillary_parameters() {
   return {
-      ParameterSpec::real("suction", "Pa").above(0).described("matric suction S = u_a - u_w, constant"),
+      // Finite, physical ranges: suction up to 1 GPa (far beyond the cavitation of
+      // water), surface tension up to 1 N/m (mercury: 0.49 N/m).
+      ParameterSpec::real("suction", "Pa").above(0).at_most(1e9).described("matric suction S = u_a - u_w, constant"),
       ParameterSpec::real("surface_tension", "N/m")
           .defaults_to(0.073)
           .above(0)
+          .at_most(1)
           .described("water-air surface tension T (paper Table 1: 0.073 N/m)"),
       ParameterSpec::real("contact_angle", "deg")
           .defaults_to(0.0)

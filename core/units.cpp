@@ -59,8 +59,12 @@ UnitParse parse_quantity(const std::string& raw, const std::string& unit) {
   if (it == unit_table().end()) return {std::nullopt, "unit '" + unit + "' is not known"};
   for (const auto& s : it->second) {
     if (suffix == s.symbol) {
-      // Express the value in the declared unit (the first suffix of the table).
-      return {number * s.factor / it->second.front().factor, ""};
+      // Express the value in the declared unit (the first suffix of the table). The
+      // finiteness is checked again after the conversion: 1e308 MPa is a finite number
+      // whose value in Pa is not.
+      const double value = number * s.factor / it->second.front().factor;
+      if (!std::isfinite(value)) return {std::nullopt, "it is not a finite number in " + unit};
+      return {value, ""};
     }
   }
   if (it->second.empty()) return {std::nullopt, "unit '" + suffix + "' is not allowed on a dimensionless value"};

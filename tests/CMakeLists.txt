@@ -27,8 +27,11 @@ pendular_test(test_scene test_scene.cpp)
 pendular_test(test_runner test_runner.cpp)
 pendular_test(test_cli test_cli.cpp)
 add_dependencies(test_cli pendular_app)
-# The bad-input corpus: cases are read from tests/bad_inputs/ when ctest runs (PRE_TEST
-# discovery), so a new case file needs no rebuild.
+# The bad-input corpus: the cases are files of tests/bad_inputs/, read by the test
+# program. A build notices a new or changed case (the glob and OBJECT_DEPENDS relink the
+# program), and ctest lists the cases again (PRE_TEST discovery).
+file(GLOB bad_input_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/*)
+set_source_files_properties(test_bad_inputs.cpp PROPERTIES OBJECT_DEPENDS "${bad_input_files}")
 add_executable(test_bad_inputs test_bad_inputs.cpp)
 target_link_libraries(test_bad_inputs PRIVATE GTest::gtest GTest::gtest_main)
 target_include_directories(test_bad_inputs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

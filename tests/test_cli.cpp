@@ -55,9 +55,9 @@ TEST(Cli, BadInputIsOneSentenceAndExitCodeTwo) {
   };
   const std::vector<Case> cases = {
       {"bridge --model torus " + pair_args + " --gap 0", "'torus'"},
-      {"bridge --model toroidal --r1 -1 --r2 1e-5 --suction 20kPa --tension 0.073 --theta 0", "--r1 '-1'"},
-      {"bridge --model toroidal --r1 1e-5 --r2 1e-5 --suction 20kPaa --tension 0.073 --theta 0", "--suction '20kPaa'"},
-      {"bridge --model toroidal --r1 1e-5 --r2 1e-5 --suction 20kPa --tension 0.073 --theta 90", "--theta '90'"},
+      {"bridge --model toroidal --r1 -1 --r2 1e-5 --suction 20kPa --tension 0.073 --theta 0", "--r1 = '-1'"},
+      {"bridge --model toroidal --r1 1e-5 --r2 1e-5 --suction 20kPaa --tension 0.073 --theta 0", "--suction = '20kPaa'"},
+      {"bridge --model toroidal --r1 1e-5 --r2 1e-5 --suction 20kPa --tension 0.073 --theta 90", "--theta = '90'"},
       {"bridge --model toroidal " + pair_args + " --set solver=newton", "--set solver = 'newton'"},
       {"bridge --model toroidal " + pair_args + " --set nope=1", "--set nope"},
       {"bridge --model toroidal --r1 1e-5", "required"},

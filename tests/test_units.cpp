@@ -33,3 +33,14 @@ TEST(Units, RefusesWhatIsNotAQuantityOfThatDimension) {
   EXPECT_FALSE(parse_quantity("nan", "Pa").value);
   EXPECT_FALSE(parse_quantity("3 m", "1").value);
 }
+
+// 1e308 MPa is a finite text whose value in Pa overflows: it must be refused, not
+// turned into an infinite suction (issue 12).
+TEST(Units, RefusesAValueThatOverflowsInTheDeclaredUnit) {
+  const auto p = parse_quantity("1e308 MPa", "Pa");
+  EXPECT_FALSE(p.value);
+  EXPECT_NE(p.error.find("finite"), std::string::npos) << p.error;
+  EXPECT_FALSE(parse_quantity("1e300GPa", "Pa").value);
+  EXPECT_FALSE(parse_quantity("-1e308 GPa", "Pa").value);
+  EXPECT_DOUBLE_EQ(*parse_quantity("1e308 cm", "m").value, 1e306);  // finite: ranges refuse it
+}

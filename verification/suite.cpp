@@ -9,6 +9,7 @@
 
 #include "pendular/verification.hpp"
 #include "checks.hpp"
+#include "pendular/error.hpp"
 
 namespace pendular::verification {
 
@@ -109,11 +110,23 @@ int Suite::write_outputs() const {
 }
 
 int run_suite(const std::string& out_dir, bool quick, const std::string& filter) {
+  auto selected = [&](const CheckGroup& g) {
+    return filter.empty() || g.prefix.rfind(filter, 0) == 0 || filter.rfind(g.prefix, 0) == 0;
+  };
+  std::string prefixes;
+  bool any = false;
+  for (const auto& g : check_groups()) {
+    any = any || selected(g);
+    prefixes += (prefixes.empty() ? "" : ", ") + g.prefix;
+  }
+  if (!any)
+    throw InputError("--only '" + filter + "' selects no check; allowed: a prefix of a check id, starting with one of " +
+                     prefixes + ".");
   Suite suite(out_dir, quick);
   std::filesystem::create_directories(out_dir);
   int groups = 0;
   for (const auto& g : check_groups()) {
-    if (!filter.empty() && g.prefix.rfind(filter, 0) != 0 && filter.rfind(g.prefix, 0) != 0) continue;
+    if (!selected(g)) continue;
     spdlog::info("verification group {}", g.prefix);
     ++groups;
     g.run(suite);

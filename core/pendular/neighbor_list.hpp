@@ -4,11 +4,16 @@
 // carried across rebuilds by merging the old and new rows. Rebuilt when any particle
 // has moved more than half the skin since the last build.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "pendular/particles.hpp"
 
 namespace pendular {
+
+// The first particle whose position or radius is not finite, if any: the check the
+// neighbour-list build makes, for a blow-up detector that wants it every step.
+std::optional<size_t> first_non_finite(const Particles& p);
 
 class NeighborList {
  public:
@@ -24,8 +29,10 @@ class NeighborList {
 
   bool needs_rebuild(const Particles& p) const;
   // Builds the list; returns for every new entry the index of the same pair in the
-  // previous list, or -1 if the pair is new.
-  std::vector<std::int64_t> build(const Particles& p);
+  // previous list, or -1 if the pair is new. Throws RunError naming the particle (and
+  // `step`, when given) if a position or radius is not finite, and for a cutoff that is
+  // not finite; any finite positions and sizes are indexed without overflow.
+  std::vector<std::int64_t> build(const Particles& p, long step = -1);
 
   size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   size_t entries() const { return neighbors_.size(); }

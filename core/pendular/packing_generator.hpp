@@ -20,6 +20,10 @@ struct GeneratedPacking {
 // `particles: {generate: ...}` parameters: count, diameter_min, diameter_max,
 // solid_fraction (at full size, sets the box), initial_scale, seed.
 std::vector<ParameterSpec> generator_parameters();
+// Refuses (InputError naming `where`) a particle count whose run this machine cannot
+// hold: its physical memory / kRunBytesPerParticle, with the limit in the sentence.
+inline constexpr double kRunBytesPerParticle = 2048.0;
+void refuse_unaffordable_count(long long count, const InputLocation& where);
 // Throws InputError if the particles cannot be placed (the initial scale is too large
 // for the box).
 GeneratedPacking generate_packing(const ParameterSet& p, double density);

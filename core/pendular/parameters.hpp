@@ -22,7 +22,10 @@ struct ParameterSpec {
   std::string name;
   ParameterType type = ParameterType::real;
   std::string unit = "1";                   // dimension symbol, see units.hpp
-  std::optional<std::string> default_text;  // empty: the parameter is required
+  std::optional<std::string> default_text;  // empty: the parameter is required (unless optional)
+  // An optional parameter has no default: when the key is absent the set does not hold
+  // it (ParameterSet::has), so "not given" is never a number a user could type.
+  bool optional = false;
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_open = false;  // true: the bound itself is excluded
@@ -45,6 +48,9 @@ struct ParameterSpec {
   ParameterSpec& at_most(double v) { max = v; max_open = false; return *this; }
   ParameterSpec& below(double v) { max = v; max_open = true; return *this; }
   ParameterSpec& described(std::string h) { help = std::move(h); return *this; }
+  ParameterSpec& optional_key() { optional = true; return *this; }
+  // "default 0.5", "optional" or "required", for `pendular plugins`.
+  std::string default_description() const;
 
   // "a number in Pa in (0, inf)", "one of gsl, paper", ...
   std::string allowed() const;
@@ -61,6 +67,10 @@ class ParameterSet {
   const std::string& text(const std::string& name) const { return choice(name); }
   bool boolean(const std::string& name) const;
   bool has(const std::string& name) const { return values_.count(name) != 0; }
+  // The value of an optional real parameter, empty when the key was not given.
+  std::optional<double> optional_real(const std::string& name) const {
+    return has(name) ? std::optional<double>(real(name)) : std::nullopt;
+  }
   void set(const std::string& name, ParameterValue v) { values_[name] = std::move(v); }
   const std::map<std::string, ParameterValue>& values() const { return values_; }
   // Value as text with its unit, for config.resolved.yaml and JSON.
@@ -78,6 +88,14 @@ struct InputLocation {
   std::string path;  // dotted YAML path or flag name
   std::string describe() const;
 };
+
+// Where a node of a scene came from: its file and line, or, for a scalar that a `--set`
+// override created (it has no position in any file), the flag: "--set bridge.suction".
+InputLocation locate(const std::string& file, const YAML::Node& node, const std::string& path);
+
+// A number as the user reads it in the value's own scale ("1e-06", "0.073", "inf"),
+// for ranges and values in error sentences.
+std::string number_text(double v);
 
 // Parses and validates one value; throws InputError naming `where`.
 ParameterValue parse_parameter_value(const ParameterSpec& spec, const std::string& text,

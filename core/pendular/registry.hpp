@@ -64,7 +64,13 @@ class Registry {
     const std::string name = name_from_yaml(Interface::kind, node, file, path, key);
     ParameterSet params = parse_parameters(info(Interface::kind, name).parameters, node, file, path, {key});
     if (resolved) *resolved = params;
-    return create<Interface>(name, params);
+    try {
+      return create<Interface>(name, params);
+    } catch (const InputError& e) {
+      // A plugin that refuses its parameters as a whole (tabulated's source, ...) does
+      // not know where they were written: say it here.
+      throw InputError(locate(file, node, path).describe() + ": " + e.what());
+    }
   }
 
   // Staging for libraries loaded at run time: registrations made while staging

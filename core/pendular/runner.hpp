@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "pendular/parameters.hpp"
+
 namespace pendular {
 
 struct ProgressInfo {
@@ -36,6 +38,8 @@ struct RunOptions {
 
 // The top-level sections `pendular run` adds to the engine's.
 std::vector<std::string> run_sections();
+// The `output:` table (sample, snapshot and checkpoint intervals), for `pendular plugins`.
+std::vector<ParameterSpec> output_table();
 
 // Runs; throws InputError for bad input, RunError for a failed run. Returns true if the
 // run reached the end of its last stage (false when stopped by stop_after_steps).

@@ -36,6 +36,14 @@ struct BuiltScene {
   std::vector<double> full_radius;
 };
 
+// A scene section that is a parameter table of its own (not a plugin), for
+// `pendular plugins`: "material", "time_step", "particles.generate", ...
+struct SectionTable {
+  std::string section, summary;
+  std::vector<ParameterSpec> parameters;
+};
+std::vector<SectionTable> scene_section_tables();
+
 // The top-level sections build_scene() understands (others may add theirs).
 std::vector<std::string> engine_sections();
 

@@ -26,16 +26,19 @@ std::vector<ParameterSpec> IsotropicCompression::parameters() {
           "equilibrium: mean |net force| / mean |contact force| below this"),
       ParameterSpec::real("kinetic_energy_tolerance", "1").defaults_to(1e-5).above(0).described(
           "equilibrium: kinetic energy / (target stress x volume) below this"),
-      ParameterSpec::real("friction", "1").defaults_to(-1.0).at_least(-1).described(
-          "friction during compression; -1: keep the current one"),
-      ParameterSpec::real("friction_after", "1").defaults_to(-1.0).at_least(-1).described(
-          "friction set after the first equilibrium, then re-equilibrated (paper: 0.5); -1: none"),
+      // Optional keys, not sentinels: "keep the current friction" is the key left out,
+      // never a number a user can type (friction: -0.5 is refused).
+      ParameterSpec::real("friction", "1").optional_key().at_least(0).at_most(10).described(
+          "friction during compression; left out: keep the current one"),
+      ParameterSpec::real("friction_after", "1").optional_key().at_least(0).at_most(10).described(
+          "friction set after the first equilibrium, then re-equilibrated (paper: 0.5); left out: no change"),
       ParameterSpec::choice("friction_change_at", {"equilibrium", "stress"}).defaults_to("equilibrium").described(
           "when friction_after is applied: at the first full equilibrium, or as soon as the stress is within "
           "tolerance on every axis (a frictionless packing creeps until it jams near solid fraction 0.64, so its "
           "full equilibrium lies far denser than a sample at the target stress)"),
-      ParameterSpec::real("friction_change_tolerance", "1").defaults_to(-1.0).at_least(-1).described(
-          "with friction_change_at: stress, |sigma - target| / target on every axis that triggers the change; -1: "
+      ParameterSpec::real("friction_change_tolerance", "1").optional_key().above(0).at_most(1).described(
+          "with friction_change_at: stress, |sigma - target| / target on every axis that triggers the change; left "
+          "out: "
           "stress_tolerance (a frictionless sample that creeps under the servo lags its target by a few per cent)"),
       ParameterSpec::integer("check_interval").defaults_to(200.0).at_least(1).described("steps between equilibrium checks"),
       ParameterSpec::integer("hold_samples").defaults_to(5.0).at_least(1).described(
@@ -60,10 +63,10 @@ IsotropicCompression::IsotropicCompression(const ParameterSet& p)
       stress_tol_(p.real("stress_tolerance")),
       ufr_tol_(p.real("unbalanced_force_tolerance")),
       ke_tol_(p.real("kinetic_energy_tolerance")),
-      friction_(p.real("friction")),
-      friction_after_(p.real("friction_after")),
+      friction_(p.optional_real("friction")),
+      friction_after_(p.optional_real("friction_after")),
       change_at_stress_(p.choice("friction_change_at") == "stress"),
-      change_tol_(p.real("friction_change_tolerance") >= 0 ? p.real("friction_change_tolerance") : p.real("stress_tolerance")),
+      change_tol_(p.optional_real("friction_change_tolerance").value_or(p.real("stress_tolerance"))),
       check_interval_(p.integer("check_interval")),
       hold_samples_(p.integer("hold_samples")),
       max_steps_(p.integer("max_steps")),
@@ -73,9 +76,9 @@ IsotropicCompression::IsotropicCompression(const ParameterSet& p)
       bridges_(p.boolean("bridges")) {}
 
 void IsotropicCompression::begin(StageContext& ctx) {
-  if (friction_ >= 0.0) {
+  if (friction_) {
     Material m = ctx.sim.material();
-    m.friction = friction_;
+    m.friction = *friction_;
     ctx.sim.set_material(m);
   }
   phase_ = 0;
@@ -87,7 +90,7 @@ void IsotropicCompression::begin(StageContext& ctx) {
 
 bool IsotropicCompression::in_equilibrium(const StageContext& ctx) const {
   // Before a friction change made "at stress", the stress alone decides.
-  const bool by_stress = phase_ == 0 && friction_after_ >= 0.0 && change_at_stress_;
+  const bool by_stress = phase_ == 0 && friction_after_ && change_at_stress_;
   const double tol = by_stress ? change_tol_ : stress_tol_;
   for (int a = 0; a < 3; ++a)
     if (std::fabs(ctx.now.sigma[a] - stress_) > tol * stress_) return false;
@@ -108,11 +111,11 @@ void IsotropicCompression::control(StageContext& ctx) {
   held_ = in_equilibrium(ctx) ? held_ + 1 : 0;
   if (held_ < hold_samples_) return;
   held_ = 0;
-  if (phase_ == 0 && friction_after_ >= 0.0) {
+  if (phase_ == 0 && friction_after_) {
     Material m = ctx.sim.material();
     spdlog::info("isotropic-compression: equilibrium at {:.4g} Pa (e = {:.4f}); friction {} -> {}", ctx.now.p,
-                 ctx.now.void_ratio, m.friction, friction_after_);
-    m.friction = friction_after_;
+                 ctx.now.void_ratio, m.friction, *friction_after_);
+    m.friction = *friction_after_;
     ctx.sim.set_material(m);
     phase_ = 1;
   } else {

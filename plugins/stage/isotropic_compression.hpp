@@ -4,6 +4,7 @@
 // tolerance, unbalanced force ratio and kinetic energy below their thresholds, for
 // `hold_samples` consecutive checks. Optionally the friction then changes (paper:
 // 0 or 0.9 during preparation, 0.5 for shearing) and the sample re-equilibrates.
+#include <optional>
 #include <vector>
 
 #include "pendular/parameters.hpp"
@@ -28,7 +29,7 @@ class IsotropicCompression : public Stage {
  private:
   bool in_equilibrium(const StageContext& ctx) const;
   double stress_, rate_max_, stress_tol_, ufr_tol_, ke_tol_;
-  double friction_, friction_after_;
+  std::optional<double> friction_, friction_after_;  // absent: no change
   bool change_at_stress_;
   double change_tol_;
   long check_interval_, hold_samples_, max_steps_;
