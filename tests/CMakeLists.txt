@@ -15,6 +15,8 @@ endfunction()
 
 pendular_test(test_units test_units.cpp)
 pendular_test(test_parameters test_parameters.cpp)
+pendular_test(test_input_hardening test_input_hardening.cpp)
+add_dependencies(test_input_hardening pendular_app)
 pendular_test(test_registry test_registry.cpp)
 pendular_test(test_toroidal test_toroidal.cpp)
 pendular_test(test_tabulated test_tabulated.cpp)
