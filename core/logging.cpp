@@ -9,6 +9,7 @@
 #include <cstring>
 #include <mutex>
 #include <vector>
+#include <filesystem>
 
 #include "pendular/error.hpp"
 
@@ -88,7 +89,23 @@ void setup_logging(const std::string& level, const std::string& file) {
   console->set_level(lvl);
   sinks.push_back(console);
   if (!file.empty()) {
-    auto f = checked_file_sink(file);
+    // Refused as bad input (exit 2) with a sentence: a directory, or a path whose
+    // folder does not exist or cannot be written.
+    std::error_code ec;
+    const std::filesystem::path path(file);
+    if (std::filesystem::is_directory(path, ec))
+      throw InputError("--log-file '" + file + "' is a directory; allowed: a file path in an existing, writable folder.");
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    if (!std::filesystem::is_directory(folder, ec))
+      throw InputError("--log-file '" + file + "' is refused: its folder '" + folder.string() +
+                       "' does not exist; allowed: a file path in an existing, writable folder.");
+    std::shared_ptr<spdlog::sinks::sink> f;
+    try {
+      f = checked_file_sink(file);
+    } catch (const RunError& e) {
+      throw InputError("--log-file '" + file + "' cannot be opened (" + std::string(e.what()) +
+                       "); allowed: a file path in an existing, writable folder.");
+    }
     f->set_level(spdlog::level::debug);
     sinks.push_back(f);
   }

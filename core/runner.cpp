@@ -95,6 +95,8 @@ Checkpoint checkpoint_to_resume(const std::string& path, const std::string& fing
 
 std::vector<std::string> run_sections() { return {"stages", "output", "statistics"}; }
 
+std::vector<ParameterSpec> output_table() { return output_parameters(); }
+
 RunResult run_scene(const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   if (opt.force && opt.resume)

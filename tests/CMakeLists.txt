@@ -15,6 +15,8 @@ endfunction()
 
 pendular_test(test_units test_units.cpp)
 pendular_test(test_parameters test_parameters.cpp)
+pendular_test(test_input_hardening test_input_hardening.cpp)
+add_dependencies(test_input_hardening pendular_app)
 pendular_test(test_registry test_registry.cpp)
 pendular_test(test_toroidal test_toroidal.cpp)
 pendular_test(test_tabulated test_tabulated.cpp)
@@ -28,6 +30,18 @@ pendular_test(test_scene test_scene.cpp)
 pendular_test(test_runner test_runner.cpp)
 pendular_test(test_cli test_cli.cpp)
 add_dependencies(test_cli pendular_app)
+# The bad-input corpus: the cases are files of tests/bad_inputs/, read by the test
+# program. A build notices a new or changed case (the glob and OBJECT_DEPENDS relink the
+# program), and ctest lists the cases again (PRE_TEST discovery).
+file(GLOB bad_input_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/*)
+set_source_files_properties(test_bad_inputs.cpp PROPERTIES OBJECT_DEPENDS "${bad_input_files}")
+add_executable(test_bad_inputs test_bad_inputs.cpp)
+target_link_libraries(test_bad_inputs PRIVATE GTest::gtest GTest::gtest_main)
+target_include_directories(test_bad_inputs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_bad_inputs PRIVATE PENDULAR_BIN="$<TARGET_FILE:pendular_app>"
+  PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_bad_inputs pendular_app)
+gtest_discover_tests(test_bad_inputs DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 pendular_test(test_lammps_data test_lammps_data.cpp)
 pendular_test(test_checkpoint test_checkpoint.cpp)
 pendular_test(test_run_folder test_run_folder.cpp)

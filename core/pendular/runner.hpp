@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "pendular/parameters.hpp"
+
 namespace pendular {
 
 struct ProgressInfo {
@@ -72,6 +74,8 @@ struct RunResult {
 
 // The top-level sections `pendular run` adds to the engine's.
 std::vector<std::string> run_sections();
+// The `output:` table (sample, snapshot and checkpoint intervals), for `pendular plugins`.
+std::vector<ParameterSpec> output_table();
 
 // Runs; throws InputError for bad input (a refused output folder included), RunError
 // for a failed run (a write error of the log, the CSV or the summary included).
