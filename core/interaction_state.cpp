@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "pendular/checkpoint.hpp"
 #include "pendular/error.hpp"
 #include "pendular/simulation.hpp"
 #include "pendular/statistics_module.hpp"
@@ -87,10 +88,10 @@ std::string trim(const std::string& s) {
 }  // namespace
 
 void write_interactions_csv(const std::string& path, const InteractionState& s) {
-  const std::string tmp = path + ".tmp";
+  // Written whole and renamed into place (write_file_atomically): a failed write or
+  // rename is an error, and no half-written state is left under the name.
   {
-    std::ofstream out(tmp);
-    if (!out) throw RunError("cannot write " + tmp);
+    std::ostringstream out;
     out << "# Pendular interactions: particle pairs within interaction range and particle-wall contacts\n";
     out << "# V = " << g(s.volume) << "\n";
     out << "# N = " << s.particle_count << "\n";
@@ -109,9 +110,8 @@ void write_interactions_csv(const std::string& path, const InteractionState& s) 
       for (double v : r.point) out << ',' << g(v);
       out << '\n';
     }
-    if (!out) throw RunError("cannot write " + tmp);
+    write_file_atomically(path, out.str(), false);
   }
-  std::rename(tmp.c_str(), path.c_str());
 }
 
 namespace {

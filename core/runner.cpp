@@ -281,7 +281,6 @@ RunResult run_scene(const RunOptions& opt) {
     // sets controls (walls' speeds, friction), not the state measured.
     stage.begin(ctx);
     stage_start_step = sim.step_count();
-    sim.set_bridges_active(stage.bridges());
     spdlog::info("stage {} ({} of {}) begins at step {}", stage_names[static_cast<size_t>(k)], k + 1, stages.size(),
                  sim.step_count());
     // The state the stage starts from as its first row (for shearing: the consolidated
@@ -292,6 +291,9 @@ RunResult run_scene(const RunOptions& opt) {
       sim.evaluate_forces();  // leaves the trajectory as it is
       write_row(stage, stage_names[static_cast<size_t>(k)]);
     }
+    // Bridges switched on (or off) after the start row: that row is the state the
+    // stage starts from, its stresses and its counts of one and the same evaluation.
+    sim.set_bridges_active(stage.bridges());
   };
   auto stop_here = [&](RunEnd end, int sig) -> RunResult {
     write_checkpoint_now();

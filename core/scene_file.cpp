@@ -102,13 +102,15 @@ void merge_into(YAML::Node base, const YAML::Node& over, const std::string& wher
   }
 }
 
+}  // namespace
+
 // yaml-cpp keeps every entry of a map with a repeated key (and its operator[] returns
 // one of them), and accepts keys that are lists or maps: refuse both where the file
 // was written, so that no value of a scene is silently dropped.
-void check_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
+void refuse_repeated_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
   auto line_of = [](const YAML::Node& n) { return std::to_string(n.Mark().line + 1); };
   if (node.IsSequence()) {
-    for (size_t i = 0; i < node.size(); ++i) check_keys(node[i], file, path + "[" + std::to_string(i) + "]");
+    for (size_t i = 0; i < node.size(); ++i) refuse_repeated_keys(node[i], file, path + "[" + std::to_string(i) + "]");
     return;
   }
   if (!node.IsMap()) return;
@@ -123,11 +125,9 @@ void check_keys(const YAML::Node& node, const std::string& file, const std::stri
     if (!fresh)
       throw InputError(file + ":" + line_of(kv.first) + ": " + child + " is given twice (also on line " +
                        line_of(it->second) + "); allowed: each key once per map.");
-    check_keys(kv.second, file, child);
+    refuse_repeated_keys(kv.second, file, child);
   }
 }
-
-}  // namespace
 
 SceneFile SceneFile::load(const std::string& path) { return load(path, {}); }
 
@@ -147,7 +147,7 @@ SceneFile SceneFile::load(const std::string& path, const std::vector<std::string
   }
   if (!f.root_.IsMap())
     throw InputError(path + ": the top level must be a map of sections (bridge:, capillary:, ...).");
-  check_keys(f.root_, path, "");
+  refuse_repeated_keys(f.root_, path, "");
   f.compose(chain);
   return f;
 }
@@ -216,7 +216,9 @@ void SceneFile::set(const std::string& assignment) {
   if (first != std::string::npos && (text[first] == '{' || text[first] == '[')) {
     // A whole section or list as a YAML flow value: bridge={model: toroidal, solver: paper}.
     try {
-      value = without_marks(YAML::Load(text));
+      const YAML::Node parsed = YAML::Load(text);
+      refuse_repeated_keys(parsed, origin, "");
+      value = without_marks(parsed);
     } catch (const YAML::ParserException& e) {
       throw InputError(origin + " is refused: the value is not a well-formed YAML flow value (" + e.msg +
                        "); allowed: a scalar, {key: value, ...} or [a, b, ...].");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <sstream>
 #include <unordered_map>
@@ -219,6 +220,7 @@ void Simulation::compute_forces(bool update_history) {
 
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
   std::vector<StepCounts> thread_counts(threads_);
+  std::vector<std::exception_ptr> thread_errors(threads_);
   std::vector<std::array<double, 18>> thread_wall(threads_);  // 6 walls x 3 force components
 
 #pragma omp parallel num_threads(threads_)
@@ -290,7 +292,7 @@ void Simulation::compute_forces(bool update_history) {
 
     // The chunk's laws, one call each, then the forces and torques into the buffers
     // in pair order (so a fixed thread count gives identical sums).
-    auto flush = [&]() {
+    auto flush_chunk = [&]() {
       if (ch.nc > 0) {
         ContactBatch b;
         b.size = ch.nc;
@@ -379,6 +381,21 @@ void Simulation::compute_forces(bool update_history) {
       }
       ch.size = ch.nc = ch.nb = 0;
     };
+    // A model that fails (a bridge model's solver, a run-time plugin) must not throw
+    // out of the parallel region (std::terminate): the thread keeps its first failure,
+    // drops the chunk, and the step ends with that error, in thread order.
+    auto flush = [&]() {
+      if (thread_errors[tid]) {
+        ch.size = ch.nc = ch.nb = 0;
+        return;
+      }
+      try {
+        flush_chunk();
+      } catch (...) {
+        thread_errors[tid] = std::current_exception();
+        ch.size = ch.nc = ch.nb = 0;
+      }
+    };
 
 #pragma omp for schedule(static)
     for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
@@ -464,6 +481,8 @@ void Simulation::compute_forces(bool update_history) {
     }
   }
 
+  for (const auto& e : thread_errors)
+    if (e) std::rethrow_exception(e);
   counts_ = StepCounts{};
   for (auto& w : walls_.walls) w.force[0] = w.force[1] = w.force[2] = 0.0;
   for (int t = 0; t < threads_; ++t) {
@@ -486,11 +505,13 @@ void Simulation::evaluate_forces() {
   const Vec3Array f = p_.force, t = p_.torque;
   const WallBox w = walls_;
   const StepCounts c = counts_;
+  const bool valid = forces_valid_;
   compute_forces(false);
   p_.force = f;
   p_.torque = t;
   walls_ = w;
   counts_ = c;
+  forces_valid_ = valid;  // the forces put back are as (in)valid as before
 }
 
 void Simulation::step() {

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "pendular/error.hpp"
+#include "pendular/scene_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -165,6 +166,7 @@ Study load_study(const std::string& path) {
                      ": the YAML is not well formed (" + e.msg + ").");
   }
   if (!root.IsMap()) throw InputError(path + ": the top level of a study must be a map (base:, vary:, metrics:, ...).");
+  refuse_repeated_keys(root, path, "");
   require_keys(root, {"base", "set", "vary", "seeds", "reference", "metrics"}, path, "");
   Study st;
   st.path = path;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -23,6 +24,7 @@
 #include "pendular/checkpoint.hpp"
 #include "pendular/error.hpp"
 #include "pendular/mpi_world.hpp"
+#include "pendular/output_directory.hpp"
 #include "pendular/study_collation.hpp"
 #include "pendular/study_file.hpp"
 
@@ -396,6 +398,9 @@ int run_study(const StudyOptions& o) {
 
   std::vector<Plan> plans;
   fs::path check_dir;
+  // One study process per output folder (as one run per run folder): a second one
+  // would empty and rerun cases under the first.
+  std::unique_ptr<RunFolderLock> study_lock;
   try {
     if (o.check) {
       check_dir = fs::temp_directory_path() / ("pendular-study-check-" + std::to_string(::getpid()));
@@ -404,6 +409,7 @@ int run_study(const StudyOptions& o) {
     } else {
       fs::create_directories(L.cases);
       fs::create_directories(L.logs);
+      study_lock = std::make_unique<RunFolderLock>(L.out.string());
       plans = plan_cases(st, L, L.configs, o.program, threads);
     }
   } catch (...) {
@@ -536,6 +542,16 @@ int run_study(const StudyOptions& o) {
         const size_t i = running[pid];
         running.erase(pid);
         const std::string log = (L.logs / (st.cases[i].name + ".txt")).string();
+        // A case stopped by SIGINT or SIGTERM (the study's own stop, passed on) wrote a
+        // checkpoint and exits 128 + the signal: it is pending, not failed, and resumes
+        // when the study runs again.
+        const bool stopped = WIFEXITED(status) && (WEXITSTATUS(status) == 128 + SIGINT || WEXITSTATUS(status) == 128 + SIGTERM);
+        if (stopped) {
+          --progress.running;
+          spdlog::info("case {} was stopped; it resumes from its checkpoint when the study runs again", st.cases[i].name);
+          collate_study(st, L.out.string(), outcomes);
+          continue;
+        }
         const bool ok = succeeded(status) && fs::exists(L.cases / st.cases[i].name / "summary.json");
         finished(i, ok ? std::string() : failure_of(status, log));
         continue;

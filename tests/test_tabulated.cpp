@@ -103,7 +103,7 @@ TEST(Tabulated, PolydisperseTablesMeetTheirSourceToOnePartInAMillion) {
 
 TEST(Tabulated, RefusesASourceThatCannotConverge) {
   // The source refuses the pair (too few iterations for its tolerance): so does the table.
-  EXPECT_THROW(make_bridge("tabulated", {"source_options=solver=paper,max_iterations=5"}, 100e3), BridgeError);
+  EXPECT_THROW(make_bridge("tabulated", {"source_options=solver=paper,max_iterations=5"}, 100e3), InputError);
   EXPECT_THROW(make_bridge("tabulated", {"points=3"}, 100e3), InputError);
   EXPECT_THROW(make_bridge("tabulated", {"radius_points=2"}, 100e3, 0.073, 0, R, 2 * R), InputError);
 }

@@ -180,7 +180,7 @@ TEST(Toroidal, PaperIterationAtTheIssueExample) {
 TEST(Toroidal, TooFewIterationsAreRefusedNotAnsweredUnconverged) {
   for (const char* solver : {"solver=paper", "solver=gsl"}) {
     auto m = make_bridge("toroidal", {solver, "max_iterations=5"}, 100e3);
-    EXPECT_THROW(m->pair(R, R), BridgeError) << solver;
+    EXPECT_THROW(m->pair(R, R), InputError) << solver;
     // The bound pair() checks is met by the default cap.
     auto d = make_bridge("toroidal", {solver}, 100e3);
     EXPECT_NO_THROW(d->pair(R, R));

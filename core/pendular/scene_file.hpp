@@ -65,6 +65,11 @@ class SceneFile {
   YAML::Node root_;
 };
 
+// yaml-cpp keeps every entry of a map with a repeated key and accepts keys that are
+// lists or maps: refuses both (InputError naming `file`, the line and the YAML path),
+// for scene and study files alike.
+void refuse_repeated_keys(const YAML::Node& node, const std::string& file, const std::string& path);
+
 // The constant-suction conditions as a parameter table (`capillary:` in a scene):
 // suction [Pa] (required), surface_tension [N/m] (default 0.073, the paper's water),
 // contact_angle [deg] (default 0, in [0, 90)).

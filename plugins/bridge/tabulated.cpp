@@ -11,6 +11,9 @@
 #include "solution_branch.hpp"
 
 namespace pendular::bridge {
+namespace {
+constexpr size_t kMaxTableEntries = size_t(1) << 22;  // 32 MiB of table
+}  // namespace
 
 PENDULAR_REGISTER_PLUGIN(BridgeModel, TabulatedBridge, "tabulated")
 
@@ -79,6 +82,15 @@ TabulatedBridge::TabulatedBridge(const ParameterSet& p)
   if (radius_points_ > 0 && radius_points_ < 4)
     throw InputError("tabulated: radius_points = " + std::to_string(radius_points_) +
                      " is refused; allowed: 0 (refined to max_error) or an integer from 4 to 10000.");
+  // The table is points x radius_points doubles: refuse what would not fit in the
+  // 32 MiB the automatic refinement stops at, instead of a bad_alloc (or the kernel's
+  // out-of-memory kill) later.
+  if (requested_points_ > 0 && static_cast<size_t>(requested_points_) * std::max(radius_points_, 4) > kMaxTableEntries)
+    throw InputError("tabulated: points = " + std::to_string(requested_points_) + " with radius_points = " +
+                     std::to_string(radius_points_) + " is refused (" +
+                     std::to_string(static_cast<size_t>(requested_points_) * std::max(radius_points_, 4)) +
+                     " table entries); allowed: points x radius_points (radius_points 0 counts as 4) at most " +
+                     std::to_string(kMaxTableEntries) + ".");
   if (source_name_ == "tabulated" || source_name_ == "none")
     throw InputError("tabulated: source '" + source_name_ + "' is refused; allowed: a bridge model that computes "
                      "bridges (toroidal, young-laplace, or a loaded one).");
@@ -219,7 +231,7 @@ void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& r
   for (int k = 0; k < n; ++k) nodes.push_back(compute_node(radius_of(k, n)));
   install(nodes);
   measure();
-  constexpr size_t max_entries = size_t(1) << 22;  // 32 MiB of table
+  constexpr size_t max_entries = kMaxTableEntries;
   bool u_done = !auto_u, r_done = !auto_r;
   while (!(u_done && r_done)) {
     if (!u_done && node_force_error_ > max_error_) {

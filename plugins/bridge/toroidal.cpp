@@ -86,7 +86,8 @@ BridgePair ToroidalBridge::pair(double r1, double r2) const {
   // pair, outside the force loop) rather than with an error at some later step.
   const long long need = iterations_needed(br.beta_fold, br.beta_end);
   if (max_iterations_ < need)
-    throw BridgeError("the toroidal bridge's max_iterations = " + std::to_string(max_iterations_) +
+    // Bad input (exit 2): the configured bound cannot reach the configured tolerance.
+    throw InputError("the toroidal bridge's max_iterations = " + std::to_string(max_iterations_) +
                       " is too few for the " + (paper_solver_ ? "paper iteration" : "root finder") +
                       " to reach tolerance " + num(rel_tol_) + " for radii " + num(r1) +
                       " m and " + num(r2) + " m; allowed: max_iterations >= " + std::to_string(need));

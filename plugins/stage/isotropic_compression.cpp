@@ -16,15 +16,15 @@ std::string IsotropicCompression::summary() {
 
 std::vector<ParameterSpec> IsotropicCompression::parameters() {
   return {
-      ParameterSpec::real("stress", "Pa").defaults_to(10e3).above(0).described(
+      ParameterSpec::real("stress", "Pa").defaults_to(10e3).above(0).at_most(1e10).described(
           "target isotropic boundary stress (paper: 10 kPa)"),
-      ParameterSpec::real("max_strain_rate", "1/s").defaults_to(20.0).above(0).described(
+      ParameterSpec::real("max_strain_rate", "1/s").defaults_to(20.0).above(0).at_most(1e6).described(
           "largest strain rate of the servo (bounds the inertial number)"),
-      ParameterSpec::real("stress_tolerance", "1").defaults_to(0.01).above(0).described(
+      ParameterSpec::real("stress_tolerance", "1").defaults_to(0.01).above(0).at_most(1).described(
           "equilibrium: |sigma - target| / target on every axis below this"),
-      ParameterSpec::real("unbalanced_force_tolerance", "1").defaults_to(0.01).above(0).described(
+      ParameterSpec::real("unbalanced_force_tolerance", "1").defaults_to(0.01).above(0).at_most(1).described(
           "equilibrium: mean |net force| / mean |contact force| below this"),
-      ParameterSpec::real("kinetic_energy_tolerance", "1").defaults_to(1e-5).above(0).described(
+      ParameterSpec::real("kinetic_energy_tolerance", "1").defaults_to(1e-5).above(0).at_most(1).described(
           "equilibrium: kinetic energy / (target stress x volume) below this"),
       // Optional keys, not sentinels: "keep the current friction" is the key left out,
       // never a number a user can type (friction: -0.5 is refused).

@@ -16,7 +16,7 @@ std::string RadiusExpansion::summary() {
 
 std::vector<ParameterSpec> RadiusExpansion::parameters() {
   return {
-      ParameterSpec::real("friction", "1").defaults_to(0.0).at_least(0).described(
+      ParameterSpec::real("friction", "1").defaults_to(0.0).at_least(0).at_most(10).described(
           "inter-particle friction while growing (paper: 0 for dense, 0.9 for loose samples)"),
       ParameterSpec::integer("growth_steps").defaults_to(20000.0).at_least(1).described(
           "steps over which the radii grow linearly to full size"),

@@ -14,13 +14,13 @@ std::string TriaxialCompression::summary() {
 
 std::vector<ParameterSpec> TriaxialCompression::parameters() {
   return {
-      ParameterSpec::real("lateral_stress", "Pa").defaults_to(10e3).above(0).described(
+      ParameterSpec::real("lateral_stress", "Pa").defaults_to(10e3).above(0).at_most(1e10).described(
           "lateral total boundary stress held constant (paper: 10 kPa)"),
-      ParameterSpec::real("strain_rate", "1/s").defaults_to(5.0).above(0).described(
+      ParameterSpec::real("strain_rate", "1/s").defaults_to(5.0).above(0).at_most(1e6).described(
           "axial compression rate (engineering strain per second)"),
       ParameterSpec::real("max_axial_strain", "1").defaults_to(0.3).above(0).below(0.9).described(
           "the test ends at this axial strain (paper: the critical state, >= 0.3)"),
-      ParameterSpec::real("lateral_max_strain_rate", "1/s").defaults_to(0.0).at_least(0).described(
+      ParameterSpec::real("lateral_max_strain_rate", "1/s").defaults_to(0.0).at_least(0).at_most(1e6).described(
           "largest strain rate of the lateral servo; 0: 4 x strain_rate"),
       ParameterSpec::real("servo_gain", "1").defaults_to(4.0).above(0).at_most(100).described(
           "proportional gain: wall speed = gain x max speed x relative stress error (saturated at the max speed); "
