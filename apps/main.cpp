@@ -2,6 +2,9 @@
 #include <spdlog/spdlog.h>
 
 #include <iostream>
+#include <cstring>
+#include <cstdio>
+#include <cerrno>
 #include <new>
 #include <map>
 
@@ -71,7 +74,19 @@ int main(int argc, char** argv) {
     for (const auto& p : plugin_paths) {
       for (const auto& name : pendular::load_plugin_library(p, "--plugin")) spdlog::debug("loaded plugin {} from {}", name, p);
     }
-    for (auto* sub : app.get_subcommands()) return commands.at(sub)();
+    for (auto* sub : app.get_subcommands()) {
+      const int rc = commands.at(sub)();
+      // What a command printed (JSON, a resolved config, a table) is its result: a
+      // standard output that could not take it (a full disk, /dev/full, a closed pipe)
+      // is a failure, not exit 0 with the result lost.
+      std::cout.flush();
+      if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+        std::cerr << "error: the standard output could not be written (" << std::strerror(errno)
+                  << "); the command's result is lost.\n";
+        return 1;
+      }
+      return rc;
+    }
   } catch (const pendular::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
