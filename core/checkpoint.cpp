@@ -365,6 +365,9 @@ void write_checkpoint(const std::string& path, const Checkpoint& cp) {
 Checkpoint read_checkpoint(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw RunError("checkpoint " + path + " does not exist");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("checkpoint " + path + " is a directory, not a checkpoint file; allowed: the checkpoint.bin a run "
+                     "wrote (move the directory away, or run with --force to start again).");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RunError("checkpoint " + path + " cannot be opened: " + errno_text());
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -209,7 +209,10 @@ ParameterSet parse_parameters(const std::vector<ParameterSpec>& specs, const YAM
                                                 [&](const ParameterSpec& s) { return s.name == key; });
       const InputLocation where = locate(file, kv.second, child_path(key));
       if (!kv.second.IsScalar()) {
-        throw InputError(where.describe() + " must be a single value; allowed: " + spec.allowed() + ".");
+        // A list or map without a position came from a --set flow value: name the flag.
+        const InputLocation at =
+            kv.second.Mark().is_null() && !file.empty() ? InputLocation{"", 0, "--set " + child_path(key)} : where;
+        throw InputError(at.describe() + " must be a single value; allowed: " + spec.allowed() + ".");
       }
       set.set(key, parse_parameter_value(spec, kv.second.Scalar(), where));
     }
