@@ -198,11 +198,15 @@ std::string encode_payload(const Checkpoint& cp) {
     w.f64(c.void_ratio);
   }
   w.str(cp.stage_ends_json);
+  // Version 3: the run's cost so far.
+  w.f64(cp.elapsed_wall_s);
+  w.f64(cp.elapsed_cpu_s);
   return std::move(w.bytes());
 }
 
-Checkpoint decode_payload(Reader& r) {
+Checkpoint decode_payload(Reader& r, std::uint32_t version) {
   Checkpoint cp;
+  cp.format_version = version;
   const std::uint64_t n64 = r.u64();
   // 20 doubles, an id and a type per particle.
   r.need_items(n64, 20 * 8 + 8 + 4);
@@ -264,6 +268,12 @@ Checkpoint decode_payload(Reader& r) {
     c.void_ratio = r.f64();
   }
   cp.stage_ends_json = r.str();
+  if (version >= 3) {
+    cp.elapsed_wall_s = r.f64();
+    cp.elapsed_cpu_s = r.f64();
+  } else {
+    cp.elapsed_wall_s = cp.elapsed_cpu_s = -1.0;  // unknown
+  }
   return cp;
 }
 
@@ -383,9 +393,10 @@ Checkpoint read_checkpoint(const std::string& path) {
   header.u32();
   const std::uint64_t payload_size = header.u64();
   const std::uint32_t checksum = header.u32();
-  if (version != kCheckpointFormatVersion)
+  if (version < kCheckpointOldestReadVersion || version > kCheckpointFormatVersion)
     throw RunError("checkpoint " + path + " has format version " + std::to_string(version) +
-                   "; this program reads version " + std::to_string(kCheckpointFormatVersion) + " only");
+                   "; this program reads versions " + std::to_string(kCheckpointOldestReadVersion) + " to " +
+                   std::to_string(kCheckpointFormatVersion) + " only");
   const size_t have = file.size() - kHeaderSize;
   if (payload_size > have)
     throw RunError("checkpoint " + path + " is truncated: its payload has " + std::to_string(have) + " of " +
@@ -396,7 +407,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (crc32(bytes + kHeaderSize, have) != checksum)
     throw RunError("checkpoint " + path + " is corrupt: its CRC-32 checksum does not match its contents");
   Reader r(bytes + kHeaderSize, have, path);
-  Checkpoint cp = decode_payload(r);
+  Checkpoint cp = decode_payload(r, version);
   if (r.left() != 0) r.fail();
   return cp;
 }

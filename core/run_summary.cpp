@@ -27,6 +27,7 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
   summary["stages"] = in.stage_ends;
   summary["wall_time_s"] = in.wall_time_s;
   summary["cpu_time_s"] = in.cpu_time_s;
+  if (!in.times_cover_whole_run) summary["times_cover"] = "the last invocation only";
   const auto& curve = in.curve;
   if (curve.empty()) return summary;
   size_t ip = 0;

@@ -212,6 +212,10 @@ RunResult run_scene(const RunOptions& opt) {
   std::vector<CurvePoint> curve;
   nlohmann::json stage_ends = nlohmann::json::array();
   bool begun = false;  // the current stage's begin() has been called
+  // The cost of the invocations before this one (from the checkpoint): summary.json
+  // reports the whole run's.
+  double prior_wall_s = 0.0, prior_cpu_s = 0.0;
+  bool prior_times_known = true;
   std::unique_ptr<TimeseriesWriter> csv;
   if (opt.resume) {
     const Checkpoint cp = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size());
@@ -221,6 +225,15 @@ RunResult run_scene(const RunOptions& opt) {
     stages[static_cast<size_t>(stage_index)]->load_state(cp.stage_state);
     ctx.now = cp.measures;  // the engine's contact counts are not restored: measure_state() would read 0
     curve = cp.curve;
+    if (cp.elapsed_wall_s < 0.0 || cp.elapsed_cpu_s < 0.0) {
+      prior_times_known = false;
+      spdlog::warn("checkpoint {} (format version {}) does not record the run's elapsed time: wall_time_s and "
+                   "cpu_time_s in summary.json will cover this invocation only",
+                   ckpt_path, cp.format_version);
+    } else {
+      prior_wall_s = cp.elapsed_wall_s;
+      prior_cpu_s = cp.elapsed_cpu_s;
+    }
     try {
       stage_ends = nlohmann::json::parse(cp.stage_ends_json);
     } catch (const nlohmann::json::exception&) {
@@ -255,6 +268,13 @@ RunResult run_scene(const RunOptions& opt) {
     cp.measures = ctx.now;
     cp.curve = curve;
     cp.stage_ends_json = stage_ends.dump();
+    if (prior_times_known) {
+      cp.elapsed_wall_s =
+          prior_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      cp.elapsed_cpu_s = prior_cpu_s + process_cpu_seconds();
+    } else {
+      cp.elapsed_wall_s = cp.elapsed_cpu_s = -1.0;  // still unknown
+    }
     write_checkpoint(ckpt_path, cp);
     checkpoint_policy.written();
     check_log_files();  // after the checkpoint: a run failed by its log can be resumed
@@ -377,8 +397,11 @@ RunResult run_scene(const RunOptions& opt) {
 
   // Everything written and logged before summary.json marks the run finished.
   csv->sync();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  spdlog::info("run finished: {} steps, {:.1f} s wall time; outputs in {}", sim.step_count(), wall_s, opt.out_dir);
+  const double wall_s =
+      prior_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  spdlog::info("run finished: {} steps, {:.1f} s wall time{}; outputs in {}", sim.step_count(), wall_s,
+               opt.resume ? (prior_times_known ? " over all invocations" : " in this invocation") : "",
+               opt.out_dir);
   check_log_files();
   RunSummaryInputs si;
   si.config = opt.config;
@@ -386,7 +409,8 @@ RunResult run_scene(const RunOptions& opt) {
   si.curve = curve;
   si.critical_window = out_p.real("critical_window");
   si.wall_time_s = wall_s;
-  si.cpu_time_s = process_cpu_seconds();
+  si.cpu_time_s = prior_cpu_s + process_cpu_seconds();
+  si.times_cover_whole_run = prior_times_known;
   write_file_atomically((out / "summary.json").string(), run_summary(sim, si).dump(2) + "\n", true);
   return {RunEnd::finished, 0, sim.step_count()};
 }

@@ -162,6 +162,9 @@ TEST(Checkpoint, RoundTripIsBitExactForEveryField) {
   a.measures.bridges = 5678;
   a.curve = {{0.0, 1.0 / 3.0, 0.7}, {1e-7, std::nextafter(3.0e4, 0.0), 2.0 / 3.0}};
   a.stage_ends_json = R"([{"stage":"radius-expansion","q":0.30000000000000004}])";
+  // Version 3: the run's cost so far.
+  a.elapsed_wall_s = 1.0 / 7.0;
+  a.elapsed_cpu_s = 1234.5678901234567;
   write_checkpoint((dir / "state.ckpt").string(), a);
   EXPECT_FALSE(fs::exists(dir / "state.ckpt.tmp"));
   EXPECT_FALSE(fs::exists(dir / ("state.ckpt.tmp." + std::to_string(::getpid()))));
@@ -227,6 +230,9 @@ TEST(Checkpoint, RoundTripIsBitExactForEveryField) {
     EXPECT_EQ(bits(a.curve[k].void_ratio), bits(b.curve[k].void_ratio));
   }
   EXPECT_EQ(a.stage_ends_json, b.stage_ends_json);
+  EXPECT_EQ(bits(a.elapsed_wall_s), bits(b.elapsed_wall_s));
+  EXPECT_EQ(bits(a.elapsed_cpu_s), bits(b.elapsed_cpu_s));
+  EXPECT_EQ(b.format_version, kCheckpointFormatVersion);
   fs::remove_all(dir);
 }
 
@@ -274,6 +280,59 @@ TEST(Checkpoint, DamagedFilesAreRefusedWithOneSentenceNamingThePath) {
   const std::string missing = refusal(dir / "missing.ckpt");
   EXPECT_NE(missing.find("does not exist"), std::string::npos) << missing;
   EXPECT_NE(missing.find("missing.ckpt"), std::string::npos) << missing;
+  fs::remove_all(dir);
+}
+
+namespace {
+// CRC-32 (IEEE, as zlib), bit by bit: the test's own, to build a version-2 file.
+std::uint32_t crc32_reference(const std::string& bytes) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xFFFFFFFFu;
+}
+void put_u32(std::string& s, size_t at, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) s[at + k] = static_cast<char>((v >> (8 * k)) & 0xFF);
+}
+void put_u64(std::string& s, size_t at, std::uint64_t v) {
+  for (int k = 0; k < 8; ++k) s[at + k] = static_cast<char>((v >> (8 * k)) & 0xFF);
+}
+}  // namespace
+
+// A version-2 file (the previous release's: no elapsed times) still resumes; its
+// elapsed times read as unknown (negative), so the runner can say its summary's times
+// cover the last invocation only.
+TEST(Checkpoint, AVersionTwoFileIsReadWithItsElapsedTimesUnknown) {
+  const fs::path dir = scratch_dir("version2");
+  Checkpoint a = awkward_checkpoint();
+  a.stage_ends_json = "[]";
+  a.elapsed_wall_s = 10.0;
+  a.elapsed_cpu_s = 20.0;
+  write_checkpoint((dir / "v3.ckpt").string(), a);
+  std::string bytes = read_bytes(dir / "v3.ckpt");
+  // Header: magic (8) | u32 version | u32 0 | u64 payload bytes | u32 CRC | u32 0.
+  const size_t header = 8 + 4 + 4 + 8 + 4 + 4;
+  std::string payload = bytes.substr(header, bytes.size() - header - 16);  // less the two doubles
+  std::string v2 = bytes.substr(0, header) + payload;
+  put_u32(v2, 8, 2);
+  put_u64(v2, 16, payload.size());
+  put_u32(v2, 24, crc32_reference(payload));
+  write_bytes(dir / "v2.ckpt", v2);
+  const Checkpoint b = read_checkpoint((dir / "v2.ckpt").string());
+  EXPECT_EQ(b.format_version, 2u);
+  EXPECT_LT(b.elapsed_wall_s, 0.0);
+  EXPECT_LT(b.elapsed_cpu_s, 0.0);
+  EXPECT_EQ(b.step, a.step);
+  EXPECT_EQ(b.particles.id, a.particles.id);
+  // Version 1 is refused with the versions this program reads.
+  std::string v1 = v2;
+  put_u32(v1, 8, 1);
+  write_bytes(dir / "v1.ckpt", v1);
+  const std::string m = refusal(dir / "v1.ckpt");
+  EXPECT_NE(m.find("format version 1;"), std::string::npos) << m;
+  EXPECT_NE(m.find("versions 2 to 3"), std::string::npos) << m;
   fs::remove_all(dir);
 }
 

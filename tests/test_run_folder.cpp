@@ -16,6 +16,9 @@
 
 #include "anchor.hpp"
 #include "cli_runner.hpp"
+#include <nlohmann/json.hpp>
+
+#include "pendular/checkpoint.hpp"
 #include "pendular/output_directory.hpp"
 
 using test_support::run_pendular;
@@ -50,7 +53,13 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+// Built by append: g++ 12 warns falsely (-Wrestrict) on "'" + s + "'" here.
+std::string q(const fs::path& p) {
+  std::string s(1, '\'');
+  s.append(p.string());
+  s.push_back('\'');
+  return s;
+}
 
 // Starts `pendular ARGS` in the background (stderr to `err`), returning its pid.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& err) {
@@ -186,6 +195,39 @@ TEST(RunFolder, SigtermAndSigintCheckpointAndPrintTheResumeCommand) {
     // The printed command resumes (checked, not run to the end: --check).
     EXPECT_EQ(std::system((command + " --check >/dev/null 2>&1").c_str()), 0) << command;
   }
+}
+
+// summary.json's wall_time_s and cpu_time_s of a resumed run are the whole run's: the
+// checkpoint carries the cost of the invocations before (here set to 1000 s wall and
+// 2000 s CPU, far more than the tiny run takes, so that a resume counting only itself
+// would fail).
+TEST(RunFolder, AResumedRunReportsTheWholeRunsWallAndCpuTime) {
+  const std::string cfg = config("elapsed.yaml", tiny(200000));
+  const fs::path out = dir / "elapsed";
+  const fs::path err = dir / "elapsed.err";
+  const pid_t pid = spawn({"run", cfg, "--out", out.string()}, err);
+  ASSERT_TRUE(wait_for_rows(out / "timeseries.csv", 3, 60.0));
+  ::kill(pid, SIGTERM);
+  ASSERT_EQ(wait_exit(pid), 128 + SIGTERM) << slurp(err);
+  const std::string ckpt = (out / "checkpoint.bin").string();
+  pendular::Checkpoint cp = pendular::read_checkpoint(ckpt);
+  EXPECT_GT(cp.elapsed_wall_s, 0.0);
+  EXPECT_GT(cp.elapsed_cpu_s, 0.0);
+  EXPECT_LT(cp.elapsed_wall_s, 600.0);
+  cp.elapsed_wall_s = 1000.0;
+  cp.elapsed_cpu_s = 2000.0;
+  pendular::write_checkpoint(ckpt, cp);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto resumed = run_pendular("run " + q(cfg) + " --out " + q(out) + " --resume");
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  const double wall = summary.at("wall_time_s").get<double>(), cpu = summary.at("cpu_time_s").get<double>();
+  EXPECT_GE(wall, 1000.0);
+  EXPECT_LE(wall, 1000.0 + took);
+  EXPECT_GE(cpu, 2000.0);
+  EXPECT_LE(cpu, 2000.0 + 4.0 * took);  // at most a few threads' worth
+  EXPECT_FALSE(summary.contains("times_cover"));
 }
 
 TEST(RunFolder, ALogThatCannotBeWrittenFailsTheRun) {

@@ -7,7 +7,7 @@
 // far and a fingerprint of the resolved configuration (resuming with another config
 // is refused by the driver).
 //
-// File format (version 2), all integers and doubles little-endian, doubles as their
+// File format (version 3; version 2 files, without the elapsed times, are read too), all integers and doubles little-endian, doubles as their
 // exact IEEE-754 bits:
 //   "PENDCKPT" (8 bytes) | u32 format version | u32 0 | u64 payload bytes |
 //   u32 CRC-32 (IEEE, as zlib) of the payload | u32 0 | payload
@@ -31,7 +31,9 @@
 
 namespace pendular {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+// The oldest version read: version 2 lacks the elapsed times (read as unknown).
+inline constexpr std::uint32_t kCheckpointOldestReadVersion = 2;
 
 // One row of the shearing curve (summary.json's peak and critical state), at full
 // precision: kept in the checkpoint so that a resumed run never re-reads its CSV.
@@ -60,6 +62,13 @@ struct Checkpoint {
   StateMeasures measures;
   std::vector<CurvePoint> curve;
   std::string stage_ends_json = "[]";
+  // Version 3: the wall-clock and CPU seconds the run has cost up to this checkpoint,
+  // over all its invocations, so that summary.json's wall_time_s and cpu_time_s of a
+  // resumed run are those of the whole run (work lost after the last checkpoint and
+  // redone is counted once). Negative: unknown (a version-2 file).
+  double elapsed_wall_s = 0.0;
+  double elapsed_cpu_s = 0.0;
+  std::uint32_t format_version = kCheckpointFormatVersion;  // of the file it was read from
 };
 
 // Everything the simulation knows; stage_index, stage_state, rows_written and

@@ -27,6 +27,9 @@ struct RunSummaryInputs {
   // CPU time of this process (all threads): the cost on a shared machine, where wall
   // time also counts what other work took.
   double cpu_time_s = 0.0;
+  // Both times are over every invocation of a resumed run; false where a checkpoint
+  // from an older program did not record them (summary.json then says so).
+  bool times_cover_whole_run = true;
 };
 
 // peak_q (the largest q of the curve), critical_q and critical_e (means over the last
