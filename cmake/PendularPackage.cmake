@@ -5,7 +5,7 @@
 #   target_link_libraries(myplugin PRIVATE Pendular::pendular)
 #
 # Installed: libpendular (exported as Pendular::pendular), its public headers
-# (core/pendular/**.hpp -> include/pendular/), the `pendular` program and
+# (core/<wing>/pendular/**.hpp -> include/pendular/), the `pendular` program and
 # libpendular_plugins (the built-in plugins the program needs at run time), plus
 # lib/cmake/Pendular/{PendularConfig,PendularConfigVersion,PendularTargets}.cmake.
 #
@@ -41,10 +41,13 @@ install(TARGETS pendular_plugins
 install(TARGETS pendular_app
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# Every public header, numerics/ included (the core's include root is core/).
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/pendular
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  FILES_MATCHING PATTERN "*.hpp")
+# Every public header, numerics/ included: each wing of core/ has its own include root
+# holding pendular/; installed, they make one include/pendular.
+foreach(wing IN LISTS PENDULAR_CORE_WINGS)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/${wing}/pendular
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+    FILES_MATCHING PATTERN "*.hpp")
+endforeach()
 
 install(EXPORT PendularTargets
   NAMESPACE Pendular::

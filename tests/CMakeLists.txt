@@ -71,3 +71,14 @@ set_tests_properties(verify.quick PROPERTIES LABELS "verify;nosan" TIMEOUT 1200)
 add_test(NAME physics.quickstart-pair COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quickstart_physics_test.sh
   $<TARGET_FILE:pendular_app> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/quickstart-pair)
 set_tests_properties(physics.quickstart-pair PROPERTIES LABELS "long;nosan" TIMEOUT 1800)
+
+# The layering of core/ (core/CMakeLists.txt): no include from a lower wing up to a
+# higher one; and the check itself catches an upward include in a fixture.
+add_test(NAME CoreLayering
+  COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DWINGS=${PENDULAR_CORE_WINGS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_layering.cmake)
+add_test(NAME CoreLayeringCatchesAnUpwardInclude
+  COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/layering_violation "-DWINGS=low;high"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_layering.cmake)
+set_tests_properties(CoreLayeringCatchesAnUpwardInclude PROPERTIES
+  PASS_REGULAR_EXPRESSION "a file of 'low' includes pendular/top.hpp of the higher wing 'high'")

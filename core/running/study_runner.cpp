@@ -21,6 +21,7 @@
 #include <sstream>
 #include <thread>
 
+#include "pendular/atomic_file.hpp"
 #include "pendular/checkpoint.hpp"
 #include "pendular/error.hpp"
 #include "pendular/mpi_world.hpp"

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <utility>
 
+#include "pendular/atomic_file.hpp"
 #include "pendular/checkpoint.hpp"
 #include "pendular/error.hpp"
 #include "pendular/internal_stress.hpp"

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "pendular/checkpoint.hpp"
+#include "pendular/atomic_file.hpp"
 #include "pendular/error.hpp"
 #include "pendular/simulation.hpp"
 #include "pendular/statistics_module.hpp"

@@ -87,11 +87,6 @@ void write_checkpoint(const std::string& path, const Checkpoint& cp);
 // magic, another format version, a truncated file or a bad checksum.
 Checkpoint read_checkpoint(const std::string& path);
 
-// Replaces `path` by a file holding `bytes`: written to PATH.tmp.PID (the process id:
-// two processes never share a temporary file), renamed over PATH, so readers and a
-// killed writer see either the old or the new complete file. `sync`:
-// fsync the file and its directory too (survives a power loss, costs a disk flush).
-void write_file_atomically(const std::string& path, const std::string& bytes, bool sync);
 
 // FNV-1a 64 of a text (e.g. config.resolved.yaml), as 16 lowercase hex digits.
 std::string config_fingerprint(const std::string& text);

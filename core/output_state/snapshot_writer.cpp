@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "pendular/atomic_file.hpp"
 #include "pendular/checkpoint.hpp"
 #include "pendular/interaction_state.hpp"
 #include "pendular/measurements.hpp"

@@ -14,7 +14,7 @@
 #include <regex>
 #pragma GCC diagnostic pop
 
-#include "pendular/checkpoint.hpp"  // write_file_atomically
+#include "pendular/atomic_file.hpp"
 #include "pendular/error.hpp"
 
 namespace pendular {

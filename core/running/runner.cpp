@@ -13,6 +13,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "pendular/atomic_file.hpp"
 #include "pendular/checkpoint.hpp"
 #include "pendular/checkpoint_policy.hpp"
 #include "pendular/error.hpp"

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "pendular/atomic_file.hpp"
 #include "pendular/checkpoint.hpp"
 #include "pendular/error.hpp"
 

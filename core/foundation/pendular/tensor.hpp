@@ -3,7 +3,7 @@
 // order is the paper's: T[a][b] is T_ab; axis 2 (z) is the loading axis ("1" in
 // the paper's notation).
 //
-// The algebra is Eigen's (core/tensor.cpp maps these arrays onto Eigen::Matrix3d);
+// The algebra is Eigen's (core/foundation/tensor.cpp maps these arrays onto Eigen::Matrix3d);
 // the types stay plain arrays so that the plugin interface does not depend on Eigen.
 #include <array>
 

@@ -1,0 +1,3 @@
+#pragma once
+// Fixture of CoreLayeringCatchesAnUpwardInclude.
+#include "pendular/bottom.hpp"
