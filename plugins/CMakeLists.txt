@@ -10,6 +10,7 @@ add_library(pendular_plugins SHARED
   contact/hertz_mindlin.cpp
   contact/linear.cpp
   integrator/velocity_verlet.cpp
+  integrator/local_damping.cpp
   stage/radius_expansion.cpp
   stage/isotropic_compression.cpp
   stage/triaxial_compression.cpp

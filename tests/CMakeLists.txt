@@ -82,3 +82,6 @@ add_test(NAME CoreLayeringCatchesAnUpwardInclude
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_layering.cmake)
 set_tests_properties(CoreLayeringCatchesAnUpwardInclude PROPERTIES
   PASS_REGULAR_EXPRESSION "a file of 'low' includes pendular/top.hpp of the higher wing 'high'")
+
+pendular_test(test_local_damping test_local_damping.cpp)
+add_dependencies(test_local_damping pendular_app)

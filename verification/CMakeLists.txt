@@ -5,6 +5,7 @@ add_library(pendular_verification STATIC
   bridge_stability.cpp
   engine_checks.cpp
   contact_checks.cpp
+  local_damping_checks.cpp
   synthetic_assembly.cpp
   statistics_checks.cpp
   sff_checks.cpp

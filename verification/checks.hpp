@@ -17,6 +17,7 @@ const std::vector<CheckGroup>& check_groups();
 void bridge_checks(Suite& suite);
 void contact_checks(Suite& suite);
 void integrator_checks(Suite& suite);
+void local_damping_checks(Suite& suite);  // called by integrator_checks
 void engine_checks(Suite& suite);
 void statistics_checks(Suite& suite);
 void sff_checks(Suite& suite);

@@ -521,11 +521,12 @@ void Simulation::step() {
     compute_forces(true);
     want_interactions_ = want;
   }
-  models_.integrator->first_half(p_, dt_);
+  const Integrator& integrator = this->integrator();
+  integrator.first_half(p_, dt_);
   walls_.advance(dt_);
   if (nlist_.needs_rebuild(p_)) rebuild_neighbors();
   compute_forces(true);
-  models_.integrator->second_half(p_, dt_);
+  integrator.second_half(p_, dt_);
   time_ += dt_;
   ++step_;
   if (step_ % health_interval_ == 0) check_health();

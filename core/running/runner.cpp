@@ -28,6 +28,7 @@
 #include "pendular/sample_schedule.hpp"
 #include "pendular/scene.hpp"
 #include "pendular/snapshot_writer.hpp"
+#include "pendular/integrator.hpp"
 #include "pendular/stage.hpp"
 #include "pendular/statistics_set.hpp"
 #include "pendular/timeseries_writer.hpp"
@@ -131,16 +132,34 @@ RunResult run_scene(const RunOptions& opt) {
   }
   std::vector<std::unique_ptr<Stage>> stages;
   std::vector<std::string> stage_names;
+  // A stage may integrate with its own integrator (`integrator:` in the stage, any
+  // stage type): e.g. local damping for preparation and consolidation, the scene's
+  // integrator for shearing. Null: the scene's.
+  std::vector<std::unique_ptr<Integrator>> stage_integrators;
   YAML::Node stages_resolved(YAML::NodeType::Sequence);
   const YAML::Node list = file.section("stages");
   for (size_t i = 0; i < list.size(); ++i) {
+    const std::string at = "stages[" + std::to_string(i) + "]";
     ParameterSet params;
-    stages.push_back(Registry::global().create_from_yaml<Stage>(list[i], file.path(), "stages[" + std::to_string(i) + "]",
-                                                                "type", &params));
+    stages.push_back(Registry::global().create_from_yaml<Stage>(list[i], file.path(), at, "type", &params, {"integrator"}));
     stage_names.push_back(list[i]["type"].as<std::string>());
     YAML::Node n(YAML::NodeType::Map);
     n["type"] = stage_names.back();
     for (const auto& [k, v] : params.values()) n[k] = params.to_text(k);
+    stage_integrators.emplace_back();
+    if (list[i]["integrator"]) {
+      const YAML::Node given = list[i]["integrator"];
+      YAML::Node spec(YAML::NodeType::Map);  // `integrator: local-damping`: the model by name
+      if (given.IsScalar()) spec["model"] = given.Scalar();
+      const YAML::Node& use = given.IsScalar() ? spec : given;
+      ParameterSet ip;
+      stage_integrators.back() =
+          Registry::global().create_from_yaml<Integrator>(use, file.path(), at + ".integrator", "model", &ip);
+      YAML::Node r(YAML::NodeType::Map);
+      r["model"] = use["model"].as<std::string>();
+      for (const auto& [k, v] : ip.values()) r[k] = ip.to_text(k);
+      n["integrator"] = r;
+    }
     stages_resolved.push_back(n);
   }
   const ParameterSet out_p = parse_parameters(output_parameters(), file.has("output") ? file.section("output")
@@ -330,6 +349,15 @@ RunResult run_scene(const RunOptions& opt) {
     if (!begun) begin_stage(stage_index);
     begun = false;
     sim.set_bridges_active(stage.bridges());
+    sim.use_integrator(stage_integrators[static_cast<size_t>(stage_index)].get());
+    if (stage_integrators[static_cast<size_t>(stage_index)])
+      spdlog::info("stage {} integrates with {} (stages[{}].integrator)", sname, sim.integrator().description(),
+                   stage_index);
+    if (stage.is_shearing() && !sim.integrator().physical())
+      spdlog::warn("stage {} shears with {}, which is not the equations of motion: its stresses and its fabric "
+                   "carry the integrator's damping; use it for preparation and consolidation, and the scene's "
+                   "velocity-verlet for shearing",
+                   sname, sim.integrator().description());
     stage_fraction = 0.0;
     while (!stage.done(ctx)) {
       // ctx.now describes the state after the last step (measured once per step).
@@ -371,6 +399,14 @@ RunResult run_scene(const RunOptions& opt) {
     }
     // ctx.now: the state after the stage's last step (restored with a checkpoint).
     stage_ends.push_back(stage_end_record(sname, sim, ctx.now, stage.axial_strain(ctx)));
+    // The stage's own steps and the run's cost at its end (over every invocation when
+    // the checkpoint knew it): what a stage's knobs cost, e.g. its integrator.
+    stage_ends.back()["steps"] = sim.step_count() - stage_start_step;
+    if (prior_times_known) {
+      stage_ends.back()["elapsed_wall_s"] =
+          prior_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      stage_ends.back()["elapsed_cpu_s"] = prior_cpu_s + process_cpu_seconds();
+    }
     spdlog::info("stage {} ends at step {}: e = {:.4f}, p = {:.4g} Pa, q = {:.4g} Pa", sname, sim.step_count(),
                  ctx.now.void_ratio, ctx.now.p, ctx.now.q);
     snapshots.write(sim, sname);

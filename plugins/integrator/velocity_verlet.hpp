@@ -19,6 +19,7 @@ class VelocityVerlet : public Integrator {
 
   void first_half(Particles& p, double dt) const override;
   void second_half(Particles& p, double dt) const override;
+  std::string description() const override { return "velocity-verlet"; }
 };
 
 }  // namespace pendular::integrator

@@ -89,6 +89,11 @@ class Simulation {
   const NeighborList& neighbor_list() const { return nlist_; }
   const BridgeModel* bridge_model() const { return wet_ ? models_.bridge.get() : nullptr; }
   const ContactLaw& contact_law() const { return *models_.contact; }
+  // The integrator of the steps to come: `stage_integrator` (owned by the caller, which
+  // keeps it alive while it is in use), or the scene's own for null. A run driver sets
+  // it per stage (stages[i].integrator: local damping for preparation, say).
+  void use_integrator(const Integrator* stage_integrator) { integrator_override_ = stage_integrator; }
+  const Integrator& integrator() const { return integrator_override_ ? *integrator_override_ : *models_.integrator; }
 
   // Material change between stages (e.g. friction 0.9 -> 0.5): the contact law is
   // prepared again and every pair's constants recomputed; history is kept.
@@ -138,6 +143,7 @@ class Simulation {
   WallBox walls_;
   Material material_;
   SimulationModels models_;
+  const Integrator* integrator_override_ = nullptr;
   CapillaryConditions capillary_;
   double dt_ = 0.0;
   double time_ = 0.0;

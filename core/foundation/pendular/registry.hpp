@@ -57,12 +57,17 @@ class Registry {
 
   // Creates the plugin a YAML map names under `key` (`model: toroidal`), with the
   // rest of the map as its parameters. `path` is the map's dotted YAML path.
+  // `also_reserved`: keys of the map that belong to the caller, not to the plugin
+  // (a stage's `integrator:`).
   template <class Interface>
   std::unique_ptr<Interface> create_from_yaml(const YAML::Node& node, const std::string& file,
                                               const std::string& path, const std::string& key,
-                                              ParameterSet* resolved = nullptr) const {
+                                              ParameterSet* resolved = nullptr,
+                                              const std::vector<std::string>& also_reserved = {}) const {
     const std::string name = name_from_yaml(Interface::kind, node, file, path, key);
-    ParameterSet params = parse_parameters(info(Interface::kind, name).parameters, node, file, path, {key});
+    std::vector<std::string> reserved{key};
+    reserved.insert(reserved.end(), also_reserved.begin(), also_reserved.end());
+    ParameterSet params = parse_parameters(info(Interface::kind, name).parameters, node, file, path, reserved);
     if (resolved) *resolved = params;
     try {
       return create<Interface>(name, params);

@@ -1,0 +1,22 @@
+# The fast preset: the paper's dense dry run (configs/paper/dense-dry.yaml: 10,000
+# particles, Table 1 material, the paper's preparation and consolidation, triaxial
+# compression at 10 kPa to 35 %) with the two knobs the speed-accuracy study found
+# worth moving:
+#   time_step.rayleigh_fraction 0.4 (the paper configs: 0.2)  -> half the steps;
+#   stages.2.strain_rate 150 /s     (the paper configs: 50)    -> a third of the
+#                                     shearing steps (inertial number ~1.3e-3 against ~4e-4).
+# Left as they are, because moving them buys nothing or costs accuracy: the table's 64
+# points (16 points save 4 %), the Verlet skin (the default is the fastest; it changes no
+# result), the particle count, the preparation and consolidation tolerances.
+#
+# MEASURED ERROR: see README, "The fast preset" (filled in from studies/fast-preset.yaml
+# and the paper-scale run below).
+#
+# For another of the paper's runs, set its bridge and suction, e.g.
+#   pendular run configs/fast.yaml --set bridge=tabulated --set capillary.suction=20kPa --out out/fast-20kPa
+# (bridge tabulated from the toroid, as configs/paper/dense-20kPa.yaml), or a loose sample
+# with --set particles.generate.solid_fraction=... as in configs/paper/base-loose.yaml.
+base: paper/dense-dry.yaml
+set:
+  time_step.rayleigh_fraction: 0.4
+  stages.2.strain_rate: 150
