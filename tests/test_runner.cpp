@@ -304,3 +304,48 @@ TEST(Runner, IntegralActionHoldsTheLateralStressOnTarget) {
   EXPECT_GT(p_only, 0.01);  // the proportional servo's offset (2.9 % when measured)
   EXPECT_LT(std::fabs(pi), 0.01);
 }
+
+TEST(Runner, ARampedShearStartsAtRestAndReachesTheFullRateAtRampStrain) {
+  // ramp_strain: the axial rate rises linearly in time over T = 2 ramp_strain / rate, so
+  // the strain of the walls follows 0.5 rate t^2 / T during the ramp and reaches
+  // ramp_strain at T; after it, the full rate.
+  const double rate = 400, ramp = 0.004;
+  RunOptions o;
+  o.config = write("ramp.yaml", scene("none"));
+  o.out_dir = (dir / "ramp").string();
+  o.sets = {"stages.2.ramp_strain=0.004", "stages.2.max_axial_strain=0.01", "output.sample_interval=100"};
+  ASSERT_TRUE(run_scene(o));
+  const auto rows = csv(dir / "ramp" / "timeseries.csv");
+  const int st = column(rows[0], "stage"), ea = column(rows[0], "axial_strain"), tt = column(rows[0], "time [s]");
+  ASSERT_GE(ea, 0);
+  ASSERT_GE(tt, 0);
+  double t0 = -1;
+  int during = 0, after = 0;
+  const double T = 2 * ramp / rate;
+  double last_e = 0, last_t = 0;
+  for (size_t k = 1; k < rows.size(); ++k) {
+    if (rows[k][st] != "triaxial-compression") continue;
+    const double t = std::stod(rows[k][tt]), e = std::stod(rows[k][ea]);
+    if (t0 < 0) {
+      t0 = t;  // the start row: the consolidated state
+      continue;
+    }
+    const double s = t - t0;
+    if (s > 0.05 * T && s < 0.95 * T) {
+      EXPECT_NEAR(e, 0.5 * rate * s * s / T, 0.02 * 0.5 * rate * s * s / T) << "t - t0 = " << s;
+      ++during;
+    } else if (s > 1.1 * T && last_t > 1.05 * T + t0) {
+      EXPECT_NEAR((e - last_e) / (t - last_t), rate, 1e-3 * rate);  // the full rate after the ramp
+      ++after;
+    }
+    last_e = e;
+    last_t = t;
+  }
+  EXPECT_GE(during, 5);
+  EXPECT_GE(after, 3);
+  // A ramp that does not end before the test does is refused.
+  RunOptions bad = o;
+  bad.out_dir = (dir / "ramp_bad").string();
+  bad.sets = {"stages.2.ramp_strain=0.02", "stages.2.max_axial_strain=0.01"};
+  EXPECT_THROW(run_scene(bad), InputError);
+}

@@ -1,5 +1,7 @@
 #include "pendular/run_summary.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace pendular {
 
 nlohmann::json stage_end_record(const std::string& stage, const Simulation& sim, const StateMeasures& m,
@@ -45,6 +47,18 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
   summary["peak_q"] = curve[ip].q;
   summary["axial_strain_at_peak"] = curve[ip].axial_strain;
   summary["peak_window"] = {{"axial_strain_from", curve.front().axial_strain}, {"axial_strain_to", max_strain}};
+  // A peak in the first 0.1 % of axial strain is almost surely no material peak but the
+  // stress wave of a sudden start (the axial walls jump to the full rate): said loudly,
+  // and in the summary, rather than passed on as the sample's strength.
+  constexpr double kStartTransientStrain = 1e-3;
+  if (curve[ip].axial_strain < curve.front().axial_strain + kStartTransientStrain && max_strain > 0.01) {
+    const std::string why = "peak_q = " + std::to_string(curve[ip].q) + " Pa lies at axial strain " +
+                            std::to_string(curve[ip].axial_strain) +
+                            ", within the first 0.1 % of shearing: most likely the stress wave of a sudden start, "
+                            "not the material's peak (ramp the rate in: triaxial-compression's ramp_strain)";
+    summary["peak_warning"] = why;
+    spdlog::warn("{}", why);
+  }
   summary["critical_q"] = n ? qs / n : 0.0;
   summary["critical_e"] = n ? es / n : 0.0;
   summary["critical_window"] = {{"axial_strain_from", max_strain - in.critical_window},

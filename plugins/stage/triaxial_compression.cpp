@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "pendular/error.hpp"
 #include "pendular/registry.hpp"
 
 namespace pendular::stage {
@@ -18,6 +19,10 @@ std::vector<ParameterSpec> TriaxialCompression::parameters() {
           "lateral total boundary stress held constant (paper: 10 kPa)"),
       ParameterSpec::real("strain_rate", "1/s").defaults_to(5.0).above(0).at_most(1e6).described(
           "axial compression rate (engineering strain per second)"),
+      ParameterSpec::real("ramp_strain", "1").defaults_to(0.0).at_least(0).below(0.9).described(
+          "axial strain over which the rate rises linearly (in time) from 0 to strain_rate; 0: the full rate from "
+          "the first step. A sudden start sends a stress wave through the sample whose q can exceed the material's "
+          "peak at high rates (paper scale at 150 /s: 18.7 kPa in the first 1e-5 of strain against a peak of ~14)"),
       ParameterSpec::real("max_axial_strain", "1").defaults_to(0.3).above(0).below(0.9).described(
           "the test ends at this axial strain (paper: the critical state, >= 0.3)"),
       ParameterSpec::real("lateral_max_strain_rate", "1/s").defaults_to(0.0).at_least(0).at_most(1e6).described(
@@ -42,20 +47,30 @@ TriaxialCompression::TriaxialCompression(const ParameterSet& p)
       bridges_(p.boolean("bridges")),
       smoothing_(p.real("servo_smoothing")),
       gain_(p.real("servo_gain")),
-      integral_steps_(static_cast<double>(p.integer("servo_integral_steps"))) {}
+      integral_steps_(static_cast<double>(p.integer("servo_integral_steps"))),
+      ramp_time_(2.0 * p.real("ramp_strain") / p.real("strain_rate")) {
+  if (p.real("ramp_strain") >= p.real("max_axial_strain"))
+    throw InputError("ramp_strain = " + std::to_string(p.real("ramp_strain")) +
+                     " is refused: the ramp must end before max_axial_strain = " +
+                     std::to_string(p.real("max_axial_strain")) + "; allowed: a ramp_strain below max_axial_strain");
+}
 
 void TriaxialCompression::begin(StageContext& ctx) {
   l0_ = ctx.sim.walls().length(2);
   v0_ = ctx.sim.walls().volume();
+  t0_ = ctx.sim.time();
   filter_ = StressFilter{};
   integral_[0] = integral_[1] = 0.0;
 }
 
 void TriaxialCompression::control(StageContext& ctx) {
   WallBox& w = ctx.sim.walls();
-  // Constant engineering strain rate: each axial wall moves at rate L0 / 2 inward.
-  w.upper(2).velocity = -0.5 * rate_ * l0_;
-  w.lower(2).velocity = 0.5 * rate_ * l0_;
+  // Constant engineering strain rate: each axial wall moves at rate L0 / 2 inward
+  // (after the ramp, if any).
+  double rate = rate_;
+  if (ramp_time_ > 0.0) rate *= std::clamp((ctx.sim.time() - t0_) / ramp_time_, 0.0, 1.0);
+  w.upper(2).velocity = -0.5 * rate * l0_;
+  w.lower(2).velocity = 0.5 * rate * l0_;
   filter_.update(ctx.now.sigma, smoothing_);
   for (int a = 0; a < 2; ++a)
     servo_axis_pi(w, a, filter_.value[a], lateral_stress_, lateral_rate_max_, gain_, integral_steps_, integral_[a]);
@@ -78,7 +93,7 @@ double TriaxialCompression::progress(const StageContext& ctx) const {
 std::string TriaxialCompression::save_state() const {
   return encode_state({{"l0", l0_}, {"v0", v0_}, {"f0", filter_.value[0]}, {"f1", filter_.value[1]},
                        {"f2", filter_.value[2]}, {"primed", filter_.primed ? 1.0 : 0.0},
-                       {"i0", integral_[0]}, {"i1", integral_[1]}});
+                       {"i0", integral_[0]}, {"i1", integral_[1]}, {"t0", t0_}});
 }
 
 void TriaxialCompression::load_state(const std::string& s) {
@@ -87,6 +102,7 @@ void TriaxialCompression::load_state(const std::string& s) {
   v0_ = kv["v0"];
   integral_[0] = kv["i0"];
   integral_[1] = kv["i1"];
+  t0_ = kv["t0"];  // absent in states saved before the ramp existed: 0, unused (their ramp_strain is 0)
   const char* keys[3] = {"f0", "f1", "f2"};
   for (int a = 0; a < 3; ++a) filter_.value[a] = kv[keys[a]];
   filter_.primed = kv["primed"] != 0.0;

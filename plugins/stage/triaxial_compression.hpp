@@ -37,6 +37,9 @@ class TriaxialCompression : public Stage {
   double integral_steps_;
   double integral_[2] = {0, 0};
   double l0_ = 0.0, v0_ = 0.0;
+  // The ramp: the axial rate rises linearly in time from 0 to rate_ over ramp_time_
+  // (= 2 ramp_strain / rate, so that the ramp ends at ramp_strain), from t0_.
+  double ramp_time_ = 0.0, t0_ = 0.0;
   StressFilter filter_;
 };
 
