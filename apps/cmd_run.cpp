@@ -49,6 +49,12 @@ std::string resume_command() {
     if (e == std::string::npos) break;
     k = e + 1;
   }
+  // A case of `pendular study` is started as /proc/self/exe: name the program itself.
+  std::error_code ec;
+  if (!words.empty() && words[0] == "/proc/self/exe") {
+    const auto real = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) words[0] = real.string();
+  }
   std::string cmd;
   bool has_resume = false;
   for (const auto& w : words) {

@@ -62,11 +62,13 @@ std::string q(const fs::path& p) {
 }
 
 // Starts `pendular ARGS` in the background (stderr to `err`), returning its pid.
-pid_t spawn(const std::vector<std::string>& args, const fs::path& err) {
+// `argv0`: what the program sees as its name (a study starts its cases as
+// /proc/self/exe); empty: its path.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& err, const std::string& argv0 = "") {
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::vector<char*> argv;
-    std::string bin = PENDULAR_BIN;
+    std::string bin = argv0.empty() ? std::string(PENDULAR_BIN) : argv0;
     argv.push_back(bin.data());
     std::vector<std::string> copy = args;
     for (auto& a : copy) argv.push_back(a.data());
@@ -195,6 +197,19 @@ TEST(RunFolder, SigtermAndSigintCheckpointAndPrintTheResumeCommand) {
     // The printed command resumes (checked, not run to the end: --check).
     EXPECT_EQ(std::system((command + " --check >/dev/null 2>&1").c_str()), 0) << command;
   }
+  // Started as /proc/self/exe (a study's case): the command names the program itself.
+  const fs::path out = dir / "signal_as_study_case";
+  const fs::path err = dir / "signal_as_study_case.err";
+  const pid_t pid = spawn({"run", cfg, "--out", out.string()}, err, "/proc/self/exe");
+  ASSERT_TRUE(wait_for_rows(out / "timeseries.csv", 3, 60.0));
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(wait_exit(pid), 128 + SIGTERM);
+  const std::string text = slurp(err);
+  const auto k = text.find("resume with: ");
+  ASSERT_NE(k, std::string::npos) << text;
+  const std::string command = text.substr(k + 13, text.find('\n', k) - k - 13);
+  EXPECT_EQ(command.find("/proc/self/exe"), std::string::npos) << command;
+  EXPECT_EQ(std::system((command + " --check >/dev/null 2>&1").c_str()), 0) << command;
 }
 
 // summary.json's wall_time_s and cpu_time_s of a resumed run are the whole run's: the
