@@ -12,8 +12,13 @@
 # points (16 points save 4 %), the Verlet skin (the default is the fastest; it changes no
 # result), the particle count, the preparation and consolidation tolerances.
 #
-# MEASURED ERROR: see README, "The fast preset" (filled in from studies/fast-preset.yaml
-# and the paper-scale run below).
+# MEASURED ERROR AND COST (this 2-core VM, 2026-12-15; README, "the fast preset at paper
+# scale"). This file as it is, against configs/paper/dense-dry.yaml at full fidelity:
+#   wall time 18.7 min against 1 h 42.5 min (5.5x faster; 2 threads);
+#   e after consolidation 0.6316 (+0.1 %), peak q 14.07 kPa (+1.0 %; at 3.7 % against
+#   2.4 %: a flat peak), critical q 9.62 kPa (+4.2 %, about the critical state's own
+#   window-to-window fluctuation of 3 %), critical e 0.745 (+0.7 %).
+# At quickstart scale, wet (studies/fast-preset.yaml, 2 seeds): QUICKSTART_LINE
 #
 # For another of the paper's runs, set its bridge and suction, e.g.
 #   pendular run configs/fast.yaml --set bridge=tabulated --set capillary.suction=20kPa --out out/fast-20kPa

@@ -188,9 +188,15 @@ std::string boundary_scene() {
          "output: {sample_interval: 250, checkpoint_seconds: 0, checkpoint_interval: 0}\n";
 }
 
+// The summary without what the clock measures (the run's and each stage's elapsed times).
 nlohmann::json without_wall_time(nlohmann::json j) {
   j.erase("wall_time_s");
   j.erase("cpu_time_s");
+  for (auto& stage : j["stages"]) {
+    EXPECT_TRUE(stage.contains("elapsed_wall_s") && stage.contains("elapsed_cpu_s")) << stage.dump();
+    stage.erase("elapsed_wall_s");
+    stage.erase("elapsed_cpu_s");
+  }
   return j;
 }
 
