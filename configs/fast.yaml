@@ -18,7 +18,14 @@
 #   e after consolidation 0.6316 (+0.1 %), peak q 14.07 kPa (+1.0 %; at 3.7 % against
 #   2.4 %: a flat peak), critical q 9.62 kPa (+4.2 %, about the critical state's own
 #   window-to-window fluctuation of 3 %), critical e 0.745 (+0.7 %).
-# At quickstart scale, wet (studies/fast-preset.yaml, 2 seeds): QUICKSTART_LINE
+# At quickstart scale, wet at 20 kPa (studies/fast-preset.yaml, 2,000 particles, the same
+# two seeds each way, errors of fast against full fidelity): CPU time 0.26-0.32x;
+#   peak q -3.0 / -1.9 %, q at 5 % -7.0 / -10.1 %, q at 10 % -2.5 / +2.1 %, e after
+#   consolidation +0.7 / -0.4 %, e at 5 % -0.4 / -1.0 %, omega_s at 5 % -1.5 / -2.2 %,
+#   omega_w at 5 % -0.2 / +0.6 %, D^s anisotropy at 5 % -6.8 / -5.0 %.
+# So: densities, bridge counts and strengths within ~3 %; the pre-peak rise (q at 5 %)
+# ~8 % low and the contact fabric ~6 % less anisotropic: shearing 3x faster is not
+# quasi-static for the fabric. Use full fidelity for fabric and SFF studies.
 #
 # For another of the paper's runs, set its bridge and suction, e.g.
 #   pendular run configs/fast.yaml --set bridge=tabulated --set capillary.suction=20kPa --out out/fast-20kPa
