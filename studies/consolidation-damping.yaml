@@ -13,5 +13,5 @@ vary:
   grid:
     stages.1.integrator: [velocity-verlet, {model: local-damping, damping: 0.2}, {model: local-damping, damping: 0.7}]
 reference: {stages.1.integrator: velocity-verlet}
-metrics: [stages.1.void_ratio, stages.1.steps, stages.0.elapsed_cpu_s, stages.1.elapsed_cpu_s, stages.1.omega_s, peak_q, axial_strain_at_peak, "q@0.05", "q@0.1",
+metrics: [stages.1.void_ratio, stages.1.steps, stages.0.elapsed_cpu_s, stages.1.elapsed_cpu_s, stages.1.omega_s, peak_q, axial_strain_at_peak, "q@0.05",
           "void_ratio@0.05", "omega_s@0.05", "omega_w@0.05", "D_s_aniso@0.05"]
