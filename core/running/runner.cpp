@@ -17,6 +17,7 @@
 #include "pendular/checkpoint.hpp"
 #include "pendular/checkpoint_policy.hpp"
 #include "pendular/error.hpp"
+#include "pendular/integrator.hpp"
 #include "pendular/interaction_state.hpp"
 #include "pendular/lammps_data.hpp"
 #include "pendular/logging.hpp"
@@ -28,7 +29,6 @@
 #include "pendular/sample_schedule.hpp"
 #include "pendular/scene.hpp"
 #include "pendular/snapshot_writer.hpp"
-#include "pendular/integrator.hpp"
 #include "pendular/stage.hpp"
 #include "pendular/statistics_set.hpp"
 #include "pendular/timeseries_writer.hpp"
@@ -236,6 +236,11 @@ RunResult run_scene(const RunOptions& opt) {
   // reports the whole run's.
   double prior_wall_s = 0.0, prior_cpu_s = 0.0;
   bool prior_times_known = true;
+  // The run's cost so far, over every invocation known.
+  auto elapsed_wall_s = [&] {
+    return prior_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  auto elapsed_cpu_s = [&] { return prior_cpu_s + process_cpu_seconds(); };
   std::unique_ptr<TimeseriesWriter> csv;
   if (opt.resume) {
     const Checkpoint cp = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size());
@@ -289,9 +294,8 @@ RunResult run_scene(const RunOptions& opt) {
     cp.curve = curve;
     cp.stage_ends_json = stage_ends.dump();
     if (prior_times_known) {
-      cp.elapsed_wall_s =
-          prior_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-      cp.elapsed_cpu_s = prior_cpu_s + process_cpu_seconds();
+      cp.elapsed_wall_s = elapsed_wall_s();
+      cp.elapsed_cpu_s = elapsed_cpu_s();
     } else {
       cp.elapsed_wall_s = cp.elapsed_cpu_s = -1.0;  // still unknown
     }
@@ -403,9 +407,8 @@ RunResult run_scene(const RunOptions& opt) {
     // the checkpoint knew it): what a stage's knobs cost, e.g. its integrator.
     stage_ends.back()["steps"] = sim.step_count() - stage_start_step;
     if (prior_times_known) {
-      stage_ends.back()["elapsed_wall_s"] =
-          prior_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-      stage_ends.back()["elapsed_cpu_s"] = prior_cpu_s + process_cpu_seconds();
+      stage_ends.back()["elapsed_wall_s"] = elapsed_wall_s();
+      stage_ends.back()["elapsed_cpu_s"] = elapsed_cpu_s();
     }
     spdlog::info("stage {} ends at step {}: e = {:.4f}, p = {:.4g} Pa, q = {:.4g} Pa", sname, sim.step_count(),
                  ctx.now.void_ratio, ctx.now.p, ctx.now.q);
@@ -434,8 +437,7 @@ RunResult run_scene(const RunOptions& opt) {
 
   // Everything written and logged before summary.json marks the run finished.
   csv->sync();
-  const double wall_s =
-      prior_wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall_s = elapsed_wall_s();
   spdlog::info("run finished: {} steps, {:.1f} s wall time{}; outputs in {}", sim.step_count(), wall_s,
                opt.resume ? (prior_times_known ? " over all invocations" : " in this invocation") : "",
                opt.out_dir);
@@ -446,7 +448,7 @@ RunResult run_scene(const RunOptions& opt) {
   si.curve = curve;
   si.critical_window = out_p.real("critical_window");
   si.wall_time_s = wall_s;
-  si.cpu_time_s = prior_cpu_s + process_cpu_seconds();
+  si.cpu_time_s = elapsed_cpu_s();
   si.times_cover_whole_run = prior_times_known;
   write_file_atomically((out / "summary.json").string(), run_summary(sim, si).dump(2) + "\n", true);
   return {RunEnd::finished, 0, sim.step_count()};
