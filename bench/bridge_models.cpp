@@ -126,11 +126,14 @@ void BM_pair_constants(benchmark::State& state, std::string name, std::vector<st
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_force, toroidal_gsl, std::string("toroidal"), std::vector<std::string>{});
+BENCHMARK_CAPTURE(BM_force, toroidal_gsl_bracket, std::string("toroidal"), std::vector<std::string>{"start=bracket"});
 BENCHMARK_CAPTURE(BM_force, toroidal_paper, std::string("toroidal"), std::vector<std::string>{"solver=paper"});
 BENCHMARK_CAPTURE(BM_force, young_laplace, std::string("young-laplace"), std::vector<std::string>{});
 BENCHMARK_CAPTURE(BM_force, tabulated_toroidal_16, std::string("tabulated"), std::vector<std::string>{"points=16"});
 BENCHMARK_CAPTURE(BM_force, tabulated_toroidal_32, std::string("tabulated"), std::vector<std::string>{"points=32"});
 BENCHMARK_CAPTURE(BM_force, tabulated_toroidal_64, std::string("tabulated"), std::vector<std::string>{"points=64"});
+BENCHMARK_CAPTURE(BM_force, tabulated_toroidal_64_stencil, std::string("tabulated"),
+                  std::vector<std::string>{"points=64", "evaluation=stencil"});
 BENCHMARK_CAPTURE(BM_force, tabulated_toroidal_256, std::string("tabulated"), std::vector<std::string>{"points=256"});
 BENCHMARK_CAPTURE(BM_force, tabulated_young_laplace_16, std::string("tabulated"),
                   std::vector<std::string>{"source=young-laplace", "points=16"});
@@ -138,6 +141,10 @@ BENCHMARK_CAPTURE(BM_force, tabulated_young_laplace_64, std::string("tabulated")
                   std::vector<std::string>{"source=young-laplace", "points=64"});
 BENCHMARK_CAPTURE(BM_force_polydisperse, tabulated_toroidal_radii_1_to_100, std::vector<std::string>{});
 BENCHMARK_CAPTURE(BM_pair_constants, toroidal, std::string("toroidal"), std::vector<std::string>{});
+BENCHMARK_CAPTURE(BM_pair_constants, toroidal_bracket, std::string("toroidal"), std::vector<std::string>{"start=bracket"});
+BENCHMARK_CAPTURE(BM_pair_constants, tabulated_toroidal_64, std::string("tabulated"), std::vector<std::string>{"points=64"});
+BENCHMARK_CAPTURE(BM_pair_constants, tabulated_toroidal_64_stencil, std::string("tabulated"),
+                  std::vector<std::string>{"points=64", "evaluation=stencil"});
 BENCHMARK_CAPTURE(BM_pair_constants, young_laplace, std::string("young-laplace"), std::vector<std::string>{});
 
 BENCHMARK_MAIN();

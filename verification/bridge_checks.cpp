@@ -273,6 +273,47 @@ void tabulated_error(Suite& suite) {
                         sci(logged));
 }
 
+// Issue 11, item 3: the per-pair representations against what they replace, the
+// same model evaluated the old way: the toroid's Newton start from its per-pair
+// series against the bracketed root (both to the solver's 1e-12 tolerance), and the
+// table's per-pair Chebyshev series against its two-dimensional stencil.
+void per_pair_representations(Suite& suite) {
+  double worst_start = 0, worst_series = 0;
+  int newton_evals = 0, bracket_evals = 0, n = 0;
+  for (double S : paper_suctions) {
+    auto series = make_bridge("toroidal", {}, S, T, 0, 0.9e-5, 1.1e-5);
+    auto bracket = make_bridge("toroidal", {"start=bracket"}, S, T, 0, 0.9e-5, 1.1e-5);
+    auto exact = make_bridge("toroidal", {"radius_rule=exact"}, S, T, 0, 0.9e-5, 1.1e-5);
+    auto exact_bracket = make_bridge("toroidal", {"radius_rule=exact", "start=bracket"}, S, T, 0, 0.9e-5, 1.1e-5);
+    auto tab = make_bridge("tabulated", {}, S, T, 0, 0.9e-5, 1.1e-5);
+    auto stencil = make_bridge("tabulated", {"evaluation=stencil"}, S, T, 0, 0.9e-5, 1.1e-5);
+    for (const auto& [a, b] : {std::pair{0.9e-5, 0.9e-5}, std::pair{0.93e-5, 1.07e-5}, std::pair{1.1e-5, 0.95e-5}}) {
+      const auto ps = series->pair(a, b), pb = bracket->pair(a, b);
+      const auto pe = exact->pair(a, b), peb = exact_bracket->pair(a, b);
+      const auto pt = tab->pair(a, b), pst = stencil->pair(a, b);
+      for (int i = 0; i <= 100; ++i) {
+        const double D = ps.rupture_distance * i / 100.0;
+        const BridgeState s1 = series->evaluate(ps, D), s2 = bracket->evaluate(pb, D);
+        worst_start = std::max(worst_start, std::fabs(s1.force / s2.force - 1));
+        newton_evals += s1.iterations;
+        bracket_evals += s2.iterations;
+        ++n;
+        const double De = pe.rupture_distance * i / 100.0;
+        worst_start = std::max(worst_start, std::fabs(exact->evaluate(pe, De).force / exact_bracket->evaluate(peb, De).force - 1));
+        const double Dt = pt.rupture_distance * i / 100.0;
+        worst_series = std::max(worst_series, std::fabs(tab->force(pt, Dt) / stencil->force(pst, Dt) - 1));
+      }
+    }
+  }
+  suite.check_below("bridge.toroidal.series-start-vs-bracket", worst_start, 1e-10, "relative",
+                    "force, 20-700 kPa, three pairs in 0.009-0.011 mm, effective and exact radius rules, 101 gaps to "
+                    "rupture; gap evaluations per bridge: " + sci(static_cast<double>(newton_evals) / n) +
+                        " (series start) against " + sci(static_cast<double>(bracket_evals) / n) + " (bracket)");
+  suite.check_below("bridge.tabulated.series-vs-stencil", worst_series, 2e-7, "relative",
+                    "the same table evaluated by its per-pair Chebyshev series and by its 4 x 4 stencil, same pairs "
+                    "and gaps (each is within max_error 1e-7 of the source)");
+}
+
 }  // namespace
 
 void bridge_checks(Suite& suite) {
@@ -282,6 +323,7 @@ void bridge_checks(Suite& suite) {
   paper_iteration(suite);
   radius_rule(suite);
   tabulated_error(suite);
+  per_pair_representations(suite);
   bridge_stability_checks(suite);
 }
 

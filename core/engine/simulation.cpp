@@ -114,7 +114,10 @@ void Simulation::compute_pair_constants(size_t e, int i, int j) {
                                         &contact_constants_[e * constants_size_]);
   // Bridge constants only while bridges act: a stage without them (radius expansion)
   // may have radii outside the range the bridge model was prepared for.
-  if (wet_ && bridges_active_) bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[j]);
+  if (wet_ && bridges_active_) {
+    bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[j]);
+    bridge_rupture_[e] = bridge_pairs_[e].rupture_distance;
+  }
 }
 
 void Simulation::rebuild_neighbors() {
@@ -126,8 +129,10 @@ void Simulation::rebuild_neighbors() {
   std::vector<double> hist(n * h, 0.0);
   std::vector<unsigned char> touch(n, 0);
   std::vector<BridgePair> bp(wet_ ? n : 0);
+  std::vector<double> br(wet_ ? n : 0, 0.0);
   std::swap(cc, contact_constants_);
   std::swap(bp, bridge_pairs_);
+  std::swap(br, bridge_rupture_);
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
   for (size_t i = 0; i + 1 < off.size(); ++i) {
@@ -135,7 +140,10 @@ void Simulation::rebuild_neighbors() {
       const std::int64_t o = old[e];
       if (o >= 0) {
         for (int k = 0; k < cs; ++k) contact_constants_[e * cs + k] = cc[o * cs + k];
-        if (wet_) bridge_pairs_[e] = bp[o];
+        if (wet_) {
+          bridge_pairs_[e] = bp[o];
+          bridge_rupture_[e] = br[o];
+        }
         for (int k = 0; k < h; ++k) hist[e * h + k] = history_[o * h + k];
         touch[e] = touching_[o];
       } else {
@@ -178,7 +186,10 @@ void Simulation::set_bridges_active(bool active) {
     const auto& off = nlist_.offsets();
     const auto& nb = nlist_.neighbors();
     for (size_t i = 0; i + 1 < off.size(); ++i)
-      for (std::int64_t e = off[i]; e < off[i + 1]; ++e) bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[nb[e]]);
+      for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
+        bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[nb[e]]);
+        bridge_rupture_[e] = bridge_pairs_[e].rupture_distance;
+      }
   }
   bridges_active_ = active;
 }
@@ -212,6 +223,7 @@ void Simulation::compute_forces(bool update_history) {
   const std::int64_t* offsets = off.data();
   const int* neighbors = nb.data();
   const BridgePair* bridge_pairs = bridge_pairs_.data();
+  const double* bridge_rupture = bridge_rupture_.data();
   double* history = history_.data();
   unsigned char* touching = touching_.data();
   double* wall_history = wall_history_.data();
@@ -406,7 +418,7 @@ void Simulation::compute_forces(bool update_history) {
         const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
         const double d2 = dx * dx + dy * dy + dz * dz;
         const double sum_r = ri + rad[j];
-        const double reach = sum_r + (bridge ? bridge_pairs[e].rupture_distance : 0.0);
+        const double reach = sum_r + (bridge ? bridge_rupture[e] : 0.0);
         if (d2 >= reach * reach) {
           if (update_history && touching[e]) touching[e] = 0;
           continue;
@@ -416,10 +428,17 @@ void Simulation::compute_forces(bool update_history) {
         const double inv = 1.0 / dist;
         const double nrm[3] = {dx * inv, dy * inv, dz * inv};
         const bool contact = gap < 0.0;
-        const bool has_bridge = bridge && gap <= bridge_pairs[e].rupture_distance;
+        const bool has_bridge = bridge && gap <= bridge_rupture[e];
         const bool fresh = !touching[e];
         if (update_history && fresh == contact) touching[e] = contact ? 1 : 0;
         if (!contact && !has_bridge) continue;
+        // The bridge's pair record (with its per-pair series) is read when the chunk
+        // is flushed, up to a chunk later: fetch it now, so that the read finds it in
+        // cache instead of waiting on memory.
+        if (has_bridge) {
+          const char* rec = reinterpret_cast<const char*>(bridge_pairs + e);
+          for (size_t b = 0; b < sizeof(BridgePair); b += 64) __builtin_prefetch(rec + b);
+        }
         const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
         // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
         add(i, j, gap, nrm, ri + 0.5 * gap, rad[j] + 0.5 * gap, vj, wj,

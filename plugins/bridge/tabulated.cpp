@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pendular/error.hpp"
+#include "pendular/numerics/chebyshev.hpp"
 #include "pendular/registry.hpp"
 #include "solution_branch.hpp"
 
@@ -67,6 +68,11 @@ std::vector<ParameterSpec> TabulatedBridge::parameters() {
           .at_most(1e-2)
           .described("largest relative error of force and rupture distance against the source: the target of "
                      "points: 0 and radius_points: 0, and a warning if the measured error exceeds it"),
+      ParameterSpec::choice("evaluation", {"series", "stencil"})
+          .defaults_to("series")
+          .described("series: a per-pair Chebyshev series in sqrt(1 - D/D_rupture) made from the table when the pair "
+                     "enters the neighbour list (terms chosen in prepare() against the source, error logged); "
+                     "stencil: the 4 x 4 cubic stencil of the two-dimensional table at every evaluation"),
   };
 }
 
@@ -75,7 +81,8 @@ TabulatedBridge::TabulatedBridge(const ParameterSet& p)
       source_options_(p.text("source_options")),
       requested_points_(static_cast<int>(p.integer("points"))),
       radius_points_(static_cast<int>(p.integer("radius_points"))),
-      max_error_(p.real("max_error")) {
+      max_error_(p.real("max_error")),
+      series_wanted_(p.choice("evaluation") == "series") {
   if (requested_points_ > 0 && requested_points_ < 4)
     throw InputError("tabulated: points = " + std::to_string(requested_points_) +
                      " is refused; allowed: 0 (refined to max_error) or an integer from 4 to 1000000.");
@@ -172,36 +179,55 @@ void TabulatedBridge::measure() {
   max_rupture_error_ = 0.0;
   node_force_error_ = 0.0;
   worst_u_ = worst_r_ = 0.0;
-  // Radius positions in node units: every node (u cell centres only; the nodes
-  // themselves are exact), every cell centre, and the quarter points of the two end
-  // cells, where the stencil is one-sided.
-  std::vector<double> xs;
-  for (int k = 0; k < n_r_; ++k) {
-    xs.push_back(k);
-    if (k + 1 < n_r_) xs.push_back(k + 0.5);
+  if (probes_n_r_ != n_r_ || probes_points_ != points_) {
+    // Radius positions in node units: every node (u cell centres only; the nodes
+    // themselves are exact), every cell centre, and the quarter points of the two end
+    // cells, where the stencil is one-sided.
+    std::vector<double> xs;
+    for (int k = 0; k < n_r_; ++k) {
+      xs.push_back(k);
+      if (k + 1 < n_r_) xs.push_back(k + 0.5);
+    }
+    if (n_r_ > 1) {
+      for (double x : {0.25, 0.75, n_r_ - 1.75, n_r_ - 1.25}) xs.push_back(x);
+    }
+    probes_.clear();
+    for (double x : xs) {
+      ProbeRadius pr;
+      pr.at_node = x == std::floor(x);
+      pr.radius = n_r_ == 1 ? r_min_ : r_min_ * std::exp(log_span_ * x / (n_r_ - 1));
+      pr.source_pair = source_->pair(pr.radius, pr.radius);
+      for (int jj = 0; jj < 2 * points_ - 1; ++jj) {
+        // A table node of a radius node is exact by construction; the series is not,
+        // but its error at the nodes is bounded by its error between them.
+        if (pr.at_node && jj % 2 == 0) continue;
+        const double u = 0.5 * jj / (points_ - 1);
+        const double gap = u_gap(pr.source_pair.rupture_distance, u);
+        pr.u.push_back(u);
+        pr.gap.push_back(gap);
+        pr.force.push_back(source_->evaluate(pr.source_pair, gap).force);
+      }
+      probes_.push_back(std::move(pr));
+    }
+    probes_n_r_ = n_r_;
+    probes_points_ = points_;
   }
-  if (n_r_ > 1) {
-    for (double x : {0.25, 0.75, n_r_ - 1.75, n_r_ - 1.25}) xs.push_back(x);
-  }
-  for (double x : xs) {
-    const bool at_node = x == std::floor(x);
-    const double R = n_r_ == 1 ? r_min_ : r_min_ * std::exp(log_span_ * x / (n_r_ - 1));
-    const BridgePair ps = source_->pair(R, R);
+  for (const ProbeRadius& pr : probes_) {
+    const double R = pr.radius;
+    const BridgePair& ps = pr.source_pair;
     const BridgePair pt = pair(R, R);
     max_rupture_error_ =
         std::max(max_rupture_error_, std::fabs(pt.rupture_distance - ps.rupture_distance) / ps.rupture_distance);
-    for (int jj = 0; jj < 2 * points_ - 1; ++jj) {
-      if (at_node && jj % 2 == 0) continue;  // a node: exact by construction
+    for (size_t q = 0; q < pr.u.size(); ++q) {
       // At the source's gap, as a scene sees it: an error of the rupture distance
       // shifts u there, and near the fold that costs more force than the
       // interpolation itself. Within 1 % of the rupture distance (u < 0.1), where any
       // error of it is a sure miss at some gap, at the same u.
-      const double u = 0.5 * jj / (points_ - 1);
-      const double gap = u_gap(ps.rupture_distance, u);
-      const double fs = source_->evaluate(ps, gap).force;
-      const double ft = force(pt, u >= 0.1 ? gap : u_gap(pt.rupture_distance, u));
+      const double u = pr.u[q];
+      const double fs = pr.force[q];
+      const double ft = force(pt, u >= 0.1 ? pr.gap[q] : u_gap(pt.rupture_distance, u));
       const double err = std::fabs(ft - fs) / fs;
-      if (at_node) node_force_error_ = std::max(node_force_error_, err);
+      if (pr.at_node) node_force_error_ = std::max(node_force_error_, err);
       if (err > max_force_error_) {
         max_force_error_ = err;
         worst_u_ = u;
@@ -209,6 +235,27 @@ void TabulatedBridge::measure() {
       }
     }
   }
+}
+
+// The fewest series terms (even counts from 6 to BridgePair::series_capacity) whose
+// measured error is within max(max_error, 1.1 x the stencil's): the series is fitted
+// to the table, so it cannot beat the table's own error, only add to it. None: the
+// stencil serves.
+void TabulatedBridge::choose_series_terms() {
+  const double target = std::max(max_error_, 1.1 * stencil_force_error_);
+  const double stencil_rupture = max_rupture_error_;
+  for (int terms = 6; terms <= BridgePair::series_capacity; terms += 2) {
+    series_terms_ = terms;
+    series_fit_ = numerics::ChebyshevFit(terms);
+    measure();
+    if (max_force_error_ <= target) return;
+  }
+  const double best = max_force_error_;
+  series_terms_ = 0;
+  measure();
+  spdlog::info("tabulated: {} series terms per pair reach a force error of {:.3g} only, above {:.3g}: the "
+               "two-dimensional stencil serves (rupture distance error {:.3g})",
+               BridgePair::series_capacity, best, target, stencil_rupture);
 }
 
 void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& radii) {
@@ -226,6 +273,7 @@ void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& r
   // doubling that does not halve the error has met the source's own noise: stop.
   const bool auto_u = requested_points_ == 0, auto_r = radius_points_ == 0 && !single;
   points_ = auto_u ? 64 : requested_points_;
+  series_terms_ = 0;  // the table is refined with the stencil; the series is fitted to it after
   int n = single ? 1 : (radius_points_ > 0 ? radius_points_ : 4);
   std::vector<Node> nodes;
   for (int k = 0; k < n; ++k) nodes.push_back(compute_node(radius_of(k, n)));
@@ -261,6 +309,8 @@ void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& r
     }
     r_done = true;
   }
+  stencil_force_error_ = max_force_error_;
+  if (series_wanted_) choose_series_terms();
   std::ostringstream os;
   os << "tabulated from " << source_name_ << ": " << n_r_ << " radii uniform in ln R over [" << r_min_ << ", "
      << r_max_ << "] m x " << points_
@@ -268,6 +318,11 @@ void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& r
         "the same u) "
      << max_force_error_ << " (at R = " << worst_r_ << " m, u = " << worst_u_ << "), rupture distance "
      << max_rupture_error_;
+  if (series_terms_ > 0)
+    os << "; evaluated per pair by a " << series_terms_ << "-term Chebyshev series in u (the stencil's own force error "
+       << stencil_force_error_ << ")";
+  else
+    os << "; evaluated by the 4 x 4 stencil";
   report_ = os.str();
   spdlog::info("{}", report_);
   if (max_force_error_ > max_error_ || max_rupture_error_ > max_error_)
@@ -299,6 +354,15 @@ BridgePair TabulatedBridge::pair(double r1, double r2) const {
   p.rupture_distance = std::exp(log_rupture);
   p.aux[2] = 1.0 / p.rupture_distance;
   p.aux[3] = R;
+  if (series_terms_ > 0) {
+    // The table at this pair's radius, once: the force at the Chebyshev nodes in u.
+    const int n = series_terms_;
+    double values[BridgePair::series_capacity];
+    for (int k = 0; k < n; ++k)
+      values[k] = R * table_force(static_cast<int>(p.aux[0]), p.aux[1], series_fit_.node(k));
+    series_fit_.fit(values, p.series);
+    p.series_terms = n;
+  }
   return p;
 }
 
@@ -322,11 +386,55 @@ double TabulatedBridge::force(const BridgePair& p, double gap) const {
   gap = std::max(gap, 0.0);
   if (gap > p.rupture_distance) return 0.0;
   const double u = std::sqrt(std::max(0.0, 1.0 - gap * p.aux[2]));
+  if (p.series_terms > 0) return numerics::chebyshev_value(p.series, p.series_terms, u);
   return p.aux[3] * table_force(static_cast<int>(p.aux[0]), p.aux[1], u);
 }
 
+namespace {
+// The per-pair series of N terms over a chunk: the square roots first (independent,
+// vectorisable), then the recurrences with N known at compile time, unrolled, so that
+// the recurrences of successive pairs overlap (each alone is a chain of dependent
+// operations).
+template <int N>
+void series_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count) {
+  double u[64];
+  for (int b = 0; b < count; b += 64) {
+    const int m = std::min(64, count - b);
+    for (int k = 0; k < m; ++k) {
+      const BridgePair& p = *pairs[b + k];
+      const double gap = std::max(gaps[b + k], 0.0);
+      u[k] = gap > p.rupture_distance ? -1.0 : std::sqrt(std::max(0.0, 1.0 - gap * p.aux[2]));
+    }
+    for (int k = 0; k < m; ++k) {
+      const double* c = pairs[b + k]->series;
+      const double x2 = 4.0 * u[k] - 2.0;
+      double b1 = 0.0, b2 = 0.0;
+      for (int q = N - 1; q >= 1; --q) {
+        const double b0 = x2 * b1 - b2 + c[q];
+        b2 = b1;
+        b1 = b0;
+      }
+      out[b + k] = u[k] < 0.0 ? 0.0 : 0.5 * x2 * b1 - b2 + c[0];
+    }
+  }
+}
+}  // namespace
+
 void TabulatedBridge::force_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count) const {
-  // The qualified call is not virtual: the table lookup inlines into this loop.
+  bool uniform = series_terms_ > 0;
+  for (int k = 0; k < count && uniform; ++k) uniform = pairs[k]->series_terms == series_terms_;
+  if (uniform) {
+    switch (series_terms_) {
+      case 6: return series_batch<6>(pairs, gaps, out, count);
+      case 8: return series_batch<8>(pairs, gaps, out, count);
+      case 10: return series_batch<10>(pairs, gaps, out, count);
+      case 12: return series_batch<12>(pairs, gaps, out, count);
+      case 14: return series_batch<14>(pairs, gaps, out, count);
+      case 16: return series_batch<16>(pairs, gaps, out, count);
+      default: break;
+    }
+  }
+  // The qualified call is not virtual: the lookup inlines into this loop.
   for (int k = 0; k < count; ++k) out[k] = TabulatedBridge::force(*pairs[k], gaps[k]);
 }
 

@@ -19,6 +19,17 @@
 // the error measured against the source is at most `max_error`.
 //
 // Both directions are interpolated with local cubic (4-point Lagrange) stencils.
+//
+// Per pair (`evaluation: series`, the default): when a pair enters the neighbour
+// list, pair() interpolates the table at the pair's radius once and fits a Chebyshev
+// series in u to it (BridgePair::series, 6 to 16 terms); each step then costs one
+// square root and a Clenshaw recurrence, where the two-dimensional 4 x 4 stencil
+// costs two sets of weights and 20 products (a quarter of a wet step's time). The
+// number of terms is chosen in prepare(): the fewest whose error against the source,
+// measured on the same probes as the table's, is within max(max_error, 1.1 x the
+// stencil's own error); if 16 terms do not reach it (S R / T far above 1e4), the
+// stencil serves, and the log says so. `evaluation: stencil` keeps the stencil.
+//
 // prepare() measures the error against the source over the whole radius range it was
 // given (every u node and cell centre at every radius cell centre, the end cells also
 // at their quarter points, and every u cell centre at every radius node; the force at
@@ -29,6 +40,7 @@
 #include <vector>
 
 #include "pendular/bridge_model.hpp"
+#include "pendular/numerics/chebyshev.hpp"
 #include "pendular/parameters.hpp"
 
 namespace pendular::bridge {
@@ -53,6 +65,10 @@ class TabulatedBridge : public BridgeModel {
   double max_rupture_error() const { return max_rupture_error_; }
   int radius_nodes() const { return n_r_; }
   int points() const { return points_; }
+  // Terms of the per-pair series in use (0: the stencil serves) and the error the
+  // stencil alone had on the same probes.
+  int series_terms() const { return series_terms_; }
+  double stencil_force_error() const { return stencil_force_error_; }
 
  private:
   struct Node {
@@ -65,7 +81,20 @@ class TabulatedBridge : public BridgeModel {
   void refine_node(Node& node, int count) const;
   void install(const std::vector<Node>& nodes);
   void measure();
+  void choose_series_terms();
   double table_force(int k0, double t, double u) const;
+
+  // The source's answers at the probes of measure(), kept while the table's layout
+  // (radius nodes x points) is unchanged: choosing the series' terms re-measures
+  // without re-solving the source.
+  struct ProbeRadius {
+    double radius = 0.0;
+    bool at_node = false;
+    BridgePair source_pair;
+    std::vector<double> u, gap, force;
+  };
+  std::vector<ProbeRadius> probes_;
+  int probes_n_r_ = -1, probes_points_ = -1;
 
   std::string source_name_;
   std::string source_options_;
@@ -73,6 +102,10 @@ class TabulatedBridge : public BridgeModel {
   int points_ = 64;           // u nodes in use (after prepare())
   int radius_points_ = 0;  // 0: refined until max_error
   double max_error_ = 1e-7;
+  bool series_wanted_ = true;  // evaluation: series
+  int series_terms_ = 0;       // in use; 0: the stencil
+  numerics::ChebyshevFit series_fit_;  // of series_terms_ terms
+  double stencil_force_error_ = 0.0;
   std::unique_ptr<BridgeModel> source_;
   double r_min_ = 0.0, r_max_ = 0.0;
   double log_span_ = 0.0;           // ln(r_max / r_min)

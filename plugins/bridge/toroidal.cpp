@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "pendular/error.hpp"
+#include "pendular/numerics/chebyshev.hpp"
 #include "pendular/registry.hpp"
 #include "solution_branch.hpp"
 #include "toroidal_geometry.hpp"
@@ -34,6 +35,11 @@ std::vector<ParameterSpec> ToroidalBridge::parameters() {
           .at_most(1e-3)
           .described("either solver: stop when the filling angle is bracketed to this relative width (the "
                      "paper's 0.1 deg contact-angle rule is no bound on the error and is not used)"),
+      ParameterSpec::choice("start", {"series", "bracket"})
+          .defaults_to("series")
+          .described("gsl solver: series (default): Newton's method from a per-pair Chebyshev series of the filling "
+                     "angle made when the pair is made, falling back to the bracket; bracket: the bracketed root "
+                     "every time"),
       ParameterSpec::integer("max_iterations")
           .defaults_to(10000.0)
           .at_least(1)
@@ -46,6 +52,7 @@ std::vector<ParameterSpec> ToroidalBridge::parameters() {
 ToroidalBridge::ToroidalBridge(const ParameterSet& p)
     : paper_solver_(p.choice("solver") == "paper"),
       effective_rule_(p.choice("radius_rule") == "effective"),
+      series_start_(p.choice("start") == "series"),
       rel_tol_(p.real("tolerance")),
       max_iterations_(p.integer("max_iterations")) {}
 
@@ -91,7 +98,43 @@ BridgePair ToroidalBridge::pair(double r1, double r2) const {
                       " is too few for the " + (paper_solver_ ? "paper iteration" : "root finder") +
                       " to reach tolerance " + num(rel_tol_) + " for radii " + num(r1) +
                       " m and " + num(r2) + " m; allowed: max_iterations >= " + std::to_string(need));
+  if (series_start_ && !paper_solver_) {
+    // The cached per-pair solution: the filling angle at the Chebyshev nodes in u,
+    // each by the bracketed root (once per pair, not per step).
+    static const numerics::ChebyshevFit fit(kSeriesTerms);
+    double beta[kSeriesTerms];
+    for (int k = 0; k < kSeriesTerms; ++k) {
+      const double u = fit.node(k);
+      const auto root = solve_on_branch(gap, br, br.rupture_distance * (1.0 - u * u), rel_tol_,
+                                        static_cast<int>(max_iterations_));
+      if (!root.converged) return p;  // no series: every evaluation brackets (and reports)
+      beta[k] = root.x;
+    }
+    fit.fit(beta, p.series);
+    p.series_terms = kSeriesTerms;
+  }
   return p;
+}
+
+bool ToroidalBridge::solve_from_series(const BridgePair& p, double ra, double rb, double gap, double& beta,
+                                       int& evals) const {
+  const double inv = 1.0 / p.rupture_distance;
+  const double u_target = std::sqrt(std::max(0.0, 1.0 - gap * inv));
+  if (u_target < 1e-2) return false;  // within 1e-4 of rupture: u(beta) folds there
+  beta = numerics::chebyshev_value(p.series, p.series_terms, u_target);
+  const double slope = numerics::chebyshev_derivative(p.series, p.series_terms, u_target);  // d beta / d u
+  if (!(slope > 0.0) || !std::isfinite(beta)) return false;
+  for (int it = 0; it < 4; ++it) {
+    if (!(beta > p.aux[0] && beta < p.aux[1])) return false;
+    const double g = toroidal_gap(ra, rb, beta, c_.contact_angle, s_over_t_);
+    ++evals;
+    if (!std::isfinite(g)) return false;
+    const double u = std::sqrt(std::max(0.0, 1.0 - g * inv));
+    const double step = (u_target - u) * slope;
+    beta += step;
+    if (std::fabs(step) <= rel_tol_ * beta) return beta > p.aux[0] && beta < p.aux[1];
+  }
+  return false;
 }
 
 // A bound on the iterations either solver may need on the bracket [beta_fold,
@@ -143,6 +186,13 @@ BridgeState ToroidalBridge::evaluate(const BridgePair& p, double gap) const {
       ++evals;
       return toroidal_gap(ra, rb, beta, c_.contact_angle, s_over_t_);
     };
+    double beta = 0.0;
+    if (p.series_terms > 0 && gap < p.rupture_distance && solve_from_series(p, ra, rb, gap, beta, evals)) {
+      s = state_at(ra, rb, beta, gap, c_.contact_angle);
+      s.iterations = evals;
+      if (!effective_rule_ && p.r1 > p.r2) std::swap(s.filling_angle_1, s.filling_angle_2);
+      return s;
+    }
     const auto root = solve_on_branch(g, br, gap, rel_tol_, static_cast<int>(max_iterations_));
     s = state_at(ra, rb, root.x, gap, c_.contact_angle);
     if (!root.converged)

@@ -38,11 +38,22 @@ struct BridgeState {
 // Constants of one pair, computed once per pair (not per step): the rupture distance
 // and whatever the model needs to evaluate the pair quickly (aux), e.g. the ends of
 // the physical solution branch.
-struct BridgePair {
-  double r1 = 0.0;
-  double r2 = 0.0;
+// Laid out for the per-step evaluation: rupture distance, aux and the first series
+// terms share the first cache line.
+struct alignas(64) BridgePair {
   double rupture_distance = 0.0;  // [m]
   double aux[4] = {0.0, 0.0, 0.0, 0.0};
+  // A per-pair one-dimensional curve a model may make in pair(), once, so that the
+  // per-step evaluation needs no two-dimensional table and no root search (issue 11):
+  // Chebyshev coefficients in u = sqrt(1 - D / D_rupture) on [0, 1]
+  // (pendular/numerics/chebyshev.hpp); what they represent is the model's business
+  // (tabulated: the force; toroidal: the filling angle, as the start of its solve).
+  // series_terms = 0: no curve.
+  static constexpr int series_capacity = 16;
+  int series_terms = 0;
+  double series[series_capacity] = {};
+  double r1 = 0.0;
+  double r2 = 0.0;
 };
 
 class BridgeModel : public Plugin {

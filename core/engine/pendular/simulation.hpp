@@ -164,6 +164,9 @@ class Simulation {
   std::vector<double> history_;            // history_size_ per entry
   std::vector<unsigned char> touching_;  // in contact at the last step
   std::vector<BridgePair> bridge_pairs_;
+  // Each entry's rupture distance apart from its BridgePair: the pair loop tests every
+  // entry's reach, and a BridgePair (with its per-pair series) is several cache lines.
+  std::vector<double> bridge_rupture_;
   // Frictional walls only: tangential history per particle and wall.
   double wall_friction_ = 0.0;
   std::vector<double> wall_constants_;  // constants_size_ per particle (one set for all six walls)
