@@ -11,6 +11,7 @@ add_library(pendular_plugins SHARED
   contact/linear.cpp
   integrator/velocity_verlet.cpp
   integrator/local_damping.cpp
+  integrator/cvode_reference.cpp
   stage/radius_expansion.cpp
   stage/isotropic_compression.cpp
   stage/triaxial_compression.cpp

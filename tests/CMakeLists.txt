@@ -84,4 +84,5 @@ set_tests_properties(CoreLayeringCatchesAnUpwardInclude PROPERTIES
   PASS_REGULAR_EXPRESSION "a file of 'low' includes pendular/top.hpp of the higher wing 'high'")
 
 pendular_test(test_local_damping test_local_damping.cpp)
+pendular_test(test_cvode_integrator test_cvode_integrator.cpp)
 add_dependencies(test_local_damping pendular_app)

@@ -6,6 +6,7 @@ add_library(pendular_verification STATIC
   engine_checks.cpp
   contact_checks.cpp
   local_damping_checks.cpp
+  cvode_integrator_checks.cpp
   synthetic_assembly.cpp
   statistics_checks.cpp
   sff_checks.cpp

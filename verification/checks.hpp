@@ -18,6 +18,7 @@ void bridge_checks(Suite& suite);
 void contact_checks(Suite& suite);
 void integrator_checks(Suite& suite);
 void local_damping_checks(Suite& suite);  // called by integrator_checks
+void cvode_integrator_checks(Suite& suite);  // called by integrator_checks
 void engine_checks(Suite& suite);
 void statistics_checks(Suite& suite);
 void sff_checks(Suite& suite);

@@ -487,6 +487,7 @@ void integrator_checks(Suite& suite) {
                        (dec_e ? "yes" : "NO") + ", peak overlap " + (dec_d ? "yes" : "NO") +
                        "; observed order of the restitution error " + fmt(order, 3));
   local_damping_checks(suite);
+  cvode_integrator_checks(suite);
   suite.section("Integrator: velocity-verlet time-step error", md.str());
   suite.write_csv("verlet_timestep_error.csv",
                   {"dt_over_rayleigh", "dt", "steps", "restitution_error", "peak_overlap_error", "duration_error",

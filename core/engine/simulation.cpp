@@ -541,11 +541,36 @@ void Simulation::step() {
     want_interactions_ = want;
   }
   const Integrator& integrator = this->integrator();
-  integrator.first_half(p_, dt_);
-  walls_.advance(dt_);
-  if (nlist_.needs_rebuild(p_)) rebuild_neighbors();
-  compute_forces(true);
-  integrator.second_half(p_, dt_);
+  if (integrator.whole_step()) {
+    if (integrator.frictionless_only() && (material_.friction > 0.0 || wall_friction_ > 0.0)) {
+      std::ostringstream os;
+      os << "integrator " << integrator.description()
+         << " integrates frictionless scenes only (a contact's tangential spring is a history, not a state of its "
+            "ODE), but material.friction = "
+         << material_.friction << " and wall_friction = " << wall_friction_
+         << "; allowed: both 0 (and no stage friction above 0), or integrator velocity-verlet";
+      throw InputError(os.str());
+    }
+    // The scheme's own sub-step evaluations: no history advanced, no records taken.
+    struct Field final : ForceField {
+      Simulation* sim;
+      void evaluate(Particles&) override { sim->compute_forces(false); }
+    } field;
+    field.sim = this;
+    const bool want = want_interactions_;
+    want_interactions_ = false;
+    integrator.advance(p_, dt_, field);
+    want_interactions_ = want;
+    walls_.advance(dt_);
+    if (nlist_.needs_rebuild(p_)) rebuild_neighbors();
+    compute_forces(true);  // the step's end: history advanced once, records if asked
+  } else {
+    integrator.first_half(p_, dt_);
+    walls_.advance(dt_);
+    if (nlist_.needs_rebuild(p_)) rebuild_neighbors();
+    compute_forces(true);
+    integrator.second_half(p_, dt_);
+  }
   time_ += dt_;
   ++step_;
   if (step_ % health_interval_ == 0) check_health();

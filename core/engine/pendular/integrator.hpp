@@ -1,13 +1,25 @@
 #pragma once
 // The time integration slot. One step of the engine is
 //   integrator.first_half(); forces(); integrator.second_half();
-// so that velocity-Verlet style schemes fit directly.
+// so that velocity-Verlet style schemes fit directly. A scheme that needs the forces
+// at states of its own choosing (an adaptive ODE solver: `cvode`) says whole_step()
+// and gets advance() in place of the three, with a ForceField to ask.
+#include <stdexcept>
 #include <string>
 
 #include "pendular/particles.hpp"
 #include "pendular/plugin.hpp"
 
 namespace pendular {
+
+// The forces at the state a whole-step integrator puts in the particles.
+class ForceField {
+ public:
+  virtual ~ForceField() = default;
+  // Fills p.force and p.torque (gravity included) for the positions and velocities
+  // now in p, without advancing any contact history.
+  virtual void evaluate(Particles& p) = 0;
+};
 
 class Integrator : public Plugin {
  public:
@@ -20,6 +32,18 @@ class Integrator : public Plugin {
   // False for a scheme that is not the equations of motion (e.g. local damping, for
   // preparation): the run warns when a shearing stage uses one.
   virtual bool physical() const { return true; }
+  // True for a scheme that advances the whole step itself from forces it asks for;
+  // the engine then calls advance(p, dt, forces) and not first_half / second_half.
+  // Walls are held where they are during the step and moved after it.
+  virtual bool whole_step() const { return false; }
+  virtual void advance(Particles& p, double dt, ForceField& forces) const {
+    (void)p, (void)dt, (void)forces;
+    throw std::logic_error("Integrator::advance called on a scheme that is not whole_step()");
+  }
+  // True for a scheme that cannot carry a contact's tangential history through its
+  // own sub-steps (the history is not a state of its ODE): the engine refuses it
+  // where friction acts.
+  virtual bool frictionless_only() const { return false; }
   // For the log: the model and its parameters.
   virtual std::string description() const { return "integrator"; }
 };
