@@ -435,9 +435,11 @@ void Simulation::compute_forces(bool update_history) {
         // The bridge's pair record (with its per-pair series) is read when the chunk
         // is flushed, up to a chunk later: fetch it now, so that the read finds it in
         // cache instead of waiting on memory.
+        // Its first two lines: the rupture distance and up to 15 series terms.
         if (has_bridge) {
           const char* rec = reinterpret_cast<const char*>(bridge_pairs + e);
-          for (size_t b = 0; b < sizeof(BridgePair); b += 64) __builtin_prefetch(rec + b);
+          __builtin_prefetch(rec);
+          __builtin_prefetch(rec + 64);
         }
         const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
         // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).

@@ -237,14 +237,15 @@ void TabulatedBridge::measure() {
   }
 }
 
-// The fewest series terms (even counts from 6 to BridgePair::series_capacity) whose
+// The fewest series terms (6 to BridgePair::series_capacity; up to 7 fit in the pair's
+// first cache line with its rupture distance) whose
 // measured error is within max(max_error, 1.1 x the stencil's): the series is fitted
 // to the table, so it cannot beat the table's own error, only add to it. None: the
 // stencil serves.
 void TabulatedBridge::choose_series_terms() {
   const double target = std::max(max_error_, 1.1 * stencil_force_error_);
   const double stencil_rupture = max_rupture_error_;
-  for (int terms = 6; terms <= BridgePair::series_capacity; terms += 2) {
+  for (int terms = 6; terms <= BridgePair::series_capacity; ++terms) {
     series_terms_ = terms;
     series_fit_ = numerics::ChebyshevFit(terms);
     measure();
@@ -385,8 +386,9 @@ double TabulatedBridge::table_force(int k0, double t, double u) const {
 double TabulatedBridge::force(const BridgePair& p, double gap) const {
   gap = std::max(gap, 0.0);
   if (gap > p.rupture_distance) return 0.0;
+  if (p.series_terms > 0)
+    return numerics::chebyshev_value(p.series, p.series_terms, std::sqrt(std::max(0.0, 1.0 - gap / p.rupture_distance)));
   const double u = std::sqrt(std::max(0.0, 1.0 - gap * p.aux[2]));
-  if (p.series_terms > 0) return numerics::chebyshev_value(p.series, p.series_terms, u);
   return p.aux[3] * table_force(static_cast<int>(p.aux[0]), p.aux[1], u);
 }
 
@@ -401,9 +403,10 @@ void series_batch(const BridgePair* const* pairs, const double* gaps, double* ou
   for (int b = 0; b < count; b += 64) {
     const int m = std::min(64, count - b);
     for (int k = 0; k < m; ++k) {
+      // Only the pair's first cache line: the rupture distance and the first terms.
       const BridgePair& p = *pairs[b + k];
       const double gap = std::max(gaps[b + k], 0.0);
-      u[k] = gap > p.rupture_distance ? -1.0 : std::sqrt(std::max(0.0, 1.0 - gap * p.aux[2]));
+      u[k] = gap > p.rupture_distance ? -1.0 : std::sqrt(std::max(0.0, 1.0 - gap / p.rupture_distance));
     }
     for (int k = 0; k < m; ++k) {
       const double* c = pairs[b + k]->series;
@@ -421,18 +424,22 @@ void series_batch(const BridgePair* const* pairs, const double* gaps, double* ou
 }  // namespace
 
 void TabulatedBridge::force_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count) const {
-  bool uniform = series_terms_ > 0;
-  for (int k = 0; k < count && uniform; ++k) uniform = pairs[k]->series_terms == series_terms_;
-  if (uniform) {
-    switch (series_terms_) {
-      case 6: return series_batch<6>(pairs, gaps, out, count);
-      case 8: return series_batch<8>(pairs, gaps, out, count);
-      case 10: return series_batch<10>(pairs, gaps, out, count);
-      case 12: return series_batch<12>(pairs, gaps, out, count);
-      case 14: return series_batch<14>(pairs, gaps, out, count);
-      case 16: return series_batch<16>(pairs, gaps, out, count);
-      default: break;
-    }
+  // Every pair this model made after prepare() carries series_terms_ terms (pair()
+  // refuses radii before it): the batch reads no per-pair count, which lies on a cache
+  // line the series does not need.
+  switch (series_terms_) {
+    case 6: return series_batch<6>(pairs, gaps, out, count);
+    case 7: return series_batch<7>(pairs, gaps, out, count);
+    case 8: return series_batch<8>(pairs, gaps, out, count);
+    case 9: return series_batch<9>(pairs, gaps, out, count);
+    case 10: return series_batch<10>(pairs, gaps, out, count);
+    case 11: return series_batch<11>(pairs, gaps, out, count);
+    case 12: return series_batch<12>(pairs, gaps, out, count);
+    case 13: return series_batch<13>(pairs, gaps, out, count);
+    case 14: return series_batch<14>(pairs, gaps, out, count);
+    case 15: return series_batch<15>(pairs, gaps, out, count);
+    case 16: return series_batch<16>(pairs, gaps, out, count);
+    default: break;
   }
   // The qualified call is not virtual: the lookup inlines into this loop.
   for (int k = 0; k < count; ++k) out[k] = TabulatedBridge::force(*pairs[k], gaps[k]);

@@ -38,11 +38,11 @@ struct BridgeState {
 // Constants of one pair, computed once per pair (not per step): the rupture distance
 // and whatever the model needs to evaluate the pair quickly (aux), e.g. the ends of
 // the physical solution branch.
-// Laid out for the per-step evaluation: rupture distance, aux and the first series
-// terms share the first cache line.
+// Laid out for the per-step evaluation by a series: the rupture distance and the first
+// seven series terms share the first cache line, the next eight the second; aux, the
+// term count and the radii (read when a pair is made or inspected) come after.
 struct alignas(64) BridgePair {
   double rupture_distance = 0.0;  // [m]
-  double aux[4] = {0.0, 0.0, 0.0, 0.0};
   // A per-pair one-dimensional curve a model may make in pair(), once, so that the
   // per-step evaluation needs no two-dimensional table and no root search (issue 11):
   // Chebyshev coefficients in u = sqrt(1 - D / D_rupture) on [0, 1]
@@ -50,8 +50,9 @@ struct alignas(64) BridgePair {
   // (tabulated: the force; toroidal: the filling angle, as the start of its solve).
   // series_terms = 0: no curve.
   static constexpr int series_capacity = 16;
-  int series_terms = 0;
   double series[series_capacity] = {};
+  double aux[4] = {0.0, 0.0, 0.0, 0.0};
+  int series_terms = 0;
   double r1 = 0.0;
   double r2 = 0.0;
 };
