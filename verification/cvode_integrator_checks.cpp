@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "plugin_support.hpp"
 #include "integrator/cvode_reference.hpp"
 #include "pendular/error.hpp"
 #include "pendular/material.hpp"
@@ -30,20 +31,6 @@ namespace {
 
 constexpr double R = 1e-5;
 
-template <class Interface>
-std::unique_ptr<Interface> plugin(const std::string& name, const std::vector<std::string>& sets = {}) {
-  const auto& reg = Registry::global();
-  return reg.create<Interface>(name,
-                               parse_parameter_overrides(reg.info(Interface::kind, name).parameters, sets, "--set"));
-}
-
-std::string num(double x, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << x;
-  return s.str();
-}
-
 Material frictionless() {
   Material m;  // Table 1
   m.friction = 0.0;
@@ -51,7 +38,8 @@ Material frictionless() {
 }
 
 std::unique_ptr<Simulation> two_spheres(const std::string& integrator, bool wet, double gap, double v, double dt,
-                                        const std::vector<std::string>& sets = {}) {
+                                        const std::vector<std::string>& sets = {},
+                                        const Material& material = frictionless()) {
   Particles p;
   const double rho = Material{}.density;
   p.add(-R - 0.5 * gap, 0, 0, R, rho);
@@ -59,16 +47,16 @@ std::unique_ptr<Simulation> two_spheres(const std::string& integrator, bool wet,
   p.velocity.x[0] = 0.5 * v;
   p.velocity.x[1] = -0.5 * v;
   SimulationModels m;
-  m.contact = plugin<ContactLaw>("hertz-mindlin");
-  m.bridge = plugin<BridgeModel>(wet ? "tabulated" : "none");
-  m.integrator = plugin<Integrator>(integrator, sets);
+  m.contact = plugin_by_name<ContactLaw>("hertz-mindlin");
+  m.bridge = plugin_by_name<BridgeModel>(wet ? "tabulated" : "none");
+  m.integrator = plugin_by_name<Integrator>(integrator, sets);
   const double lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
   WallBox w = WallBox::cube(lo, hi);
   w.enabled = false;
   SimulationOptions o;
   o.time_step = dt;
   o.threads = 1;
-  return std::make_unique<Simulation>(std::move(p), w, frictionless(), std::move(m),
+  return std::make_unique<Simulation>(std::move(p), w, material, std::move(m),
                                       CapillaryConditions{20e3, 0.073, 0.0}, o);
 }
 
@@ -167,7 +155,7 @@ void cvode_integrator_checks(Suite& suite) {
                         num(err_fine, 3) + " at dt/16 (ratio " + num(err_vv / err_fine, 3) +
                         ": first order, since the damping force acts with the half-step velocity)");
   // Wet approach: the bridge's pull alone (no contact yet).
-  auto bridge = plugin<BridgeModel>("tabulated");
+  auto bridge = plugin_by_name<BridgeModel>("tabulated");
   bridge->prepare({20e3, 0.073, 0.0}, {R, R});
   const double gap0 = 0.5 * bridge->rupture_distance(R, R), travel = 0.2 * gap0;
   const Outcome wr = approach("cvode", dt, gap0, travel), wv = approach("velocity-verlet", dt, gap0, travel),
@@ -185,20 +173,7 @@ void cvode_integrator_checks(Suite& suite) {
   // Refused where friction acts: the tangential history is not a state of its ODE.
   bool refused = false;
   try {
-    Particles p;
-    p.add(-R, 0, 0, R, Material{}.density);
-    p.add(R * 1.01, 0, 0, R, Material{}.density);
-    SimulationModels m;
-    m.contact = plugin<ContactLaw>("hertz-mindlin");
-    m.integrator = plugin<Integrator>("cvode");
-    const double lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
-    WallBox w = WallBox::cube(lo, hi);
-    w.enabled = false;
-    SimulationOptions o;
-    o.time_step = dt;
-    o.threads = 1;
-    Simulation sim(std::move(p), w, Material{}, std::move(m), CapillaryConditions{}, o);
-    sim.step();
+    two_spheres("cvode", false, 0.01 * R, 0.0, dt, {}, Material{})->step();  // Table 1: friction 0.5
   } catch (const InputError&) {
     refused = true;
   }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "plugin_support.hpp"
 #include "pendular/integrator.hpp"
 #include "pendular/parameters.hpp"
 #include "pendular/particles.hpp"
@@ -31,19 +32,6 @@ constexpr double R = 1e-5;       // m, a paper particle
 constexpr double RHO = 2500.0;   // kg/m^3
 constexpr double K = 1.0e3;      // N/m, spring on the x position
 constexpr double K_ROT = 1.0e-7; // N m/rad, spring on the rotation about z (angle integrated by the driver)
-
-std::unique_ptr<Integrator> make_integrator(const std::string& name, const std::vector<std::string>& sets = {}) {
-  const auto& reg = Registry::global();
-  return reg.create<Integrator>(name,
-                                parse_parameter_overrides(reg.info(Integrator::kind, name).parameters, sets, "--set"));
-}
-
-std::string num(double x, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << x;
-  return s.str();
-}
 
 struct Decay {
   std::vector<double> ratios;  // successive amplitude ratios, translation
@@ -113,7 +101,7 @@ void local_damping_checks(Suite& suite) {
   bool converges = true;
   bool all_ratios = true;
   for (double alpha : {0.1, 0.2, 0.5, 0.7}) {
-    auto integ = make_integrator("local-damping", {"damping=" + num(alpha, 17)});
+    auto integ = plugin_by_name<Integrator>("local-damping", {"damping=" + num(alpha, 17)});
     const double exact = std::sqrt((1.0 - alpha) / (1.0 + alpha));
     double previous = 1e300;
     for (int n : resolutions) {
@@ -142,8 +130,8 @@ void local_damping_checks(Suite& suite) {
                    "the largest ratio error falls as the step shrinks (50, 200, 800 steps a period) for every alpha");
 
   // alpha = 0: velocity Verlet, bit for bit.
-  const auto undamped = make_integrator("local-damping", {"damping=0"});
-  const auto verlet = make_integrator("velocity-verlet");
+  const auto undamped = plugin_by_name<Integrator>("local-damping", {"damping=0"});
+  const auto verlet = plugin_by_name<Integrator>("velocity-verlet");
   const Decay a = oscillate(*undamped, 4, 200), b = oscillate(*verlet, 4, 200);
   bool same = a.x.size() == b.x.size();
   for (size_t k = 0; same && k < a.x.size(); ++k) same = a.x[k] == b.x[k];
@@ -165,7 +153,7 @@ void local_damping_checks(Suite& suite) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps /
            static_cast<double>(many.size());
   };
-  const auto damped = make_integrator("local-damping", {"damping=0.2"});
+  const auto damped = plugin_by_name<Integrator>("local-damping", {"damping=0.2"});
   const double c_v = cost(*verlet), c_d = cost(*damped);
   md << "\nCost of one step's integration, 10^5 particles, one thread (this machine, noisy): velocity-verlet "
      << num(c_v * 1e9, 3) << " ns, local-damping " << num(c_d * 1e9, 3)
