@@ -136,6 +136,11 @@ RunResult run_scene(const RunOptions& opt) {
   // stage type): e.g. local damping for preparation and consolidation, the scene's
   // integrator for shearing. Null: the scene's.
   std::vector<std::unique_ptr<Integrator>> stage_integrators;
+  // The largest friction any stage sets, and where (for an integrator that cannot
+  // carry friction: refused here, with the YAML path, not at the first frictional step
+  // hours into the run).
+  double stage_friction = 0.0;
+  std::string stage_friction_at;
   YAML::Node stages_resolved(YAML::NodeType::Sequence);
   const YAML::Node list = file.section("stages");
   for (size_t i = 0; i < list.size(); ++i) {
@@ -143,6 +148,11 @@ RunResult run_scene(const RunOptions& opt) {
     ParameterSet params;
     stages.push_back(Registry::global().create_from_yaml<Stage>(list[i], file.path(), at, "type", &params, {"integrator"}));
     stage_names.push_back(list[i]["type"].as<std::string>());
+    for (const char* key : {"friction", "friction_after"})
+      if (params.has(key) && params.real(key) > stage_friction) {
+        stage_friction = params.real(key);
+        stage_friction_at = at + "." + key;
+      }
     YAML::Node n(YAML::NodeType::Map);
     n["type"] = stage_names.back();
     for (const auto& [k, v] : params.values()) n[k] = params.to_text(k);
@@ -161,6 +171,21 @@ RunResult run_scene(const RunOptions& opt) {
       n["integrator"] = r;
     }
     stages_resolved.push_back(n);
+  }
+  for (size_t i = 0; i < list.size(); ++i) {
+    const Integrator& integ = stage_integrators[i] ? *stage_integrators[i] : sim.integrator();
+    if (!integ.frictionless_only()) continue;
+    const std::string where = stage_integrators[i] ? "stages[" + std::to_string(i) + "].integrator" : "integrator";
+    std::ostringstream os;
+    if (sim.material().friction > 0.0)
+      os << "material.friction = " << sim.material().friction;
+    else if (stage_friction > 0.0)
+      os << stage_friction_at << " = " << stage_friction;
+    if (os.str().empty()) continue;
+    throw InputError(file.path() + ": " + where + " = " + integ.description() +
+                     " integrates frictionless scenes only (a contact's tangential spring is a history, not a state "
+                     "of its ODE), but " + os.str() + "; allowed: friction 0 throughout (material.friction and every "
+                     "stage's friction keys), or another integrator (velocity-verlet)");
   }
   const ParameterSet out_p = parse_parameters(output_parameters(), file.has("output") ? file.section("output")
                                                                                        : YAML::Node(YAML::NodeType::Map),
