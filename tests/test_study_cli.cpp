@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -188,7 +189,14 @@ TEST(StudyCli, MpiRunGivesTheLocalMetrics) {
   const std::string study = (data / "tiny-study.yaml").string();
   auto r = run_pendular("study " + study + " --out " + local.string() + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string mpirun = std::string(PENDULAR_MPIEXEC) + " -n 3 --oversubscribe --allow-run-as-root ";
+  // Under the sanitizer preset: OpenMPI's MPI_Init allocates what MPI_Finalize never
+  // frees (its own documentation: use suppressions), so LeakSanitizer would fail every
+  // rank on memory that is not ours; the ranks run without leak detection (address
+  // and undefined-behaviour checks stay on). The local study above keeps it.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string env = std::string("env ASAN_OPTIONS=") + (asan && *asan ? std::string(asan) + ":" : "") +
+                          "detect_leaks=0 ";
+  const std::string mpirun = env + std::string(PENDULAR_MPIEXEC) + " -n 3 --oversubscribe --allow-run-as-root ";
   // `run_pendular` prefixes the program; mpirun needs it after its own options.
   const std::string cmd = mpirun + PENDULAR_BIN + " study " + study + " --out " + mpi.string() + " --mpi 2>" +
                           (tmp / "mpi.err").string();
