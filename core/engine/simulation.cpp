@@ -114,10 +114,12 @@ void Simulation::compute_pair_constants(size_t e, int i, int j) {
                                         &contact_constants_[e * constants_size_]);
   // Bridge constants only while bridges act: a stage without them (radius expansion)
   // may have radii outside the range the bridge model was prepared for.
-  if (wet_ && bridges_active_) {
-    bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[j]);
-    bridge_rupture_[e] = bridge_pairs_[e].rupture_distance;
-  }
+  if (wet_ && bridges_active_) compute_bridge_pair(e, i, j);
+}
+
+void Simulation::compute_bridge_pair(size_t e, int i, int j) {
+  bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[j]);
+  bridge_rupture_[e] = bridge_pairs_[e].rupture_distance;
 }
 
 void Simulation::rebuild_neighbors() {
@@ -186,10 +188,7 @@ void Simulation::set_bridges_active(bool active) {
     const auto& off = nlist_.offsets();
     const auto& nb = nlist_.neighbors();
     for (size_t i = 0; i + 1 < off.size(); ++i)
-      for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
-        bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[nb[e]]);
-        bridge_rupture_[e] = bridge_pairs_[e].rupture_distance;
-      }
+      for (std::int64_t e = off[i]; e < off[i + 1]; ++e) compute_bridge_pair(e, static_cast<int>(i), nb[e]);
   }
   bridges_active_ = active;
 }

@@ -198,8 +198,9 @@ void TabulatedBridge::measure() {
       pr.radius = n_r_ == 1 ? r_min_ : r_min_ * std::exp(log_span_ * x / (n_r_ - 1));
       pr.source_pair = source_->pair(pr.radius, pr.radius);
       for (int jj = 0; jj < 2 * points_ - 1; ++jj) {
-        // A table node of a radius node is exact by construction; the series is not,
-        // but its error at the nodes is bounded by its error between them.
+        // A table node of a radius node is exact by construction, so not probed; the
+        // series is not exact there, and these points are the one place its error is
+        // not measured here (the tests and pendular verify probe other gaps).
         if (pr.at_node && jj % 2 == 0) continue;
         const double u = 0.5 * jj / (points_ - 1);
         const double gap = u_gap(pr.source_pair.rupture_distance, u);
@@ -263,6 +264,8 @@ void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& r
   if (!(radii.min > 0.0) || !(radii.max >= radii.min) || !std::isfinite(radii.max))
     throw BridgeError("tabulated: the scene's radius range must be positive, finite and ordered");
   source_->prepare(c, radii);
+  probes_.clear();  // a second prepare() (other conditions) must not reuse the last one's
+  probes_n_r_ = probes_points_ = -1;
   r_min_ = radii.min;
   r_max_ = radii.max;
   const bool single = !(r_max_ > r_min_ * (1 + 1e-12));
@@ -408,17 +411,8 @@ void series_batch(const BridgePair* const* pairs, const double* gaps, double* ou
       const double gap = std::max(gaps[b + k], 0.0);
       u[k] = gap > p.rupture_distance ? -1.0 : std::sqrt(std::max(0.0, 1.0 - gap / p.rupture_distance));
     }
-    for (int k = 0; k < m; ++k) {
-      const double* c = pairs[b + k]->series;
-      const double x2 = 4.0 * u[k] - 2.0;
-      double b1 = 0.0, b2 = 0.0;
-      for (int q = N - 1; q >= 1; --q) {
-        const double b0 = x2 * b1 - b2 + c[q];
-        b2 = b1;
-        b1 = b0;
-      }
-      out[b + k] = u[k] < 0.0 ? 0.0 : 0.5 * x2 * b1 - b2 + c[0];
-    }
+    for (int k = 0; k < m; ++k)
+      out[b + k] = u[k] < 0.0 ? 0.0 : numerics::chebyshev_value<N>(pairs[b + k]->series, N, u[k]);
   }
 }
 }  // namespace

@@ -187,18 +187,15 @@ BridgeState ToroidalBridge::evaluate(const BridgePair& p, double gap) const {
       return toroidal_gap(ra, rb, beta, c_.contact_angle, s_over_t_);
     };
     double beta = 0.0;
-    if (p.series_terms > 0 && gap < p.rupture_distance && solve_from_series(p, ra, rb, gap, beta, evals)) {
-      s = state_at(ra, rb, beta, gap, c_.contact_angle);
-      s.iterations = evals;
-      if (!effective_rule_ && p.r1 > p.r2) std::swap(s.filling_angle_1, s.filling_angle_2);
-      return s;
+    if (!(p.series_terms > 0 && gap < p.rupture_distance && solve_from_series(p, ra, rb, gap, beta, evals))) {
+      const auto root = solve_on_branch(g, br, gap, rel_tol_, static_cast<int>(max_iterations_));
+      if (!root.converged)
+        throw BridgeError("the toroidal bridge's root finder did not converge in max_iterations = " +
+                          std::to_string(max_iterations_) + " at gap " + num(gap) +
+                          " m; allowed: a larger max_iterations");
+      beta = root.x;
     }
-    const auto root = solve_on_branch(g, br, gap, rel_tol_, static_cast<int>(max_iterations_));
-    s = state_at(ra, rb, root.x, gap, c_.contact_angle);
-    if (!root.converged)
-      throw BridgeError("the toroidal bridge's root finder did not converge in max_iterations = " +
-                        std::to_string(max_iterations_) + " at gap " + num(gap) +
-                        " m; allowed: a larger max_iterations");
+    s = state_at(ra, rb, beta, gap, c_.contact_angle);
     s.iterations = evals;
   }
   // Report filling angles in the caller's order (sphere 1 = r1).

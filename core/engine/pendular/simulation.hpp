@@ -136,6 +136,8 @@ class Simulation {
   // update_history: advance the tangential springs (a real step) or work on copies.
   void compute_forces(bool update_history);
   void compute_pair_constants(size_t entry, int i, int j);
+  // Entry e's bridge pair and its rupture distance (the two arrays kept together).
+  void compute_bridge_pair(size_t e, int i, int j);
   void compute_wall_constants();
   void check_health() const;
 

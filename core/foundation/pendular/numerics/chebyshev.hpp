@@ -48,11 +48,15 @@ class ChebyshevFit {
   std::vector<double> nodes_;
 };
 
-// The series at u in [0, 1] (Clenshaw).
+// The series at u in [0, 1] (Clenshaw). N > 0: the term count known at compile time
+// (the recurrence unrolled, for per-step loops); the same arithmetic either way, so
+// both give the same value bit for bit.
+template <int N = 0>
 inline double chebyshev_value(const double* c, int n, double u) {
+  const int terms = N > 0 ? N : n;
   const double x = 2.0 * u - 1.0, x2 = 2.0 * x;
   double b1 = 0.0, b2 = 0.0;
-  for (int m = n - 1; m >= 1; --m) {
+  for (int m = terms - 1; m >= 1; --m) {
     const double b0 = x2 * b1 - b2 + c[m];
     b2 = b1;
     b1 = b0;
@@ -60,16 +64,17 @@ inline double chebyshev_value(const double* c, int n, double u) {
   return x * b1 - b2 + c[0];
 }
 
-// The series' derivative d/du at u in [0, 1]: coefficients of the derivative by the
-// standard recurrence (at most 64 terms), then Clenshaw; the chain rule dx/du = 2.
+// The series' derivative d/du at u in [0, 1]: T_m'(x) = m U_{m-1}(x), summed by
+// Clenshaw's recurrence for the U polynomials (whose sum is b_0), times dx/du = 2.
 inline double chebyshev_derivative(const double* c, int n, double u) {
-  if (n <= 1) return 0.0;
-  double d[64] = {};
-  const int m = n < 64 ? n : 64;
-  // d_{k-1} = d_{k+1} + 2 k c_k, from the top down; d_0 is halved (T_0's weight).
-  for (int k = m - 1; k >= 1; --k) d[k - 1] = (k + 1 < m ? d[k + 1] : 0.0) + 2.0 * k * c[k];
-  d[0] *= 0.5;
-  return 2.0 * chebyshev_value(d, m - 1, u);
+  const double x2 = 2.0 * (2.0 * u - 1.0);
+  double b1 = 0.0, b2 = 0.0;
+  for (int k = n - 2; k >= 0; --k) {
+    const double b0 = x2 * b1 - b2 + (k + 1) * c[k + 1];
+    b2 = b1;
+    b1 = b0;
+  }
+  return 2.0 * b1;
 }
 
 }  // namespace pendular::numerics
