@@ -13,6 +13,7 @@
 #include <random>
 #include <sstream>
 
+#include "file_helpers.hpp"
 #include "pendular/error.hpp"
 #include "pendular/lammps_data.hpp"
 
@@ -32,12 +33,7 @@ std::string write(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
 template <class E = InputError>
 std::string error_of(const std::function<void()>& f) {

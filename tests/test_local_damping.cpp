@@ -16,6 +16,7 @@
 
 #include "anchor.hpp"
 #include "cli_runner.hpp"
+#include "file_helpers.hpp"
 #include "pendular/error.hpp"
 #include "pendular/integrator.hpp"
 #include "pendular/parameters.hpp"
@@ -149,15 +150,10 @@ std::string scene(const std::string& first_stage_extra, const std::string& shear
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return (dir / name).string();
+  return test_support::write_file_in(dir, name, text);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using test_support::slurp;
 
 }  // namespace
 

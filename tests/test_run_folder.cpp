@@ -18,6 +18,7 @@
 #include "cli_runner.hpp"
 #include <nlohmann/json.hpp>
 
+#include "file_helpers.hpp"
 #include "pendular/checkpoint.hpp"
 #include "pendular/output_directory.hpp"
 
@@ -41,17 +42,10 @@ std::string tiny(long relax_steps = 500) {
 }
 
 std::string config(const std::string& name, const std::string& text) {
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return (dir / name).string();
+  return test_support::write_file_in(dir, name, text);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 // Built by append: g++ 12 warns falsely (-Wrestrict) on "'" + s + "'" here.
 std::string q(const fs::path& p) {

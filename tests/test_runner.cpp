@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "anchor.hpp"
+#include "file_helpers.hpp"
 #include "pendular/error.hpp"
 #include "pendular/runner.hpp"
 #include "pendular/sample_schedule.hpp"
@@ -38,17 +39,10 @@ std::string scene(const std::string& bridge) {
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return (dir / name).string();
+  return test_support::write_file_in(dir, name, text);
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 std::vector<std::vector<std::string>> csv(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "file_helpers.hpp"
 #include "pendular/error.hpp"
 #include "pendular/study_collation.hpp"
 #include "pendular/study_file.hpp"
@@ -19,9 +20,7 @@ const fs::path dir = fs::temp_directory_path() / ("pendular_study_test_" + std::
 const std::string tiny = (fs::path(PENDULAR_SOURCE_DIR) / "tests" / "data" / "study" / "tiny.yaml").string();
 
 std::string write(const std::string& name, const std::string& text) {
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return (dir / name).string();
+  return test_support::write_file_in(dir, name, text);
 }
 
 std::string error_of(const std::string& text) {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "file_helpers.hpp"
 #include "pendular/study_file.hpp"
 
 using test_support::run_pendular;
@@ -21,12 +22,7 @@ namespace {
 const fs::path data = fs::path(PENDULAR_SOURCE_DIR) / "tests" / "data" / "study";
 const fs::path tmp = fs::temp_directory_path() / ("pendular_study_cli_" + std::to_string(::getpid()));
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 // study.csv as rows of cells by column name (no quoted commas in these tests' values).
 std::vector<std::map<std::string, std::string>> table(const fs::path& csv) {

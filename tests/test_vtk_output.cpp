@@ -16,6 +16,7 @@
 #pragma GCC diagnostic pop
 #include <sstream>
 
+#include "file_helpers.hpp"
 #include "pendular/vtk_output.hpp"
 #include "sim_helpers.hpp"
 
@@ -33,12 +34,7 @@ fs::path scratch_dir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::slurp;
 
 std::string attribute(const std::string& tag, const std::string& name) {
   const std::regex re(name + "=\"([^\"]*)\"");
