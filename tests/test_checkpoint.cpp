@@ -165,6 +165,7 @@ TEST(Checkpoint, RoundTripIsBitExactForEveryField) {
   // Version 3: the run's cost so far.
   a.elapsed_wall_s = 1.0 / 7.0;
   a.elapsed_cpu_s = 1234.5678901234567;
+  a.force_split = {0, 7, 13, 27};  // version 4
   write_checkpoint((dir / "state.ckpt").string(), a);
   EXPECT_FALSE(fs::exists(dir / "state.ckpt.tmp"));
   EXPECT_FALSE(fs::exists(dir / ("state.ckpt.tmp." + std::to_string(::getpid()))));
@@ -232,6 +233,7 @@ TEST(Checkpoint, RoundTripIsBitExactForEveryField) {
   EXPECT_EQ(a.stage_ends_json, b.stage_ends_json);
   EXPECT_EQ(bits(a.elapsed_wall_s), bits(b.elapsed_wall_s));
   EXPECT_EQ(bits(a.elapsed_cpu_s), bits(b.elapsed_cpu_s));
+  EXPECT_EQ(a.force_split, b.force_split);
   EXPECT_EQ(b.format_version, kCheckpointFormatVersion);
   fs::remove_all(dir);
 }
@@ -314,7 +316,9 @@ TEST(Checkpoint, AVersionTwoFileIsReadWithItsElapsedTimesUnknown) {
   std::string bytes = read_bytes(dir / "v3.ckpt");
   // Header: magic (8) | u32 version | u32 0 | u64 payload bytes | u32 CRC | u32 0.
   const size_t header = 8 + 4 + 4 + 8 + 4 + 4;
-  std::string payload = bytes.substr(header, bytes.size() - header - 16);  // less the two doubles
+  // Less what versions 3 and 4 added: the two elapsed times and the thread split.
+  const size_t tail = 16 + 8 + 8 * a.force_split.size();
+  std::string payload = bytes.substr(header, bytes.size() - header - tail);
   std::string v2 = bytes.substr(0, header) + payload;
   put_u32(v2, 8, 2);
   put_u64(v2, 16, payload.size());
@@ -332,7 +336,7 @@ TEST(Checkpoint, AVersionTwoFileIsReadWithItsElapsedTimesUnknown) {
   write_bytes(dir / "v1.ckpt", v1);
   const std::string m = refusal(dir / "v1.ckpt");
   EXPECT_NE(m.find("format version 1;"), std::string::npos) << m;
-  EXPECT_NE(m.find("versions 2 to 3"), std::string::npos) << m;
+  EXPECT_NE(m.find("versions 2 to 4"), std::string::npos) << m;
   fs::remove_all(dir);
 }
 
@@ -403,6 +407,14 @@ TEST_P(ResumeIsBitwise, ARestoredRunContinuesExactlyLikeTheUninterruptedOne) {
   auto b = make_wet(threads, wall_friction, bridge);
   b->run(1200);
   Checkpoint cp = capture_checkpoint(*b);
+  // The engine re-sorted its particles at step 1000 (SimulationOptions::resort_interval):
+  // the checkpoint holds them in another order than the scene it is restored into, and
+  // the restored run re-sorts at the uninterrupted run's steps (2000).
+  EXPECT_EQ(b->resorts(), 1);
+  const Particles fresh = wet_cluster(11);
+  long reordered = 0;
+  for (size_t i = 0; i < fresh.size(); ++i) reordered += fresh.id[i] != cp.particles.id[i];
+  EXPECT_GT(reordered, 5);
   // The scene must exercise what a checkpoint has to carry: touching pairs with
   // tangential springs, bridges, wall contacts.
   long springs = 0, wall_springs = 0;
@@ -430,6 +442,8 @@ TEST_P(ResumeIsBitwise, ARestoredRunContinuesExactlyLikeTheUninterruptedOne) {
   EXPECT_EQ(bits(c->time()), bits(a->time()));
   // Rebuilds happened after the restore, at other steps than in the uninterrupted run.
   EXPECT_GT(c->neighbor_list().builds(), 3);
+  EXPECT_EQ(a->resorts(), 2);
+  EXPECT_EQ(c->resorts(), 1);
   expect_same_particles(a->particles(), c->particles());
   for (int w = 0; w < 6; ++w) {
     EXPECT_EQ(bits(a->walls().walls[w].position), bits(c->walls().walls[w].position)) << w;

@@ -108,7 +108,7 @@ TEST(SceneBuilder, BridgesActWhileTheRadiiGrowFromTheInitialScale) {
   auto s = build_scene(SceneFile::load(path), run_sections());
   ASSERT_TRUE(s.simulation->wet());
   // Every pair the stage meets, from the smallest reduced radius to the largest full one.
-  const auto& fr = s.full_radius;
+  const auto& fr = s.simulation->particles().full_radius;
   const double r_lo = 0.6 * *std::min_element(fr.begin(), fr.end()), r_hi = *std::max_element(fr.begin(), fr.end());
   EXPECT_NO_THROW(s.simulation->bridge_model()->pair(r_lo, r_lo));
   EXPECT_NO_THROW(s.simulation->bridge_model()->pair(r_hi, r_hi));

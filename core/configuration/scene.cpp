@@ -48,7 +48,14 @@ std::vector<ParameterSpec> time_step_parameters() {
 
 std::vector<ParameterSpec> neighbor_parameters() {
   return {ParameterSpec::real("skin", "m").defaults_to(0.0).at_least(0).at_most(10).described(
-      "Verlet skin; 0: 0.1 x the mean particle diameter")};
+              "Verlet skin; 0: 0.1 x the mean particle diameter"),
+          ParameterSpec::integer("resort_interval")
+              .defaults_to(1000.0)
+              .at_least(0)
+              .at_most(1e12)
+              .described("steps between re-sorts of the particles along a space-filling curve (with a neighbour "
+                         "rebuild), so that neighbours in space stay neighbours in memory as the sample deforms; "
+                         "0: never")};
 }
 
 // Overlaps in a data file: Hertz-Mindlin is a law for overlaps of a few per cent of
@@ -185,7 +192,9 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
       df.lo[a] = g.lo[a];
       df.hi[a] = g.hi[a];
     }
-    out.full_radius = std::move(g.full_radius);
+    // The drawn (full-size) radii, which radius expansion grows to: they travel with
+    // their particles (Particles::full_radius).
+    df.particles.full_radius = std::move(g.full_radius);
     // The bridge model is prepared for every radius a stage meets: radius expansion
     // grows the radii from initial_scale x full size (and may act with bridges).
     bridge_radii = {0.5 * gp.real("initial_scale") * gp.real("diameter_min"), 0.5 * gp.real("diameter_max")};
@@ -215,12 +224,7 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   // Memory order along a space-filling curve (ids are kept; outputs are by id).
   {
     const std::vector<size_t> order = spatial_order(df.particles);
-    df.particles.permute(order);
-    if (!out.full_radius.empty()) {
-      std::vector<double> fr(order.size());
-      for (size_t k = 0; k < order.size(); ++k) fr[k] = out.full_radius[order[k]];
-      out.full_radius.swap(fr);
-    }
+    df.particles.permute(order);  // full_radius with them
   }
 
   SimulationModels models;
@@ -249,8 +253,8 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   // grown from smaller radii, whose own Rayleigh step must not be exceeded either.
   double r_min = 1e300, r_now = 1e300;
   for (double r : df.particles.radius) r_now = std::min(r_now, r);
-  for (double r : out.full_radius) r_min = std::min(r_min, r);
-  if (out.full_radius.empty()) r_min = r_now;
+  for (double r : df.particles.full_radius) r_min = std::min(r_min, r);
+  if (df.particles.full_radius.empty()) r_min = r_now;
   out.rayleigh_time_step = rayleigh_time_step(material, r_min);
   // Every input is finite and in its physical range; a Rayleigh step that is not a
   // positive finite number would still be a bug of ours, named as such.
@@ -288,8 +292,9 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   SimulationOptions opt;
   opt.time_step = dt;
   opt.skin = np.real("skin");
+  opt.resort_interval = static_cast<long>(np.integer("resort_interval"));
   opt.bridge_radii = bridge_radii;
-  opt.bridges_initially_active = out.full_radius.empty();
+  opt.bridges_initially_active = df.particles.full_radius.empty();
   if (f.has("threads")) {
     const auto spec = scene_section_tables().back().parameters.front();
     const YAML::Node t = f.section("threads");

@@ -9,7 +9,9 @@
 
 namespace pendular {
 
-bool NeighborList::needs_rebuild(const Particles& p) const {
+bool NeighborList::needs_rebuild(const Particles& p) const { return moved_beyond_skin(p, 0, p.size()); }
+
+bool NeighborList::moved_beyond_skin(const Particles& p, size_t begin, size_t end) const {
   if (reference_.size() != p.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
   const double* x = p.position.x.data();
@@ -18,13 +20,74 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
   const double* rx = reference_.x.data();
   const double* ry = reference_.y.data();
   const double* rz = reference_.z.data();
-  const size_t n = p.size();
   bool any = false;
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = begin; i < end; ++i) {
     const double dx = x[i] - rx[i], dy = y[i] - ry[i], dz = z[i] - rz[i];
     any |= dx * dx + dy * dy + dz * dz > limit2;
   }
   return any;
+}
+
+NeighborList::Renumbering NeighborList::renumber(const std::vector<int>& new_index) {
+  Renumbering r;
+  const size_t n = rows();
+  if (n == 0 || new_index.size() != n) return r;
+  // Counting sort of the entries by their new lower index, then each row by its new
+  // higher index: the rows come out sorted, as build() merges them.
+  std::vector<std::int64_t> count(n + 1, 0);
+  for (size_t i = 0; i < n; ++i)
+    for (std::int64_t e = offsets_[i]; e < offsets_[i + 1]; ++e)
+      ++count[static_cast<size_t>(std::min(new_index[i], new_index[neighbors_[e]])) + 1];
+  for (size_t i = 0; i < n; ++i) count[i + 1] += count[i];
+  const size_t m = neighbors_.size();
+  std::vector<int> nb(m);
+  r.from.assign(m, -1);
+  r.flipped.assign(m, 0);
+  {
+    std::vector<std::int64_t> fill(count.begin(), count.end() - 1);
+    for (size_t i = 0; i < n; ++i)
+      for (std::int64_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
+        const int a = new_index[i], b = new_index[neighbors_[e]];
+        const std::int64_t k = fill[static_cast<size_t>(std::min(a, b))]++;
+        nb[k] = std::max(a, b);
+        r.from[k] = e;
+        r.flipped[k] = a > b;
+      }
+  }
+  std::vector<std::int64_t> idx;
+  for (size_t i = 0; i < n; ++i) {
+    const std::int64_t b = count[i], e = count[i + 1];
+    if (e - b < 2) continue;
+    idx.resize(static_cast<size_t>(e - b));
+    for (std::int64_t k = b; k < e; ++k) idx[k - b] = k;
+    std::sort(idx.begin(), idx.end(), [&](std::int64_t u, std::int64_t v) { return nb[u] < nb[v]; });
+    std::vector<int> row_nb(idx.size());
+    std::vector<std::int64_t> row_from(idx.size());
+    std::vector<unsigned char> row_flip(idx.size());
+    for (size_t k = 0; k < idx.size(); ++k) {
+      row_nb[k] = nb[idx[k]];
+      row_from[k] = r.from[idx[k]];
+      row_flip[k] = r.flipped[idx[k]];
+    }
+    std::copy(row_nb.begin(), row_nb.end(), nb.begin() + b);
+    std::copy(row_from.begin(), row_from.end(), r.from.begin() + b);
+    std::copy(row_flip.begin(), row_flip.end(), r.flipped.begin() + b);
+  }
+  offsets_ = std::move(count);
+  neighbors_ = std::move(nb);
+  // The reference positions follow their particles (the skin test stays as it was).
+  if (reference_.size() == n) {
+    Vec3Array ref;
+    ref.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      const size_t k = static_cast<size_t>(new_index[i]);
+      ref.x[k] = reference_.x[i];
+      ref.y[k] = reference_.y[i];
+      ref.z[k] = reference_.z[i];
+    }
+    reference_ = std::move(ref);
+  }
+  return r;
 }
 
 std::optional<size_t> first_non_finite(const Particles& p) {

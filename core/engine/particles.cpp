@@ -81,6 +81,7 @@ void Particles::permute(const std::vector<size_t>& order) {
   apply(inv_inertia, order);
   apply(id, order);
   apply(type, order);
+  if (!full_radius.empty()) apply(full_radius, order);
 }
 
 std::vector<size_t> spatial_order(const Particles& p) {

@@ -24,6 +24,20 @@ inline void cross(const double a[3], const double b[3], double out[3]) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+// Part t of n items split into `parts` contiguous, nearly equal ranges [b, e).
+inline void even_range(size_t n, int parts, int t, size_t& b, size_t& e) {
+  b = n * static_cast<size_t>(t) / static_cast<size_t>(parts);
+  e = n * static_cast<size_t>(t + 1) / static_cast<size_t>(parts);
+}
+
+#ifdef _OPENMP
+inline int thread_index() { return omp_get_thread_num(); }
+inline int team_size() { return omp_get_num_threads(); }
+#else
+inline int thread_index() { return 0; }
+inline int team_size() { return 1; }
+#endif
+
 constexpr int kBuf = 6;  // fx fy fz tx ty tz per particle in the thread buffers
 
 // Pairs per chunk: enough to amortise the laws' one virtual call per chunk, few
@@ -55,6 +69,7 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
       capillary_(capillary),
       dt_(options.time_step),
       health_interval_(std::max(1, options.health_interval)),
+      resort_interval_(std::max(0L, options.resort_interval)),
       bridges_active_(options.bridges_initially_active),
       wall_friction_(options.wall_friction) {
   for (int c = 0; c < 3; ++c) gravity_[c] = options.gravity[c];
@@ -100,6 +115,7 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
     wall_touching_.assign(p_.size() * 6, 0);
   }
   rebuild_neighbors();
+  balance_threads();
 }
 
 void Simulation::compute_wall_constants() {
@@ -156,6 +172,118 @@ void Simulation::rebuild_neighbors() {
   history_ = std::move(hist);
   touching_ = std::move(touch);
   compute_wall_constants();
+  update_part_reach();
+}
+
+void Simulation::balance_threads() {
+  const auto& off = nlist_.offsets();
+  // Each thread's share of the force loop: equal sums of the rows' estimated costs, so
+  // that no thread waits long at the barrier. In units of one entry's distance test: a
+  // row's own cost (its wall tests) 4, a touching pair (the contact law, the scatter)
+  // 8 more. The weights are the state's, not timings, so that the split, and with it
+  // the results, stay reproducible.
+  constexpr std::int64_t kRowCost = 4, kContactCost = 8;
+  const size_t np = p_.size();
+  std::vector<std::int64_t> cost(np + 1, 0);
+  for (size_t i = 0; i < np; ++i) {
+    std::int64_t c = kRowCost + (off[i + 1] - off[i]);
+    for (std::int64_t e = off[i]; e < off[i + 1]; ++e) c += kContactCost * touching_[e];
+    cost[i + 1] = cost[i] + c;
+  }
+  force_split_.assign(static_cast<size_t>(threads_) + 1, np);
+  force_split_[0] = 0;
+  for (int t = 1; t < threads_; ++t) {
+    const std::int64_t target = cost[np] * t / threads_;
+    force_split_[t] = static_cast<size_t>(std::lower_bound(cost.begin(), cost.end(), target) - cost.begin());
+  }
+  update_part_reach();
+}
+
+bool Simulation::adopt_force_split(const std::vector<size_t>& split) {
+  bool fits = split.size() == static_cast<size_t>(threads_) + 1 && split.front() == 0 && split.back() == p_.size();
+  for (size_t t = 1; fits && t < split.size(); ++t) fits = split[t - 1] <= split[t];
+  if (!fits) return false;
+  force_split_ = split;
+  update_part_reach();
+  return true;
+}
+
+void Simulation::update_part_reach() {
+  // The particles each part's pairs reach: its own rows and their highest neighbour.
+  // Only that range of its buffer is zeroed and summed (the rest stays zero).
+  if (force_split_.size() != static_cast<size_t>(threads_) + 1 || force_split_.back() != p_.size()) {
+    // No split yet (the first build) or one of another particle count: an even one.
+    force_split_.resize(static_cast<size_t>(threads_) + 1);
+    for (int t = 0; t <= threads_; ++t) force_split_[t] = p_.size() * static_cast<size_t>(t) / threads_;
+  }
+  const auto& off = nlist_.offsets();
+  const auto& nb = nlist_.neighbors();
+  part_reach_.assign(static_cast<size_t>(threads_), 0);
+  for (int t = 0; t < threads_; ++t) {
+    size_t hi = force_split_[t + 1];
+    for (size_t i = force_split_[t]; i < force_split_[t + 1]; ++i)
+      if (off[i + 1] > off[i]) hi = std::max(hi, static_cast<size_t>(nb[off[i + 1] - 1]) + 1);
+    part_reach_[t] = hi;
+  }
+}
+
+void Simulation::resort_particles() {
+  ++resorts_;
+  const size_t n = p_.size();
+  const std::vector<size_t> order = spatial_order(p_);
+  bool same = true;
+  for (size_t k = 0; k < n && same; ++k) same = order[k] == k;
+  if (same) return;
+  std::vector<int> new_index(n);
+  for (size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<int>(k);
+  p_.permute(order);
+  const size_t h = static_cast<size_t>(history_size_);
+  if (!wall_touching_.empty()) {
+    // Frictional walls: six histories per particle move with it.
+    std::vector<double> wh(wall_history_.size());
+    std::vector<unsigned char> wt(wall_touching_.size());
+    for (size_t k = 0; k < n; ++k) {
+      const size_t o = order[k];
+      std::copy_n(&wall_touching_[o * 6], 6, &wt[k * 6]);
+      std::copy_n(wall_history_.begin() + static_cast<std::ptrdiff_t>(o * 6 * h), 6 * h,
+                  wh.begin() + static_cast<std::ptrdiff_t>(k * 6 * h));
+    }
+    wall_history_.swap(wh);
+    wall_touching_.swap(wt);
+  }
+  // Per-pair state follows the renumbered list. A pair whose order flipped (the old i
+  // is now the higher index) has its constants written again for the new order and
+  // its history negated: history is stored for (lower, higher) index as the tangential
+  // spring of the lower relative to the higher (as checkpoints store it by id).
+  const NeighborList::Renumbering r = nlist_.renumber(new_index);
+  const size_t m = r.from.size();
+  const size_t cs = static_cast<size_t>(constants_size_);
+  std::vector<double> cc(m * cs), hist(m * h);
+  std::vector<unsigned char> touch(m);
+  std::vector<BridgePair> bp(bridge_pairs_.empty() ? 0 : m);
+  std::vector<double> br(bridge_rupture_.empty() ? 0 : m);
+  const auto& off = nlist_.offsets();
+  const auto& nb = nlist_.neighbors();
+  for (size_t i = 0; i < n; ++i) {
+    for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
+      const size_t o = static_cast<size_t>(r.from[e]);
+      const bool flip = r.flipped[e];
+      const size_t ue = static_cast<size_t>(e);
+      if (flip)
+        models_.contact->write_pair_constants(p_.radius[i], p_.radius[nb[e]], p_.mass[i], p_.mass[nb[e]], &cc[ue * cs]);
+      else
+        std::copy_n(&contact_constants_[o * cs], cs, &cc[ue * cs]);
+      for (size_t k = 0; k < h; ++k) hist[ue * h + k] = flip ? -history_[o * h + k] : history_[o * h + k];
+      touch[ue] = touching_[o];
+      if (!bp.empty()) bp[ue] = bridge_pairs_[o];
+      if (!br.empty()) br[ue] = bridge_rupture_[o];
+    }
+  }
+  contact_constants_.swap(cc);
+  history_.swap(hist);
+  touching_.swap(touch);
+  bridge_pairs_.swap(bp);
+  bridge_rupture_.swap(br);
 }
 
 void Simulation::set_material(const Material& m) {
@@ -179,6 +307,7 @@ void Simulation::refresh_particles() {
   for (size_t i = 0; i + 1 < off.size(); ++i)
     for (std::int64_t e = off[i]; e < off[i + 1]; ++e) compute_pair_constants(e, static_cast<int>(i), nb[e]);
   rebuild_neighbors();
+  balance_threads();
   forces_valid_ = false;
 }
 
@@ -193,7 +322,7 @@ void Simulation::set_bridges_active(bool active) {
   bridges_active_ = active;
 }
 
-void Simulation::compute_forces(bool update_history) {
+void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   const size_t n = p_.size();
   const int h = history_size_;
   const int cs = constants_size_;
@@ -231,21 +360,20 @@ void Simulation::compute_forces(bool update_history) {
 
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
   std::vector<StepCounts> thread_counts(threads_);
-  std::vector<std::exception_ptr> thread_errors(threads_);
+  std::vector<std::exception_ptr> thread_errors(threads_), kick_errors(kick ? threads_ : 0);
   std::vector<std::array<double, 18>> thread_wall(threads_);  // 6 walls x 3 force components
 
+  // The work is split into threads_ parts, each with its own buffer, counts and
+  // records, summed in part order: a team smaller than asked for (OpenMP may give
+  // one) takes several parts per thread and gives the same sums.
 #pragma omp parallel num_threads(threads_)
   {
-#ifdef _OPENMP
-    const int tid = omp_get_thread_num();
-#else
-    const int tid = 0;
-#endif
-    double* buf = buffers_[tid].data();
-    std::fill(buf, buf + n * kBuf, 0.0);
+    const int tid = thread_index(), team = team_size();
+    int part = tid;
+    double* buf = nullptr;
     StepCounts cnt;
     std::array<double, 18> wall_f{};
-    std::vector<Interaction>* rec = records ? &thread_records[tid] : nullptr;
+    std::vector<Interaction>* rec = nullptr;
     auto chunk_ptr = std::make_unique<PairChunk>();
     PairChunk& ch = *chunk_ptr;
     // Contacts whose history is not advanced (diagnostic evaluations, smooth walls)
@@ -396,20 +524,25 @@ void Simulation::compute_forces(bool update_history) {
     // out of the parallel region (std::terminate): the thread keeps its first failure,
     // drops the chunk, and the step ends with that error, in thread order.
     auto flush = [&]() {
-      if (thread_errors[tid]) {
+      if (thread_errors[part]) {
         ch.size = ch.nc = ch.nb = 0;
         return;
       }
       try {
         flush_chunk();
       } catch (...) {
-        thread_errors[tid] = std::current_exception();
+        thread_errors[part] = std::current_exception();
         ch.size = ch.nc = ch.nb = 0;
       }
     };
 
-#pragma omp for schedule(static)
-    for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+    for (part = tid; part < threads_; part += team) {
+    buf = buffers_[part].data();
+    std::fill(buf + force_split_[part] * kBuf, buf + part_reach_[part] * kBuf, 0.0);
+    cnt = StepCounts{};
+    wall_f = {};
+    rec = records ? &thread_records[part] : nullptr;
+    for (size_t ii = force_split_[part]; ii < force_split_[part + 1]; ++ii) {
       const int i = static_cast<int>(ii);
       const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
       for (std::int64_t e = offsets[i], e_end = offsets[i + 1]; e < e_end; ++e) {
@@ -479,15 +612,23 @@ void Simulation::compute_forces(bool update_history) {
       }
     }
     flush();
-    thread_counts[tid] = cnt;
-    thread_wall[tid] = wall_f;
+    thread_counts[part] = cnt;
+    thread_wall[part] = wall_f;
+    }
 
-    // Deterministic reduction: each particle sums the thread buffers in thread order.
+    // Deterministic reduction: each particle sums the part buffers in part order; then
+    // (a particle_local integrator) the second half kick of the same particles, while
+    // their forces are in cache.
 #pragma omp barrier
-#pragma omp for schedule(static)
-    for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+    bool failed = false;
+    for (const auto& e : thread_errors) failed = failed || e;
+    for (part = tid; part < threads_; part += team) {
+    size_t lo = 0, hi = 0;
+    even_range(n, threads_, part, lo, hi);
+    for (size_t ii = lo; ii < hi; ++ii) {
       double s[kBuf] = {0, 0, 0, 0, 0, 0};
       for (int t = 0; t < threads_; ++t) {
+        if (ii < force_split_[t] || ii >= part_reach_[t]) continue;  // a range part t's pairs never touch
         const double* b = buffers_[t].data() + ii * kBuf;
         for (int c = 0; c < kBuf; ++c) s[c] += b[c];
       }
@@ -499,9 +640,19 @@ void Simulation::compute_forces(bool update_history) {
       p_.torque.y[ii] = s[4];
       p_.torque.z[ii] = s[5];
     }
+    if (kick && !failed) {
+      try {
+        kick->second_half(p_, dt, lo, hi);
+      } catch (...) {
+        kick_errors[part] = std::current_exception();
+      }
+    }
+    }
   }
 
   for (const auto& e : thread_errors)
+    if (e) std::rethrow_exception(e);
+  for (const auto& e : kick_errors)
     if (e) std::rethrow_exception(e);
   counts_ = StepCounts{};
   for (auto& w : walls_.walls) w.force[0] = w.force[1] = w.force[2] = 0.0;
@@ -542,6 +693,10 @@ void Simulation::step() {
     want_interactions_ = want;
   }
   const Integrator& integrator = this->integrator();
+  // The re-sort falls on fixed steps (not on the skin's rebuilds), so that a run
+  // resumed from a checkpoint re-sorts at the same steps as the uninterrupted run and
+  // sums its forces in the same order: bit for bit.
+  const bool resort_due = resort_interval_ > 0 && step_ > 0 && step_ % resort_interval_ == 0;
   if (integrator.whole_step()) {
     if (integrator.frictionless_only() && (material_.friction > 0.0 || wall_friction_ > 0.0)) {
       std::ostringstream os;
@@ -563,18 +718,53 @@ void Simulation::step() {
     integrator.advance(p_, dt_, field);
     want_interactions_ = want;
     walls_.advance(dt_);
-    if (nlist_.needs_rebuild(p_)) rebuild_neighbors();
+    update_neighbors(resort_due, nlist_.needs_rebuild(p_));
     compute_forces(true);  // the step's end: history advanced once, records if asked
+  } else if (integrator.particle_local()) {
+    // One parallel pass for the first half step and the skin test of each thread's
+    // particles; the second half kick is part of the force pass.
+    const size_t n = p_.size();
+    std::vector<std::exception_ptr> errors(threads_);
+    int moved = 0;
+#pragma omp parallel num_threads(threads_) reduction(| : moved)
+    {
+      const int tid = thread_index(), team = team_size();
+      for (int part = tid; part < threads_; part += team) {
+        size_t lo = 0, hi = 0;
+        even_range(n, threads_, part, lo, hi);
+        try {
+          integrator.first_half(p_, dt_, lo, hi);
+          if (!resort_due) moved |= nlist_.moved_beyond_skin(p_, lo, hi) ? 1 : 0;
+        } catch (...) {
+          errors[part] = std::current_exception();
+        }
+      }
+    }
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+    walls_.advance(dt_);
+    update_neighbors(resort_due, moved != 0);
+    compute_forces(true, &integrator);
   } else {
     integrator.first_half(p_, dt_);
     walls_.advance(dt_);
-    if (nlist_.needs_rebuild(p_)) rebuild_neighbors();
+    update_neighbors(resort_due, nlist_.needs_rebuild(p_));
     compute_forces(true);
     integrator.second_half(p_, dt_);
   }
   time_ += dt_;
   ++step_;
   if (step_ % health_interval_ == 0) check_health();
+}
+
+void Simulation::update_neighbors(bool resort, bool moved) {
+  if (resort) {
+    resort_particles();
+    rebuild_neighbors();
+    balance_threads();
+  } else if (moved) {
+    rebuild_neighbors();
+  }
 }
 
 void Simulation::run(long steps) {

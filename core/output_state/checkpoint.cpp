@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <unordered_map>
+#include <vector>
 
 #include "pendular/atomic_file.hpp"
 #include "pendular/error.hpp"
@@ -113,7 +115,9 @@ class Reader {
 
 // A new field in these types must be added to the payload (and the format version
 // bumped); these fail the build until it is.
-static_assert(sizeof(Particles) == 22 * sizeof(std::vector<double>), "checkpoint: Particles changed");
+// Particles::full_radius (the 23rd array) is not in the payload: the scene has it, and
+// restore_checkpoint keeps the scene's.
+static_assert(sizeof(Particles) == 23 * sizeof(std::vector<double>), "checkpoint: Particles changed");
 static_assert(sizeof(Material) == 5 * sizeof(double), "checkpoint: Material changed");
 static_assert(sizeof(Wall) == 2 * sizeof(int) + 5 * sizeof(double), "checkpoint: Wall changed");
 static_assert(sizeof(StateMeasures) == 14 * sizeof(double) + 2 * sizeof(long), "checkpoint: StateMeasures changed");
@@ -202,6 +206,9 @@ std::string encode_payload(const Checkpoint& cp) {
   // Version 3: the run's cost so far.
   w.f64(cp.elapsed_wall_s);
   w.f64(cp.elapsed_cpu_s);
+  // Version 4: the thread split.
+  w.u64(cp.force_split.size());
+  for (std::uint64_t v : cp.force_split) w.u64(v);
   return std::move(w.bytes());
 }
 
@@ -274,6 +281,12 @@ Checkpoint decode_payload(Reader& r, std::uint32_t version) {
     cp.elapsed_cpu_s = r.f64();
   } else {
     cp.elapsed_wall_s = cp.elapsed_cpu_s = -1.0;  // unknown
+  }
+  if (version >= 4) {
+    const std::uint64_t ns = r.u64();
+    r.need_items(ns, 8);
+    cp.force_split.resize(static_cast<size_t>(ns));
+    for (std::uint64_t& v : cp.force_split) v = r.u64();
   }
   return cp;
 }
@@ -376,6 +389,7 @@ Checkpoint capture_checkpoint(const Simulation& sim) {
   cp.step = sim.step_count();
   cp.bridges_active = sim.bridges_active();
   cp.history = sim.export_contact_history();
+  cp.force_split.assign(sim.force_split().begin(), sim.force_split().end());
   return cp;
 }
 
@@ -385,13 +399,28 @@ void restore_checkpoint(Simulation& sim, const Checkpoint& cp, const std::string
   if (q.size() != p.size())
     throw RunError("checkpoint " + source + " holds " + std::to_string(q.size()) + " particles but the scene has " +
                    std::to_string(p.size()) + "; it belongs to another scene");
-  for (size_t i = 0; i < p.size(); ++i)
-    if (q.id[i] != p.id[i])
-      throw RunError("checkpoint " + source + " has particle id " + std::to_string(q.id[i]) + " at index " +
-                     std::to_string(i) + " where the scene has id " + std::to_string(p.id[i]) +
+  // The engine re-sorts its particles as the sample deforms, so the checkpoint holds
+  // them in the order of its step: the scene's particles are put in that order by id
+  // first (with what the checkpoint does not hold, the full radii).
+  std::unordered_map<std::int64_t, size_t> index_of;
+  index_of.reserve(p.size());
+  for (size_t i = 0; i < p.size(); ++i) index_of.emplace(p.id[i], i);
+  std::vector<size_t> order(p.size());
+  std::vector<unsigned char> taken(p.size(), 0);
+  for (size_t k = 0; k < q.size(); ++k) {
+    const auto it = index_of.find(q.id[k]);
+    if (it == index_of.end() || taken[it->second])
+      throw RunError("checkpoint " + source + " has particle id " + std::to_string(q.id[k]) + " at index " +
+                     std::to_string(k) + (it == index_of.end() ? ", which the scene does not have" : " twice") +
                      "; it belongs to another scene");
+    taken[it->second] = 1;
+    order[k] = it->second;
+  }
+  p.permute(order);
   // Every array, forces and torques included: the next half kick uses them.
+  std::vector<double> full_radius = std::move(p.full_radius);
   p = q;
+  p.full_radius = std::move(full_radius);
 
   WallBox& walls = sim.walls();
   walls.enabled = cp.walls.enabled;
@@ -407,6 +436,9 @@ void restore_checkpoint(Simulation& sim, const Checkpoint& cp, const std::string
   // history into the new list, then the restored forces (refresh invalidated them).
   sim.refresh_particles();
   sim.import_contact_history(cp.history);
+  // The uninterrupted run's thread split, where it fits this run (same threads and
+  // particles); else the split refresh_particles made.
+  sim.adopt_force_split(std::vector<size_t>(cp.force_split.begin(), cp.force_split.end()));
   sim.adopt_restored_forces();
 }
 

@@ -245,10 +245,10 @@ RunResult run_scene(const RunOptions& opt) {
   double d_mean = 0;
   const Particles& parts = sim.particles();
   for (size_t i = 0; i < parts.size(); ++i)
-    d_mean += 2.0 * (scene.full_radius.empty() ? parts.radius[i] : scene.full_radius[i]);
+    d_mean += 2.0 * (parts.full_radius.empty() ? parts.radius[i] : parts.full_radius[i]);
   d_mean /= static_cast<double>(parts.size());
   const double density = sim.material().density;
-  StageContext ctx{sim, scene.full_radius, density, StateMeasures{}};
+  StageContext ctx{sim, density, StateMeasures{}};
 
   // Start or resume. The run's record: the current stage and its start, the shearing
   // curve and the ends of the stages done (all in the checkpoint).

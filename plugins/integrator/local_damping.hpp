@@ -33,6 +33,9 @@ class LocalDamping : public Integrator {
 
   void first_half(Particles& p, double dt) const override;
   void second_half(Particles& p, double dt) const override;
+  bool particle_local() const override { return true; }
+  void first_half(Particles& p, double dt, size_t begin, size_t end) const override;
+  void second_half(Particles& p, double dt, size_t begin, size_t end) const override;
   bool physical() const override { return damping_ == 0.0; }
   std::string description() const override;
 

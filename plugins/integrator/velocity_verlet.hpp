@@ -19,6 +19,9 @@ class VelocityVerlet : public Integrator {
 
   void first_half(Particles& p, double dt) const override;
   void second_half(Particles& p, double dt) const override;
+  bool particle_local() const override { return true; }
+  void first_half(Particles& p, double dt, size_t begin, size_t end) const override;
+  void second_half(Particles& p, double dt, size_t begin, size_t end) const override;
   std::string description() const override { return "velocity-verlet"; }
 };
 

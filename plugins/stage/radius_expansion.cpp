@@ -36,19 +36,19 @@ RadiusExpansion::RadiusExpansion(const ParameterSet& p)
       bridges_(p.boolean("bridges")) {}
 
 void RadiusExpansion::begin(StageContext& ctx) {
-  if (ctx.full_radius.size() != ctx.sim.particles().size())
+  if (ctx.sim.particles().full_radius.size() != ctx.sim.particles().size())
     throw InputError("stages: radius-expansion needs generated particles (particles.generate), not a data file.");
   Material m = ctx.sim.material();
   m.friction = friction_;
   ctx.sim.set_material(m);
   stop_walls(ctx.sim.walls());
-  scale0_ = ctx.sim.particles().radius[0] / ctx.full_radius[0];
+  scale0_ = ctx.sim.particles().radius[0] / ctx.sim.particles().full_radius[0];
   start_step_ = ctx.sim.step_count();
 }
 
 void RadiusExpansion::apply_scale(StageContext& ctx, double scale) const {
   Particles& p = ctx.sim.particles();
-  for (size_t i = 0; i < p.size(); ++i) p.radius[i] = scale * ctx.full_radius[i];
+  for (size_t i = 0; i < p.size(); ++i) p.radius[i] = scale * p.full_radius[i];
   p.update_mass(ctx.density);
   ctx.sim.refresh_particles();
 }

@@ -14,7 +14,7 @@
 //   integrator: {model: velocity-verlet}
 //   walls:      {enabled: true}                     the data file's box, six smooth planes
 //   time_step:  {value: 0 s, rayleigh_fraction: 0.2}
-//   neighbor:   {skin: 0 m}                         0: 0.1 x the mean diameter
+//   neighbor:   {skin: 0 m, resort_interval: 1000}  skin 0: 0.1 x the mean diameter
 //   threads:    0                                   OpenMP threads, 0: the default
 #include <memory>
 #include <string>
@@ -31,9 +31,6 @@ struct BuiltScene {
   std::string contact_model, bridge_model, integrator_model;
   // Every section with its defaults filled in, for config.resolved.yaml.
   YAML::Node resolved;
-  // Generated packings: the drawn (full-size) radius of every particle, which radius
-  // expansion grows to; empty for a data file (its radii are full size).
-  std::vector<double> full_radius;
 };
 
 // A scene section that is a parameter table of its own (not a plugin), for

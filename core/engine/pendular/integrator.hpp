@@ -4,6 +4,7 @@
 // so that velocity-Verlet style schemes fit directly. A scheme that needs the forces
 // at states of its own choosing (an adaptive ODE solver: `cvode`) says whole_step()
 // and gets advance() in place of the three, with a ForceField to ask.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +30,21 @@ class Integrator : public Plugin {
   virtual void first_half(Particles& p, double dt) const = 0;
   // After forces: v += F/m dt/2.
   virtual void second_half(Particles& p, double dt) const = 0;
+  // True for a scheme whose half steps move each particle from its own state and force
+  // alone (velocity Verlet, local damping). The engine then calls the range forms
+  // below from its threads, each on its own particles [begin, end), inside its force
+  // pass: no serial pass over the particles per half step, and the second half kick
+  // runs on data the force reduction has just put in cache. Results are those of the
+  // whole-array forms bit for bit (the same arithmetic per particle).
+  virtual bool particle_local() const { return false; }
+  virtual void first_half(Particles& p, double dt, size_t begin, size_t end) const {
+    (void)p, (void)dt, (void)begin, (void)end;
+    throw std::logic_error("Integrator::first_half(range) called on a scheme that is not particle_local()");
+  }
+  virtual void second_half(Particles& p, double dt, size_t begin, size_t end) const {
+    (void)p, (void)dt, (void)begin, (void)end;
+    throw std::logic_error("Integrator::second_half(range) called on a scheme that is not particle_local()");
+  }
   // False for a scheme that is not the equations of motion (e.g. local damping, for
   // preparation): the run warns when a shearing stage uses one.
   virtual bool physical() const { return true; }

@@ -28,11 +28,25 @@ class NeighborList {
   double interaction_range() const { return range_; }
 
   bool needs_rebuild(const Particles& p) const;
+  // Whether any of particles [begin, end) has moved more than half the skin since the
+  // last build (true for all of them if the particle count changed): needs_rebuild's
+  // test on one thread's share.
+  bool moved_beyond_skin(const Particles& p, size_t begin, size_t end) const;
   // Builds the list; returns for every new entry the index of the same pair in the
   // previous list, or -1 if the pair is new. Throws RunError naming the particle (and
   // `step`, when given) if a position or radius is not finite, and for a cutoff that is
   // not finite; any finite positions and sizes are indexed without overflow.
   std::vector<std::int64_t> build(const Particles& p, long step = -1);
+
+  // The particles were re-ordered (new index new_index[i] for old index i): the list
+  // is renumbered in place, each row sorted again, so that the next build() maps its
+  // pairs to these entries. Returns, for each renumbered entry, the entry it was
+  // (from[k]) and whether the pair's order flipped (the old i is now the higher index).
+  struct Renumbering {
+    std::vector<std::int64_t> from;
+    std::vector<unsigned char> flipped;
+  };
+  Renumbering renumber(const std::vector<int>& new_index);
 
   size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   size_t entries() const { return neighbors_.size(); }

@@ -28,6 +28,10 @@ struct Particles {
   std::vector<double> radius, mass, inv_mass, inertia, inv_inertia;
   std::vector<std::int64_t> id;  // as read from a data file (1-based in LAMMPS files)
   std::vector<int> type;
+  // A generated packing's radii at full size, which radius expansion grows the radii
+  // to (empty for a scene read from a data file). Kept here so that it follows its
+  // particles through every re-ordering; not part of a checkpoint (the scene has it).
+  std::vector<double> full_radius;
 
   size_t size() const { return radius.size(); }
   // Appends a sphere at rest; mass and moment of inertia from the density.

@@ -50,6 +50,10 @@ struct SimulationOptions {
   // whose particles will still grow starts without, so that no bridge is asked about
   // radii outside bridge_radii.
   bool bridges_initially_active = true;
+  // Steps between re-sorts of the particles along the space-filling curve (with a
+  // neighbour rebuild), so that a sample that deforms keeps neighbours in space close
+  // in memory; 0: never (the order the scene was loaded in stays).
+  long resort_interval = 1000;
 };
 
 // The tangential history of one touching pair, keyed by particle ids, for checkpoints.
@@ -87,6 +91,8 @@ class Simulation {
   bool wet() const { return wet_; }
   const StepCounts& counts() const { return counts_; }
   const NeighborList& neighbor_list() const { return nlist_; }
+  // Re-sorts along the space-filling curve so far (SimulationOptions::resort_interval).
+  long resorts() const { return resorts_; }
   const BridgeModel* bridge_model() const { return wet_ ? models_.bridge.get() : nullptr; }
   const ContactLaw& contact_law() const { return *models_.contact; }
   // The integrator of the steps to come: `stage_integrator` (owned by the caller, which
@@ -130,11 +136,31 @@ class Simulation {
   // walls with theirs): use them for the next half kick instead of recomputing, which
   // would advance the contact history a second time.
   void adopt_restored_forces() { forces_valid_ = true; }
+  // The force loop's split among the threads: particle ranges [split[t], split[t+1]).
+  // Set when the engine is made, at re-sorts and at refresh_particles (fixed steps, so
+  // that the summation order, and with it every result, depends on the step alone), and
+  // kept in checkpoints. adopt_force_split takes a checkpoint's where it fits (as many
+  // threads and particles, increasing); returns whether it did.
+  const std::vector<size_t>& force_split() const { return force_split_; }
+  bool adopt_force_split(const std::vector<size_t>& split);
 
  private:
   void rebuild_neighbors();
+  // Re-orders the particles along the space-filling curve, with every per-particle and
+  // per-pair state, and renumbers the neighbour list to match (rebuild_neighbors next).
+  void resort_particles();
+  // The neighbour list for the step's new positions: re-sorted and rebuilt when a
+  // re-sort is due, rebuilt when a particle moved beyond half the skin.
+  void update_neighbors(bool resort, bool moved);
+  // Balances the force loop's split among the threads for the current list and
+  // contacts (the engine's own estimate of each row's cost, not timings).
+  void balance_threads();
+  // The end of the particle range each part's pairs reach, after every rebuild.
+  void update_part_reach();
   // update_history: advance the tangential springs (a real step) or work on copies.
-  void compute_forces(bool update_history);
+  // kick: a particle_local() integrator whose second half step each thread applies to
+  // its own particles right after their forces are summed (null: none).
+  void compute_forces(bool update_history, const Integrator* kick = nullptr);
   void compute_pair_constants(size_t entry, int i, int j);
   // Entry e's bridge pair and its rupture distance (the two arrays kept together).
   void compute_bridge_pair(size_t e, int i, int j);
@@ -152,6 +178,14 @@ class Simulation {
   long step_ = 0;
   int threads_ = 1;
   int health_interval_ = 100;
+  long resort_interval_ = 0;
+  long resorts_ = 0;
+  // The force loop's share of each thread, as particle ranges [split[t], split[t+1])
+  // balanced by neighbour entries (set at every rebuild): a static split keeps the
+  // summation order, and so the results, fixed for a fixed thread count.
+  std::vector<size_t> force_split_;
+  // ... and the end of the particle range its pairs reach (its rows' highest neighbour).
+  std::vector<size_t> part_reach_;
   double min_radius_ = 0.0;
   bool wet_ = false;
   bool bridges_active_ = true;

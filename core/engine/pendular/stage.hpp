@@ -13,8 +13,7 @@
 namespace pendular {
 
 struct StageContext {
-  Simulation& sim;
-  const std::vector<double>& full_radius;  // generated packings: the radii to grow to
+  Simulation& sim;  // generated packings: sim.particles().full_radius, the radii to grow to
   double density = 0.0;
   // Measures of the current state, refreshed by the runner before control().
   StateMeasures now;

@@ -7,7 +7,7 @@
 // far and a fingerprint of the resolved configuration (resuming with another config
 // is refused by the driver).
 //
-// File format (version 3; version 2 files, without the elapsed times, are read too), all integers and doubles little-endian, doubles as their
+// File format (version 4; versions 2 and 3, without the elapsed times or the thread split, are read too), all integers and doubles little-endian, doubles as their
 // exact IEEE-754 bits:
 //   "PENDCKPT" (8 bytes) | u32 format version | u32 0 | u64 payload bytes |
 //   u32 CRC-32 (IEEE, as zlib) of the payload | u32 0 | payload
@@ -31,7 +31,7 @@
 
 namespace pendular {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
 // The oldest version read: version 2 lacks the elapsed times (read as unknown).
 inline constexpr std::uint32_t kCheckpointOldestReadVersion = 2;
 
@@ -68,6 +68,11 @@ struct Checkpoint {
   // redone is counted once). Negative: unknown (a version-2 file).
   double elapsed_wall_s = 0.0;
   double elapsed_cpu_s = 0.0;
+  // Version 4: the engine's split of the force loop among its threads
+  // (Simulation::force_split), which sets the order forces are summed in: a restored
+  // run uses the uninterrupted run's split and so continues bit for bit. Empty:
+  // unknown (an older file; the restored run balances its threads afresh).
+  std::vector<std::uint64_t> force_split;
   std::uint32_t format_version = kCheckpointFormatVersion;  // of the file it was read from
 };
 

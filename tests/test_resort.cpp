@@ -1,0 +1,215 @@
+// Re-sorting the particles along the space-filling curve during a run (issue 11, item
+// 4): every per-particle and per-pair state follows its particle or pair, so that a
+// re-sorted run is the same run, up to the rounding of a changed summation order.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "pendular/neighbor_list.hpp"
+#include "pendular/particles.hpp"
+#include "pendular/simulation.hpp"
+#include "sim_helpers.hpp"
+
+using namespace pendular;
+using namespace test_support;
+
+namespace {
+constexpr double R = 1e-5, RHO = 2500.0;
+
+// A dense, moving, frictional cluster of 216 spheres in shuffled memory order (so that
+// the first re-sort moves nearly every particle), with frictional walls pressing in.
+Particles shuffled_cluster() {
+  Particles p;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double spacing = 1.996 * R;
+  std::vector<int> slots(216);
+  for (int k = 0; k < 216; ++k) slots[k] = k;
+  std::shuffle(slots.begin(), slots.end(), rng);
+  for (int n = 0; n < 216; ++n) {
+    const int k = slots[n];
+    const int a = k % 6, b = (k / 6) % 6, c = k / 36;
+    p.add(a * spacing + 0.002 * R * u(rng), b * spacing + 0.002 * R * u(rng), c * spacing + 0.002 * R * u(rng),
+          R * (1.0 + 0.01 * u(rng)), RHO, 1000 + 7 * k);
+    p.velocity.x[n] = 0.05 * u(rng);
+    p.velocity.y[n] = 0.05 * u(rng);
+    p.velocity.z[n] = 0.05 * u(rng);
+    p.angular_velocity.x[n] = 0.05 / R * u(rng);
+    p.angular_velocity.y[n] = 0.05 / R * u(rng);
+    p.angular_velocity.z[n] = 0.05 / R * u(rng);
+  }
+  p.full_radius = p.radius;
+  for (double& r : p.full_radius) r *= 1.25;
+  return p;
+}
+
+std::unique_ptr<Simulation> make_cluster(long resort_interval, int threads, const std::string& bridge) {
+  SceneSpec s;
+  s.material.friction = 0.5;
+  s.bridge = bridge;
+  s.walls = true;
+  for (int a = 0; a < 3; ++a) {
+    s.lo[a] = -0.995 * R;
+    s.hi[a] = 5 * 1.996 * R + 0.995 * R;
+  }
+  s.options.time_step = 0.2 * rayleigh_time_step(s.material, 0.99 * R);
+  s.options.threads = threads;
+  s.options.skin = 0.01 * R;
+  s.options.wall_friction = 0.3;
+  s.options.resort_interval = resort_interval;
+  auto sim = make_simulation(shuffled_cluster(), s);
+  sim->walls().upper(2).velocity = -0.02;
+  return sim;
+}
+
+struct ById {
+  std::map<std::int64_t, size_t> index;
+  explicit ById(const Particles& p) {
+    for (size_t i = 0; i < p.size(); ++i) index[p.id[i]] = i;
+  }
+};
+
+// Contact history by (lower id, higher id), in that orientation.
+std::map<std::pair<std::int64_t, std::int64_t>, std::vector<double>> history_by_id(const Simulation& sim) {
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<double>> out;
+  for (const auto& r : sim.export_contact_history()) {
+    std::vector<double> h(r.history, r.history + PairHistoryRecord::capacity);
+    std::pair<std::int64_t, std::int64_t> key{r.id_i, r.id_j};
+    if (r.id_j >= 0 && r.id_j < r.id_i) {
+      std::swap(key.first, key.second);
+      for (double& v : h) v = -v;
+    }
+    out[key] = h;
+  }
+  return out;
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+}  // namespace
+
+TEST(Resort, NeighborListRenumberingKeepsEveryPairAndSortsTheRows) {
+  Particles p = shuffled_cluster();
+  NeighborList list;
+  list.configure(0.0, 0.05 * R);
+  list.build(p);
+  std::vector<std::pair<int, int>> before;
+  for (size_t i = 0; i + 1 < list.offsets().size(); ++i)
+    for (auto e = list.offsets()[i]; e < list.offsets()[i + 1]; ++e) before.emplace_back(int(i), list.neighbors()[e]);
+  ASSERT_GT(before.size(), 500u);
+  const std::vector<size_t> order = spatial_order(p);
+  std::vector<int> new_index(order.size());
+  for (size_t k = 0; k < order.size(); ++k) new_index[order[k]] = static_cast<int>(k);
+  const auto r = list.renumber(new_index);
+  ASSERT_EQ(r.from.size(), before.size());
+  long flipped = 0;
+  std::vector<unsigned char> seen(before.size(), 0);
+  for (size_t i = 0; i + 1 < list.offsets().size(); ++i) {
+    for (auto e = list.offsets()[i]; e < list.offsets()[i + 1]; ++e) {
+      const int j = list.neighbors()[e];
+      EXPECT_GT(j, static_cast<int>(i));
+      if (e > list.offsets()[i]) {
+        EXPECT_LT(list.neighbors()[e - 1], j) << "row " << i << " is not sorted";
+      }
+      const auto [a, b] = before[static_cast<size_t>(r.from[e])];
+      seen[static_cast<size_t>(r.from[e])] = 1;
+      const int na = new_index[a], nb = new_index[b];
+      EXPECT_EQ(std::min(na, nb), static_cast<int>(i));
+      EXPECT_EQ(std::max(na, nb), j);
+      EXPECT_EQ(r.flipped[e] != 0, na > nb);
+      flipped += r.flipped[e];
+    }
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<long>(before.size()));
+  EXPECT_GT(flipped, 50);  // the shuffled order flips many pairs: the negation is exercised
+}
+
+TEST(Resort, AReSortedRunIsTheSameRunUpToSummationRounding) {
+  for (const int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    auto a = make_cluster(0, threads, "tabulated");
+    auto b = make_cluster(1, threads, "tabulated");  // re-sorted before every step after the first
+    a->run(400);
+    b->run(1);
+    EXPECT_EQ(b->resorts(), 0);
+    b->run(399);
+    EXPECT_EQ(b->resorts(), 399);
+    EXPECT_EQ(a->resorts(), 0);
+    // The order did change: B holds its particles in another order than A.
+    long moved = 0;
+    for (size_t i = 0; i < a->particles().size(); ++i) moved += a->particles().id[i] != b->particles().id[i];
+    EXPECT_GT(moved, 150);
+    // The same pairs touch, bridge and press on the walls.
+    EXPECT_EQ(a->counts().contacts, b->counts().contacts);
+    EXPECT_EQ(a->counts().bridges, b->counts().bridges);
+    EXPECT_EQ(a->counts().wall_contacts, b->counts().wall_contacts);
+    EXPECT_GT(a->counts().contacts, 300);
+    EXPECT_GT(a->counts().bridges, a->counts().contacts);
+    // Every particle where A has it, to the rounding of another summation order over
+    // 400 steps of a dense frictional packing.
+    const Particles& pa = a->particles();
+    const Particles& pb = b->particles();
+    const ById ib(pb);
+    double dx = 0, dv = 0, dw = 0, vmax = 0, wmax = 0;
+    for (size_t i = 0; i < pa.size(); ++i) {
+      const size_t k = ib.index.at(pa.id[i]);
+      EXPECT_EQ(pa.radius[i], pb.radius[k]);
+      EXPECT_EQ(pa.mass[i], pb.mass[k]);
+      EXPECT_EQ(pb.full_radius[k], 1.25 * pb.radius[k]) << "full_radius did not follow its particle";
+      dx = std::max({dx, std::fabs(pa.position.x[i] - pb.position.x[k]), std::fabs(pa.position.y[i] - pb.position.y[k]),
+                     std::fabs(pa.position.z[i] - pb.position.z[k])});
+      dv = std::max({dv, std::fabs(pa.velocity.x[i] - pb.velocity.x[k]), std::fabs(pa.velocity.y[i] - pb.velocity.y[k]),
+                     std::fabs(pa.velocity.z[i] - pb.velocity.z[k])});
+      dw = std::max({dw, std::fabs(pa.angular_velocity.x[i] - pb.angular_velocity.x[k]),
+                     std::fabs(pa.angular_velocity.y[i] - pb.angular_velocity.y[k]),
+                     std::fabs(pa.angular_velocity.z[i] - pb.angular_velocity.z[k])});
+      vmax = std::max({vmax, std::fabs(pa.velocity.x[i]), std::fabs(pa.velocity.y[i]), std::fabs(pa.velocity.z[i])});
+      wmax = std::max({wmax, std::fabs(pa.angular_velocity.x[i]), std::fabs(pa.angular_velocity.y[i]),
+                       std::fabs(pa.angular_velocity.z[i])});
+    }
+    EXPECT_LT(dx, 1e-12 * R);
+    EXPECT_LT(dv, 1e-9 * vmax);
+    EXPECT_LT(dw, 1e-9 * wmax);
+    // The tangential springs, particle pairs and frictional walls, by id: a history that
+    // had not followed its pair (or kept its sign through a flip) would differ by its
+    // own size.
+    const auto ha = history_by_id(*a), hb = history_by_id(*b);
+    ASSERT_EQ(ha.size(), hb.size());
+    double hmax = 0, dh = 0;
+    long walls = 0;
+    for (const auto& [key, h] : ha) {
+      const auto it = hb.find(key);
+      ASSERT_NE(it, hb.end()) << key.first << "-" << key.second;
+      hmax = std::max(hmax, max_abs(h));
+      for (size_t q = 0; q < h.size(); ++q) dh = std::max(dh, std::fabs(h[q] - it->second[q]));
+      walls += key.second < 0;
+    }
+    EXPECT_GT(hmax, 0.0);
+    EXPECT_GT(walls, 10);
+    EXPECT_LT(dh, 1e-9 * hmax);
+  }
+}
+
+TEST(Resort, TheSameResortedRunTwiceIsBitForBit) {
+  auto a = make_cluster(50, 2, "toroidal");
+  auto b = make_cluster(50, 2, "toroidal");
+  a->run(300);
+  b->run(300);
+  EXPECT_EQ(a->resorts(), 5);
+  for (size_t i = 0; i < a->particles().size(); ++i) {
+    ASSERT_EQ(a->particles().id[i], b->particles().id[i]);
+    EXPECT_EQ(a->particles().position.x[i], b->particles().position.x[i]);
+    EXPECT_EQ(a->particles().velocity.z[i], b->particles().velocity.z[i]);
+    EXPECT_EQ(a->particles().angular_velocity.y[i], b->particles().angular_velocity.y[i]);
+  }
+}
