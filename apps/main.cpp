@@ -1,12 +1,15 @@
 // pendular: the single program. Subcommands: run, bridge, verify, sff, plugins, study.
 #include <spdlog/spdlog.h>
 
-#include <iostream>
-#include <cstring>
-#include <cstdio>
+#include <unistd.h>
+
 #include <cerrno>
-#include <new>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
 #include <map>
+#include <new>
 
 #include "commands.hpp"
 #include "pendular/error.hpp"
@@ -17,7 +20,23 @@ namespace pendular {
 int builtin_plugins_anchor();
 }
 
+namespace {
+// Idle OpenMP threads sleep unless the user says otherwise. libgomp's default spins a
+// waiting thread for ~0.3 ms at every barrier and between parallel regions, which on
+// a shared machine takes the cores other work needs: two 2-thread runs on 2 cores
+// fell to a third of one run's throughput each (README, bench/threads.sh). libgomp
+// reads its settings before main, so the program starts itself again with
+// OMP_WAIT_POLICY=PASSIVE when neither OMP_WAIT_POLICY nor GOMP_SPINCOUNT is set.
+// A failed exec leaves the run as it is (spinning), never stops it.
+void make_idle_threads_sleep(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+  if (::setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0) return;
+  ::execv("/proc/self/exe", argv);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  make_idle_threads_sleep(argv);
   pendular::builtin_plugins_anchor();
   CLI::App app{"Pendular: DEM for wet granular materials in the pendular state"};
   app.require_subcommand(1);

@@ -110,3 +110,20 @@ TEST(Cli, CheckRefusesABadStageParameterLikeTheRunWould) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("strain_rate"), std::string::npos) << r.err;
 }
+
+// Idle OpenMP threads sleep unless the user chose otherwise (issue 11, item 5): the
+// program starts itself again with OMP_WAIT_POLICY=PASSIVE, and the run's log says
+// how its threads wait.
+TEST(Cli, IdleThreadsSleepUnlessTheUserChoseAWaitPolicy) {
+  namespace fs = std::filesystem;
+  const fs::path cfg = fs::path(PENDULAR_SOURCE_DIR) / "configs" / "quickstart.yaml";
+  const std::string args = "run " + cfg.string() + " --check --set threads=2";
+  const auto plain = run_pendular(args, "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT ");
+  EXPECT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_NE(plain.err.find("2 OpenMP threads; idle threads wait as OMP_WAIT_POLICY=PASSIVE"), std::string::npos)
+      << plain.err;
+  const auto active = run_pendular(args, "env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=ACTIVE ");
+  EXPECT_NE(active.err.find("idle threads wait as OMP_WAIT_POLICY=ACTIVE"), std::string::npos) << active.err;
+  const auto spin = run_pendular(args, "env -u OMP_WAIT_POLICY GOMP_SPINCOUNT=1000 ");
+  EXPECT_NE(spin.err.find("idle threads spin GOMP_SPINCOUNT=1000"), std::string::npos) << spin.err;
+}

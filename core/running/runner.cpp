@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <sys/resource.h>
 
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -206,6 +207,14 @@ RunResult run_scene(const RunOptions& opt) {
   resolved_emitter << resolved;
   const std::string resolved_text = std::string(resolved_emitter.c_str()) + "\n";
 
+  {
+    // How idle threads wait (apps/main.cpp sets PASSIVE unless the user chose).
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    const char* spin = std::getenv("GOMP_SPINCOUNT");
+    spdlog::info("{} OpenMP thread{}; idle threads {}", sim.threads(), sim.threads() == 1 ? "" : "s",
+                 policy ? std::string("wait as OMP_WAIT_POLICY=") + policy
+                        : spin ? std::string("spin GOMP_SPINCOUNT=") + spin : std::string("spin (libgomp's default)"));
+  }
   const fs::path out(opt.out_dir);
   const std::string csv_path = (out / "timeseries.csv").string();
   const std::string ckpt_path = (out / "checkpoint.bin").string();

@@ -87,6 +87,7 @@ class Simulation {
   const Material& material() const { return material_; }
   double time() const { return time_; }
   long step_count() const { return step_; }
+  int threads() const { return threads_; }
   double time_step() const { return dt_; }
   bool wet() const { return wet_; }
   const StepCounts& counts() const { return counts_; }
