@@ -19,7 +19,7 @@ repeats=${4:-5}
 steps=${5:-2000}
 [ -f "$data" ] || BUILD=$new bash "$root/bench/make-pendular-packing.sh" "$data" >&2
 data=$(cd "$(dirname "$data")" && pwd)/$(basename "$data")
-median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+. "$root/bench/lib.sh"
 run() {
   OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE "$1/bin/bench_dem_throughput" "$root/bench/configs/dense10k_$2.yaml" \
     --set threads=1 --set particles.data_file="$data" --steps "$steps" --warmup 200 |

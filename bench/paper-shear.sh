@@ -5,10 +5,11 @@
 #   | fixed walls, wet (20 kPa, tabulated toroid) | shearing, wet
 # and ends with one line:
 #   shear_over_fixed_dry=X shear_over_fixed_wet=Y
-# the medians of the shearing throughput over the fixed-wall throughput (particle-steps
-# per second), dry and wet. Shearing is timed between the log's "stage ... begins" and
-# "... ends" lines, so it counts the runner's loop and not the scene's set-up.
-#   bench/paper-shear.sh [REPEATS] [STEPS] [THREADS]     (defaults 3, 4000, 2)
+# the shearing throughput over the fixed-wall throughput (particle-steps per second), dry
+# and wet, each the median over repeats of that repeat's ratio (bench/lib.sh).
+# Shearing is timed between the log's "stage ... begins" and "... ends" lines, so it
+# counts the runner's loop and not the scene's set-up.
+#   bench/paper-shear.sh [REPEATS] [STEPS] [THREADS]     (defaults 3, 5000, 2: one sample interval)
 # The sample (bench/data/paper-dense-consolidated.data) is made once, if missing, by the
 # paper's own preparation and consolidation (configs/paper/dense-dry.yaml, stopped after
 # consolidation: ~13 min on 2 cores); PACKING_PRESET=fast uses configs/fast.yaml's
@@ -16,7 +17,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-3}
-steps=${2:-4000}
+steps=${2:-5000}
 threads=${3:-2}
 build=${BUILD:-$root/build/release}
 pendular=$build/bin/pendular
@@ -41,7 +42,7 @@ if [ ! -f "$data" ]; then
   cp "$work/packing/isotropic-compression.data" "$data"
 fi
 particles=$(awk '/ atoms$/ {print $1; exit}' "$data")
-median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+. "$root/bench/lib.sh"
 fixed() {
   OMP_NUM_THREADS=$threads "$throughput" "$root/bench/configs/paper-fixed.yaml" --steps "$steps" --warmup 200 \
     --set threads="$threads" "$@" | sed -n 's/^particle_steps_per_s=//p'
@@ -80,4 +81,5 @@ done
 FD=$(printf '%s\n' "${fd[@]}" | median); SD=$(printf '%s\n' "${sd[@]}" | median)
 FW=$(printf '%s\n' "${fw[@]}" | median); SW=$(printf '%s\n' "${sw[@]}" | median)
 echo "medians: fixed dry $FD, shear dry $SD, fixed wet $FW, shear wet $SW particle-steps/s ($particles particles, $steps steps, $threads threads, $repeats repeats, $(nproc) cores)" >&2
-awk -v fd="$FD" -v sd="$SD" -v fw="$FW" -v sw="$SW" 'BEGIN { printf "shear_over_fixed_dry=%.3f shear_over_fixed_wet=%.3f\n", sd / fd, sw / fw }'
+RD=$(ratio_median "${sd[*]}" "${fd[*]}"); RW=$(ratio_median "${sw[*]}" "${fw[*]}")
+awk -v d="$RD" -v w="$RW" 'BEGIN { printf "shear_over_fixed_dry=%.3f shear_over_fixed_wet=%.3f\n", d, w }'

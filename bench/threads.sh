@@ -22,7 +22,7 @@ fi
 data=$root/bench/data/dense10k.data
 [ -f "$data" ] || bash "$root/bench/make-dense-packing.sh" "$data" >&2
 cfg=$root/bench/configs/dense10k_dry.yaml
-median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+. "$root/bench/lib.sh"
 # run THREADS POLICY: POLICY is passive or spin (libgomp's default: no variable set).
 run() {
   local policy=()
@@ -53,5 +53,7 @@ O=$(printf '%s\n' "${one[@]}" | median)
 AP=$(printf '%s\n' "${ap[@]}" | median); AS=$(printf '%s\n' "${as[@]}" | median)
 SP=$(printf '%s\n' "${sp[@]}" | median); SS=$(printf '%s\n' "${ss[@]}" | median)
 echo "medians: 1 thread $O; alone passive $AP spin $AS; shared (sum) passive $SP spin $SS particle-steps/s ($steps steps, $repeats repeats, $(nproc) cores)" >&2
-awk -v o="$O" -v ap="$AP" -v as="$AS" -v sp="$SP" -v ss="$SS" \
-  'BEGIN { printf "speedup_passive=%.3f speedup_spin=%.3f shared_passive=%.3f shared_spin=%.3f\n", ap / o, as / o, sp / ap, ss / as }'
+# Each figure: the median over repeats of that repeat's ratio (bench/lib.sh).
+awk -v a="$(ratio_median "${ap[*]}" "${one[*]}")" -v b="$(ratio_median "${as[*]}" "${one[*]}")" \
+  -v c="$(ratio_median "${sp[*]}" "${ap[*]}")" -v d="$(ratio_median "${ss[*]}" "${as[*]}")" \
+  'BEGIN { printf "speedup_passive=%.3f speedup_spin=%.3f shared_passive=%.3f shared_spin=%.3f\n", a, b, c, d }'

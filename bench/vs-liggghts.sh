@@ -7,7 +7,8 @@
 #   | Pendular dry 2 threads
 # and ends with one line:
 #   dry_ratio=X wet_over_dry=Y speedup_2threads=Z
-# dry_ratio = Pendular / LIGGGHTS particle-steps per second (one thread each, medians),
+# dry_ratio = Pendular / LIGGGHTS particle-steps per second (one thread each; each figure
+# the median over repeats of that repeat's ratio, bench/lib.sh),
 # wet_over_dry = Pendular's dry / wet throughput (the cost factor of the bridges),
 # speedup_2threads = Pendular dry 2 threads / 1 thread.
 #   bench/vs-liggghts.sh [REPEATS] [STEPS]        (defaults 3, 2000)
@@ -27,7 +28,7 @@ if [ ! -x "$bin" ]; then
 fi
 data=$root/bench/data/dense10k.data
 [ -f "$data" ] || bash "$root/bench/make-dense-packing.sh" "$data" >&2
-median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+. "$root/bench/lib.sh"
 pend() { "$bin" "$@" --steps "$steps" --warmup 200 | sed -n 's/^particle_steps_per_s=//p'; }
 lig=(); dry=(); wet=(); two=()
 for r in $(seq "$repeats"); do
@@ -40,4 +41,6 @@ done
 L=$(printf '%s\n' "${lig[@]}" | median); D=$(printf '%s\n' "${dry[@]}" | median)
 W=$(printf '%s\n' "${wet[@]}" | median); T=$(printf '%s\n' "${two[@]}" | median)
 echo "medians: liggghts $L, pendular dry $D, wet $W, dry 2 threads $T particle-steps/s ($steps steps, $repeats repeats, $(nproc) cores)" >&2
-awk -v l="$L" -v d="$D" -v w="$W" -v t="$T" 'BEGIN { printf "dry_ratio=%.3f wet_over_dry=%.3f speedup_2threads=%.3f\n", d / l, d / w, t / d }'
+# Each ratio: the median over repeats of that repeat's ratio (bench/lib.sh).
+DR=$(ratio_median "${dry[*]}" "${lig[*]}"); WD=$(ratio_median "${dry[*]}" "${wet[*]}"); SU=$(ratio_median "${two[*]}" "${dry[*]}")
+awk -v a="$DR" -v b="$WD" -v c="$SU" 'BEGIN { printf "dry_ratio=%.3f wet_over_dry=%.3f speedup_2threads=%.3f\n", a, b, c }'

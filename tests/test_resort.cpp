@@ -213,3 +213,28 @@ TEST(Resort, TheSameResortedRunTwiceIsBitForBit) {
     EXPECT_EQ(a->particles().angular_velocity.y[i], b->particles().angular_velocity.y[i]);
   }
 }
+
+// The per-step sums the engine's threads take for the run's measures are those of the
+// state: kinetic energy, net force and solid volume, to the rounding of the sums'
+// order, for the threaded path (velocity Verlet) at 1 and 2 threads.
+TEST(ParticleSums, TheThreadsSumsAreThoseOfTheState) {
+  for (const int threads : {1, 2}) {
+    auto sim = make_cluster(0, threads, "tabulated");
+    EXPECT_EQ(sim->particle_sums().step, -1);
+    sim->run(50);
+    const ParticleSums& s = sim->particle_sums();
+    ASSERT_EQ(s.step, 50);
+    const Particles& p = sim->particles();
+    double net = 0.0, solid = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      net += std::sqrt(p.force.x[i] * p.force.x[i] + p.force.y[i] * p.force.y[i] + p.force.z[i] * p.force.z[i]);
+      solid += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
+    }
+    EXPECT_GT(s.kinetic_energy, 0.0);
+    EXPECT_NEAR(s.kinetic_energy, sim->kinetic_energy(), 1e-12 * sim->kinetic_energy());
+    EXPECT_NEAR(s.net_force, net, 1e-12 * net);
+    EXPECT_NEAR(s.solid_volume, solid, 1e-12 * solid);
+    sim->refresh_particles();
+    EXPECT_EQ(sim->particle_sums().step, -1);  // radii may have changed: not the state's
+  }
+}

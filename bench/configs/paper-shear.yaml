@@ -13,5 +13,10 @@ stages:
     max_axial_strain: 0.001
 output:
   sample_interval: 5000
+  # A paper run's shearing writes a row every 5000 steps, plus 12 log-spaced rows in
+  # its first 5000 steps (a one-off cost of ~12 statistics samples per run, README).
+  # The bench times steady shearing: one row per sample interval, as a run's millions
+  # of shearing steps see it.
+  shear_start_rows: 0
   snapshot_interval: 500000
   checkpoint_seconds: 60

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <numbers>
 #include <sstream>
 #include <unordered_map>
 
@@ -309,6 +310,7 @@ void Simulation::refresh_particles() {
   rebuild_neighbors();
   balance_threads();
   forces_valid_ = false;
+  sums_ = ParticleSums{};  // the radii changed
 }
 
 void Simulation::set_bridges_active(bool active) {
@@ -361,6 +363,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
   std::vector<StepCounts> thread_counts(threads_);
   std::vector<std::exception_ptr> thread_errors(threads_), kick_errors(kick ? threads_ : 0);
+  std::vector<ParticleSums> part_sums(kick ? threads_ : 0);
   std::vector<std::array<double, 18>> thread_wall(threads_);  // 6 walls x 3 force components
 
   // The work is split into threads_ parts, each with its own buffer, counts and
@@ -643,6 +646,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     if (kick && !failed) {
       try {
         kick->second_half(p_, dt, lo, hi);
+        part_sums[part] = sum_particles(lo, hi);  // the step's final velocities, in cache
       } catch (...) {
         kick_errors[part] = std::current_exception();
       }
@@ -654,6 +658,15 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     if (e) std::rethrow_exception(e);
   for (const auto& e : kick_errors)
     if (e) std::rethrow_exception(e);
+  if (kick) {
+    // In part order: the same sums for a fixed thread count.
+    sums_ = ParticleSums{};
+    for (const ParticleSums& s : part_sums) {
+      sums_.kinetic_energy += s.kinetic_energy;
+      sums_.net_force += s.net_force;
+      sums_.solid_volume += s.solid_volume;
+    }
+  }
   counts_ = StepCounts{};
   for (auto& w : walls_.walls) w.force[0] = w.force[1] = w.force[2] = 0.0;
   for (int t = 0; t < threads_; ++t) {
@@ -754,6 +767,8 @@ void Simulation::step() {
   }
   time_ += dt_;
   ++step_;
+  if (!integrator.particle_local() || integrator.whole_step()) sums_ = sum_particles(0, p_.size());
+  sums_.step = step_;
   if (step_ % health_interval_ == 0) check_health();
 }
 
@@ -837,6 +852,28 @@ void Simulation::import_contact_history(const std::vector<PairHistoryRecord>& re
     }
     if (!found) throw RunError("checkpoint: touching pair " + std::to_string(r.id_i) + "-" + std::to_string(r.id_j) + " is not within the neighbour cutoff of the restored positions");
   }
+}
+
+ParticleSums Simulation::sum_particles(size_t lo, size_t hi) const {
+  ParticleSums s;
+  const double* vx = p_.velocity.x.data();
+  const double* vy = p_.velocity.y.data();
+  const double* vz = p_.velocity.z.data();
+  const double* wx = p_.angular_velocity.x.data();
+  const double* wy = p_.angular_velocity.y.data();
+  const double* wz = p_.angular_velocity.z.data();
+  const double* fx = p_.force.x.data();
+  const double* fy = p_.force.y.data();
+  const double* fz = p_.force.z.data();
+  for (size_t i = lo; i < hi; ++i) {
+    const double v2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+    const double w2 = wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i];
+    s.kinetic_energy += 0.5 * p_.mass[i] * v2 + 0.5 * p_.inertia[i] * w2;
+    s.net_force += std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]);
+    const double r = p_.radius[i];
+    s.solid_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  }
+  return s;
 }
 
 double Simulation::kinetic_energy() const {

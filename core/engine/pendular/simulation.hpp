@@ -65,6 +65,16 @@ struct PairHistoryRecord {
   double history[capacity] = {0, 0, 0};
 };
 
+// Sums over the particles of the state after a step, for the run's measures (void
+// ratio, kinetic energy, unbalanced force): the engine's threads take them in their
+// last pass over their particles, so the run's per-step measures cost no serial pass.
+struct ParticleSums {
+  long step = -1;              // the step they describe; -1: none yet
+  double kinetic_energy = 0.0; // translational + rotational [J]
+  double net_force = 0.0;      // sum of |F_i| [N]
+  double solid_volume = 0.0;   // sum of 4/3 pi r_i^3 [m^3]
+};
+
 struct StepCounts {
   long contacts = 0;        // particle-particle contacts
   long bridges = 0;         // particle-particle bridges
@@ -123,6 +133,9 @@ class Simulation {
   void evaluate_forces();
 
   double kinetic_energy() const;  // translational + rotational [J]
+  // The sums of the state after the last step(); their `step` is step_count() when they
+  // describe the current state (not after a restore or a change of radii by hand).
+  const ParticleSums& particle_sums() const { return sums_; }
 
   // Checkpoint support: the history of every touching pair, and its restoration into a
   // simulation built from the same particles (matched by ids). Together with the
@@ -132,6 +145,7 @@ class Simulation {
   void set_clock(double time, long step) {
     time_ = time;
     step_ = step;
+    sums_ = ParticleSums{};  // the sums of a step this clock did not make
   }
   // After the particle arrays were restored with their forces and torques (and the
   // walls with theirs): use them for the next half kick instead of recomputing, which
@@ -214,6 +228,9 @@ class Simulation {
   std::vector<std::vector<double>> buffers_;
   std::vector<Interaction> interactions_;
   StepCounts counts_;
+  ParticleSums sums_;
+  // The sums of particles [lo, hi) as they are now.
+  ParticleSums sum_particles(size_t lo, size_t hi) const;
 };
 
 }  // namespace pendular
