@@ -93,6 +93,30 @@ TEST(Statistics, IsotropicStarHasNoAnisotropyAndExactMeans) {
   EXPECT_NEAR(v["sff_p_cap_error"], 0.0, 1e-12);
 }
 
+// The directional samples and fits are made once per state and shared by the modules
+// of a row (InteractionState::shared), and every module gives what it gives alone.
+TEST(Statistics, ModulesShareOneSetOfDirectionalSamplesPerState) {
+  const InteractionState s = star(2.0, 1.0, 3.0, 0.25);
+  const auto& a = pendular::statistics::directional_samples(s);
+  const auto& b = pendular::statistics::directional_samples(s);
+  EXPECT_EQ(&a, &b);
+  EXPECT_EQ(a.contact.size(), 12u);
+  EXPECT_EQ(&pendular::statistics::directional_summary(s), &pendular::statistics::directional_summary(s));
+  EXPECT_EQ(pendular::statistics::directional_summary(s).contact_samples, a.contact.size());
+  // Each module on a fresh state (nothing shared) against all of them on one.
+  auto together = scalars(star(2.0, 1.0, 3.0, 0.25), "[fabric, force-fabric, sff, independence]");
+  for (const std::string m : {"fabric", "force-fabric", "sff", "independence"}) {
+    const auto alone = scalars(star(2.0, 1.0, 3.0, 0.25), "[" + m + "]");
+    ASSERT_FALSE(alone.empty()) << m;
+    for (const auto& [name, value] : alone) {
+      if (std::isnan(value))  // undefined here (no boundary stress): undefined together too
+        EXPECT_TRUE(std::isnan(together.at(name))) << m << " " << name;
+      else
+        EXPECT_EQ(together.at(name), value) << m << " " << name;
+    }
+  }
+}
+
 TEST(Statistics, ContactsAlongOneAxisGiveTheExtremeDirectionTensor) {
   InteractionState s;
   s.volume = 1e-12;

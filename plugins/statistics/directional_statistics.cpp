@@ -19,20 +19,35 @@ void add_sample(std::vector<DirectionalSample>& out, const Vec3& centre, const V
 
 }  // namespace
 
-SampleSets directional_samples(const InteractionState& state) {
-  SampleSets s;
-  for (const auto& r : state.records) {
-    if (r.wall()) continue;
-    if (r.in_contact) {
-      add_sample(s.contact, r.xi, r.point, r.fc);
-      add_sample(s.contact, r.xj, r.point, negated(r.fc));
+// The value under `key` in the state's shared results, made by `make` the first time.
+template <class T, class Make>
+const T& shared_result(const InteractionState& state, const std::string& key, Make make) {
+  auto it = state.shared.find(key);
+  if (it == state.shared.end()) it = state.shared.emplace(key, std::any(make())).first;
+  return std::any_cast<const T&>(it->second);
+}
+
+const SampleSets& directional_samples(const InteractionState& state) {
+  return shared_result<SampleSets>(state, "directional_samples", [&state] {
+    SampleSets s;
+    size_t contacts = 0, bridges = 0;
+    for (const auto& r : state.records)
+      if (!r.wall()) contacts += r.in_contact, bridges += r.bridge;
+    s.contact.reserve(2 * contacts);
+    s.capillary.reserve(2 * bridges);
+    for (const auto& r : state.records) {
+      if (r.wall()) continue;
+      if (r.in_contact) {
+        add_sample(s.contact, r.xi, r.point, r.fc);
+        add_sample(s.contact, r.xj, r.point, negated(r.fc));
+      }
+      if (r.bridge) {
+        add_sample(s.capillary, r.xi, r.point, r.fw);
+        add_sample(s.capillary, r.xj, r.point, negated(r.fw));
+      }
     }
-    if (r.bridge) {
-      add_sample(s.capillary, r.xi, r.point, r.fw);
-      add_sample(s.capillary, r.xj, r.point, negated(r.fw));
-    }
-  }
-  return s;
+    return s;
+  });
 }
 
 Tensor3 moment_tensor(const std::vector<DirectionalSample>& samples) {
@@ -256,24 +271,28 @@ Tensor3 third_rank_stress(const Tensor3& D, const Tensor4& G3, double contact_sa
   return scaled(I, volume > 0 ? contact_samples * v_cont0 * f_cont0 / volume : 0.0);
 }
 
-DirectionalSummary directional_summary(const InteractionState& state) {
-  DirectionalSummary d;
-  d.samples = directional_samples(state);
-  d.D_s = direction_tensor(moment_tensor(d.samples.contact));
-  d.D_w = direction_tensor(moment_tensor(d.samples.capillary));
-  d.sf = directional_fit(d.samples.contact, d.D_s, Quantity::force);
-  d.sv = directional_fit(d.samples.contact, d.D_s, Quantity::vector);
-  d.wf = directional_fit(d.samples.capillary, d.D_w, Quantity::force);
-  d.wv = directional_fit(d.samples.capillary, d.D_w, Quantity::vector);
-  return d;
+const DirectionalSummary& directional_summary(const InteractionState& state) {
+  return shared_result<DirectionalSummary>(state, "directional_summary", [&state] {
+    const SampleSets& s = directional_samples(state);
+    DirectionalSummary d;
+    d.contact_samples = s.contact.size();
+    d.capillary_samples = s.capillary.size();
+    d.D_s = direction_tensor(moment_tensor(s.contact));
+    d.D_w = direction_tensor(moment_tensor(s.capillary));
+    d.sf = directional_fit(s.contact, d.D_s, Quantity::force);
+    d.sv = directional_fit(s.contact, d.D_s, Quantity::vector);
+    d.wf = directional_fit(s.capillary, d.D_w, Quantity::force);
+    d.wv = directional_fit(s.capillary, d.D_w, Quantity::vector);
+    return d;
+  });
 }
 
 SffInputs sff_inputs(const InteractionState& state) {
-  const DirectionalSummary d = directional_summary(state);
+  const DirectionalSummary& d = directional_summary(state);
   SffInputs in;
   in.volume = state.volume;
-  in.contact_samples = static_cast<double>(d.samples.contact.size());
-  in.capillary_samples = static_cast<double>(d.samples.capillary.size());
+  in.contact_samples = static_cast<double>(d.contact_samples);
+  in.capillary_samples = static_cast<double>(d.capillary_samples);
   in.D_s = d.D_s;
   in.D_w = d.D_w;
   in.f_cont0 = d.sf.mean;

@@ -33,7 +33,8 @@ struct SampleSets {
   std::vector<DirectionalSample> contact;    // particle pairs in contact
   std::vector<DirectionalSample> capillary;  // particle pairs with a bridge
 };
-SampleSets directional_samples(const InteractionState& state);
+// Made once per state (InteractionState::shared) and shared by every module that asks.
+const SampleSets& directional_samples(const InteractionState& state);
 
 // Eqs. (17)/(19): N = <n n>; Eqs. (18)/(20): D = 15/2 (N - I/3).
 Tensor3 moment_tensor(const std::vector<DirectionalSample>& samples);
@@ -64,11 +65,12 @@ DirectionalFit directional_fit(const std::vector<DirectionalSample>& samples, co
 // the directional fits of the contact forces (sf), contact vectors (sv), capillary
 // forces (wf) and capillary vectors (wv), each weighted by its own density.
 struct DirectionalSummary {
-  SampleSets samples;
+  size_t contact_samples = 0, capillary_samples = 0;  // of directional_samples(state)
   Tensor3 D_s{}, D_w{};
   DirectionalFit sf, sv, wf, wv;
 };
-DirectionalSummary directional_summary(const InteractionState& state);
+// Made once per state (InteractionState::shared), like the samples.
+const DirectionalSummary& directional_summary(const InteractionState& state);
 
 // times_transposed (the joint tensor D_im G_jm of Eq. 11) and transposed: pendular/tensor.hpp.
 

@@ -19,7 +19,7 @@ std::vector<StatisticsColumn> Fabric::columns() const {
 }
 
 StatisticsResult Fabric::compute(const InteractionState& state) const {
-  const SampleSets s = directional_samples(state);
+  const SampleSets& s = directional_samples(state);
   const Tensor3 Ns = moment_tensor(s.contact), Nw = moment_tensor(s.capillary);
   const Tensor3 Ds = direction_tensor(Ns), Dw = direction_tensor(Nw);
   StatisticsResult r;

@@ -30,7 +30,7 @@ std::vector<StatisticsColumn> ForceFabric::columns() const {
 }
 
 StatisticsResult ForceFabric::compute(const InteractionState& state) const {
-  const DirectionalSummary d = directional_summary(state);
+  const DirectionalSummary& d = directional_summary(state);
   const Tensor3 &Ds = d.D_s, &Dw = d.D_w;
   const DirectionalFit &sf = d.sf, &sv = d.sv, &wf = d.wf, &wv = d.wv;
   // The joint tensors D_im G_jm of Eq. (11).

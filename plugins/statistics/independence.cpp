@@ -20,7 +20,7 @@ std::vector<ParameterSpec> Independence::parameters() {
 std::vector<StatisticsColumn> Independence::columns() const { return {{"zeta_cont", ""}, {"zeta_cap", "", true, true}}; }
 
 StatisticsResult Independence::compute(const InteractionState& state) const {
-  const SampleSets s = directional_samples(state);
+  const SampleSets& s = directional_samples(state);
   const SpherePartition cells(bands_, sectors_);
   StatisticsResult r;
   r.scalars = {independence_coefficient(s.contact, cells), independence_coefficient(s.capillary, cells)};

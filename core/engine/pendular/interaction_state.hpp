@@ -16,6 +16,8 @@
 // zj, rj of a wall). Refused: no rows, an index that is not a whole number in
 // 0..N-1 (N <= 1e8), i = j, a pair whose centres coincide, a wall contact acting
 // at the centre, in_contact other than 0 or 1, one interaction listed twice.
+#include <any>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +47,10 @@ struct InteractionState {
   std::vector<InteractionRecord> records;
   std::optional<Tensor3> boundary_stress;  // from the walls, where known (diagonal)
   std::string source;         // where it came from, for messages
+  // What several statistics modules derive from the same records (the directional
+  // samples of Appendix 2, say), by name: made by the first module that needs it, so a
+  // row with six modules builds it once. Valid while the records stay as they are.
+  mutable std::map<std::string, std::any> shared;
 };
 
 // The state of `sim` after a force evaluation that recorded interactions
