@@ -1,8 +1,5 @@
 #include "pendular/measurements.hpp"
 
-#include <cmath>
-#include <numbers>
-
 namespace pendular {
 
 StateMeasures measure_state(const Simulation& sim) {
@@ -12,16 +9,8 @@ StateMeasures measure_state(const Simulation& sim) {
   m.volume = w.volume();
   // The engine's sums of the state after its last step where they describe it (no
   // serial pass over the particles per step); else computed here.
-  ParticleSums sums = sim.particle_sums();
-  if (sums.step != sim.step_count()) {
-    sums = ParticleSums{};
-    for (size_t i = 0; i < p.size(); ++i) {
-      sums.solid_volume += 4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i];
-      sums.net_force +=
-          std::sqrt(p.force.x[i] * p.force.x[i] + p.force.y[i] * p.force.y[i] + p.force.z[i] * p.force.z[i]);
-    }
-    sums.kinetic_energy = sim.kinetic_energy();
-  }
+  const ParticleSums sums =
+      sim.particle_sums().step == sim.step_count() ? sim.particle_sums() : sim.sum_particles(0, p.size());
   m.solid_volume = sums.solid_volume;
   m.void_ratio = (m.volume - m.solid_volume) / m.solid_volume;
   for (int a = 0; a < 3; ++a) m.sigma[a] = w.boundary_stress(a);

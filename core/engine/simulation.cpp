@@ -876,18 +876,7 @@ ParticleSums Simulation::sum_particles(size_t lo, size_t hi) const {
   return s;
 }
 
-double Simulation::kinetic_energy() const {
-  double e = 0.0;
-  for (size_t i = 0; i < p_.size(); ++i) {
-    const double v2 = p_.velocity.x[i] * p_.velocity.x[i] + p_.velocity.y[i] * p_.velocity.y[i] +
-                      p_.velocity.z[i] * p_.velocity.z[i];
-    const double w2 = p_.angular_velocity.x[i] * p_.angular_velocity.x[i] +
-                      p_.angular_velocity.y[i] * p_.angular_velocity.y[i] +
-                      p_.angular_velocity.z[i] * p_.angular_velocity.z[i];
-    e += 0.5 * p_.mass[i] * v2 + 0.5 * p_.inertia[i] * w2;
-  }
-  return e;
-}
+double Simulation::kinetic_energy() const { return sum_particles(0, p_.size()).kinetic_energy; }
 
 void Simulation::check_health() const {
   // A particle that moves more than half its radius in one step has left the regime

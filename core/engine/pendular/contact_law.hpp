@@ -55,7 +55,11 @@ class ContactLaw : public Plugin {
 
   virtual void prepare(const Material& material) = 0;
   // Doubles of constants per pair, and of history per contact (history is zeroed when
-  // a contact forms and carried across neighbour-list rebuilds).
+  // a contact forms and carried across neighbour-list rebuilds). History is kept for
+  // the pair as (lower index i, higher index j), and must be antisymmetric under the
+  // exchange of i and j, as a tangential spring of i relative to j is: where the
+  // engine re-sorts its particles, or a checkpoint is restored, and a pair's order
+  // flips, its history is negated (and its constants written again for the new order).
   virtual int constants_size() const = 0;
   virtual int history_size() const = 0;
   // The constants of a particle pair, written into `out` (constants_size() doubles).

@@ -136,6 +136,8 @@ class Simulation {
   // The sums of the state after the last step(); their `step` is step_count() when they
   // describe the current state (not after a restore or a change of radii by hand).
   const ParticleSums& particle_sums() const { return sums_; }
+  // The sums of particles [lo, hi) as they are now (their `step` is -1).
+  ParticleSums sum_particles(size_t lo, size_t hi) const;
 
   // Checkpoint support: the history of every touching pair, and its restoration into a
   // simulation built from the same particles (matched by ids). Together with the
@@ -229,8 +231,6 @@ class Simulation {
   std::vector<Interaction> interactions_;
   StepCounts counts_;
   ParticleSums sums_;
-  // The sums of particles [lo, hi) as they are now.
-  ParticleSums sum_particles(size_t lo, size_t hi) const;
 };
 
 }  // namespace pendular
