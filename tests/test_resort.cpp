@@ -221,7 +221,10 @@ TEST(ParticleSums, TheThreadsSumsAreThoseOfTheState) {
   for (const int threads : {1, 2}) {
     auto sim = make_cluster(0, threads, "tabulated");
     EXPECT_EQ(sim->particle_sums().step, -1);
-    sim->run(50);
+    sim->run(5);
+    EXPECT_EQ(sim->particle_sums().step, -1);  // not kept unless asked for
+    sim->keep_particle_sums(true);
+    sim->run(45);
     const ParticleSums& s = sim->particle_sums();
     ASSERT_EQ(s.step, 50);
     const Particles& p = sim->particles();

@@ -363,7 +363,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
   std::vector<StepCounts> thread_counts(threads_);
   std::vector<std::exception_ptr> thread_errors(threads_), kick_errors(kick ? threads_ : 0);
-  std::vector<ParticleSums> part_sums(kick ? threads_ : 0);
+  const bool sums = kick && keep_sums_;
+  std::vector<ParticleSums> part_sums(sums ? threads_ : 0);
   std::vector<std::array<double, 18>> thread_wall(threads_);  // 6 walls x 3 force components
 
   // The work is split into threads_ parts, each with its own buffer, counts and
@@ -646,7 +647,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     if (kick && !failed) {
       try {
         kick->second_half(p_, dt, lo, hi);
-        part_sums[part] = sum_particles(lo, hi);  // the step's final velocities, in cache
+        if (sums) part_sums[part] = sum_particles(lo, hi);  // the step's final velocities, in cache
       } catch (...) {
         kick_errors[part] = std::current_exception();
       }
@@ -658,7 +659,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     if (e) std::rethrow_exception(e);
   for (const auto& e : kick_errors)
     if (e) std::rethrow_exception(e);
-  if (kick) {
+  if (sums) {
     // In part order: the same sums for a fixed thread count.
     sums_ = ParticleSums{};
     for (const ParticleSums& s : part_sums) {
@@ -767,8 +768,10 @@ void Simulation::step() {
   }
   time_ += dt_;
   ++step_;
-  if (!integrator.particle_local() || integrator.whole_step()) sums_ = sum_particles(0, p_.size());
-  sums_.step = step_;
+  if (keep_sums_) {
+    if (!integrator.particle_local() || integrator.whole_step()) sums_ = sum_particles(0, p_.size());
+    sums_.step = step_;
+  }
   if (step_ % health_interval_ == 0) check_health();
 }
 

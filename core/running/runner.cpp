@@ -258,6 +258,7 @@ RunResult run_scene(const RunOptions& opt) {
   d_mean /= static_cast<double>(parts.size());
   const double density = sim.material().density;
   StageContext ctx{sim, density, StateMeasures{}};
+  sim.keep_particle_sums(true);  // measure_state every step: the engine's threads sum
 
   // Start or resume. The run's record: the current stage and its start, the shearing
   // curve and the ends of the stages done (all in the checkpoint).

@@ -133,8 +133,14 @@ class Simulation {
   void evaluate_forces();
 
   double kinetic_energy() const;  // translational + rotational [J]
-  // The sums of the state after the last step(); their `step` is step_count() when they
-  // describe the current state (not after a restore or a change of radii by hand).
+  // The sums of the state after the last step(), taken only while asked for
+  // (keep_particle_sums: the run driver, which measures every step, asks; a bench does
+  // not); their `step` is step_count() when they describe the current state (not after
+  // a restore or a change of radii by hand, nor while not kept).
+  void keep_particle_sums(bool keep) {
+    keep_sums_ = keep;
+    sums_ = ParticleSums{};
+  }
   const ParticleSums& particle_sums() const { return sums_; }
   // The sums of particles [lo, hi) as they are now (their `step` is -1).
   ParticleSums sum_particles(size_t lo, size_t hi) const;
@@ -231,6 +237,7 @@ class Simulation {
   std::vector<Interaction> interactions_;
   StepCounts counts_;
   ParticleSums sums_;
+  bool keep_sums_ = false;
 };
 
 }  // namespace pendular
