@@ -541,83 +541,83 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     };
 
     for (part = tid; part < threads_; part += team) {
-    buf = buffers_[part].data();
-    std::fill(buf + force_split_[part] * kBuf, buf + part_reach_[part] * kBuf, 0.0);
-    cnt = StepCounts{};
-    wall_f = {};
-    rec = records ? &thread_records[part] : nullptr;
-    for (size_t ii = force_split_[part]; ii < force_split_[part + 1]; ++ii) {
-      const int i = static_cast<int>(ii);
-      const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-      for (std::int64_t e = offsets[i], e_end = offsets[i + 1]; e < e_end; ++e) {
-        const int j = neighbors[e];
-        const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        const double sum_r = ri + rad[j];
-        const double reach = sum_r + (bridge ? bridge_rupture[e] : 0.0);
-        if (d2 >= reach * reach) {
-          if (update_history && touching[e]) touching[e] = 0;
-          continue;
-        }
-        const double dist = std::sqrt(d2);
-        const double gap = dist - sum_r;
-        const double inv = 1.0 / dist;
-        const double nrm[3] = {dx * inv, dy * inv, dz * inv};
-        const bool contact = gap < 0.0;
-        const bool has_bridge = bridge && gap <= bridge_rupture[e];
-        const bool fresh = !touching[e];
-        if (update_history && fresh == contact) touching[e] = contact ? 1 : 0;
-        if (!contact && !has_bridge) continue;
-        // The bridge's pair record (with its per-pair series) is read when the chunk
-        // is flushed, up to a chunk later: fetch it now, so that the read finds it in
-        // cache instead of waiting on memory.
-        // Its first two lines: the rupture distance and up to 15 series terms.
-        if (has_bridge) {
-          const char* rec = reinterpret_cast<const char*>(bridge_pairs + e);
-          __builtin_prefetch(rec);
-          __builtin_prefetch(rec + 64);
-        }
-        const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
-        // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
-        add(i, j, gap, nrm, ri + 0.5 * gap, rad[j] + 0.5 * gap, vj, wj,
-            contact ? pair_constants + e * cs : nullptr, contact ? history + e * h : nullptr, fresh,
-            has_bridge ? bridge_pairs + e : nullptr);
-        if (ch.size == kChunk) flush();
-      }
-      // Planar walls, through the same geometry: the wall is the pair's j, moving
-      // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.
-      if (walls_.enabled) {
-        const double pos_i[3] = {xi, yi, zi};
-        const double still[3] = {0, 0, 0};
-        for (int w = 0; w < 6; ++w) {
-          const Wall& wall = walls_.walls[w];
-          // Signed distance from the centre to the plane, toward the wall.
-          const double dist = wall.side > 0 ? wall.position - pos_i[wall.axis] : pos_i[wall.axis] - wall.position;
-          const double gap = dist - ri;
-          const size_t wi = static_cast<size_t>(i) * 6 + w;
-          if (gap >= 0.0) {
-            if (!smooth_walls && update_history) wall_touching[wi] = 0;
+      buf = buffers_[part].data();
+      std::fill(buf + force_split_[part] * kBuf, buf + part_reach_[part] * kBuf, 0.0);
+      cnt = StepCounts{};
+      wall_f = {};
+      rec = records ? &thread_records[part] : nullptr;
+      for (size_t ii = force_split_[part]; ii < force_split_[part + 1]; ++ii) {
+        const int i = static_cast<int>(ii);
+        const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+        for (std::int64_t e = offsets[i], e_end = offsets[i + 1]; e < e_end; ++e) {
+          const int j = neighbors[e];
+          const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          const double sum_r = ri + rad[j];
+          const double reach = sum_r + (bridge ? bridge_rupture[e] : 0.0);
+          if (d2 >= reach * reach) {
+            if (update_history && touching[e]) touching[e] = 0;
             continue;
           }
-          double nrm[3] = {0, 0, 0}, vw[3] = {0, 0, 0};
-          nrm[wall.axis] = wall.side > 0 ? 1.0 : -1.0;
-          vw[wall.axis] = wall.velocity;
-          double* hist = nullptr;
-          bool fresh = true;
-          if (!smooth_walls) {
-            hist = wall_history + wi * h;
-            fresh = !wall_touching[wi];
-            if (update_history) wall_touching[wi] = 1;
+          const double dist = std::sqrt(d2);
+          const double gap = dist - sum_r;
+          const double inv = 1.0 / dist;
+          const double nrm[3] = {dx * inv, dy * inv, dz * inv};
+          const bool contact = gap < 0.0;
+          const bool has_bridge = bridge && gap <= bridge_rupture[e];
+          const bool fresh = !touching[e];
+          if (update_history && fresh == contact) touching[e] = contact ? 1 : 0;
+          if (!contact && !has_bridge) continue;
+          // The bridge's pair record (with its per-pair series) is read when the chunk
+          // is flushed, up to a chunk later: fetch it now, so that the read finds it in
+          // cache instead of waiting on memory.
+          // Its first two lines: the rupture distance and up to 15 series terms.
+          if (has_bridge) {
+            const char* rec = reinterpret_cast<const char*>(bridge_pairs + e);
+            __builtin_prefetch(rec);
+            __builtin_prefetch(rec + 64);
           }
-          add(i, -1 - w, gap, nrm, ri + 0.5 * gap, 0.0, vw, still, wall_constants + static_cast<size_t>(i) * cs, hist,
-              fresh, nullptr);
+          const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
+          // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
+          add(i, j, gap, nrm, ri + 0.5 * gap, rad[j] + 0.5 * gap, vj, wj,
+              contact ? pair_constants + e * cs : nullptr, contact ? history + e * h : nullptr, fresh,
+              has_bridge ? bridge_pairs + e : nullptr);
           if (ch.size == kChunk) flush();
         }
+        // Planar walls, through the same geometry: the wall is the pair's j, moving
+        // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.
+        if (walls_.enabled) {
+          const double pos_i[3] = {xi, yi, zi};
+          const double still[3] = {0, 0, 0};
+          for (int w = 0; w < 6; ++w) {
+            const Wall& wall = walls_.walls[w];
+            // Signed distance from the centre to the plane, toward the wall.
+            const double dist = wall.side > 0 ? wall.position - pos_i[wall.axis] : pos_i[wall.axis] - wall.position;
+            const double gap = dist - ri;
+            const size_t wi = static_cast<size_t>(i) * 6 + w;
+            if (gap >= 0.0) {
+              if (!smooth_walls && update_history) wall_touching[wi] = 0;
+              continue;
+            }
+            double nrm[3] = {0, 0, 0}, vw[3] = {0, 0, 0};
+            nrm[wall.axis] = wall.side > 0 ? 1.0 : -1.0;
+            vw[wall.axis] = wall.velocity;
+            double* hist = nullptr;
+            bool fresh = true;
+            if (!smooth_walls) {
+              hist = wall_history + wi * h;
+              fresh = !wall_touching[wi];
+              if (update_history) wall_touching[wi] = 1;
+            }
+            add(i, -1 - w, gap, nrm, ri + 0.5 * gap, 0.0, vw, still, wall_constants + static_cast<size_t>(i) * cs, hist,
+                fresh, nullptr);
+            if (ch.size == kChunk) flush();
+          }
+        }
       }
-    }
-    flush();
-    thread_counts[part] = cnt;
-    thread_wall[part] = wall_f;
+      flush();
+      thread_counts[part] = cnt;
+      thread_wall[part] = wall_f;
     }
 
     // Deterministic reduction: each particle sums the part buffers in part order; then
@@ -627,31 +627,31 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     bool failed = false;
     for (const auto& e : thread_errors) failed = failed || e;
     for (part = tid; part < threads_; part += team) {
-    size_t lo = 0, hi = 0;
-    even_range(n, threads_, part, lo, hi);
-    for (size_t ii = lo; ii < hi; ++ii) {
-      double s[kBuf] = {0, 0, 0, 0, 0, 0};
-      for (int t = 0; t < threads_; ++t) {
-        if (ii < force_split_[t] || ii >= part_reach_[t]) continue;  // a range part t's pairs never touch
-        const double* b = buffers_[t].data() + ii * kBuf;
-        for (int c = 0; c < kBuf; ++c) s[c] += b[c];
+      size_t lo = 0, hi = 0;
+      even_range(n, threads_, part, lo, hi);
+      for (size_t ii = lo; ii < hi; ++ii) {
+        double s[kBuf] = {0, 0, 0, 0, 0, 0};
+        for (int t = 0; t < threads_; ++t) {
+          if (ii < force_split_[t] || ii >= part_reach_[t]) continue;  // a range part t's pairs never touch
+          const double* b = buffers_[t].data() + ii * kBuf;
+          for (int c = 0; c < kBuf; ++c) s[c] += b[c];
+        }
+        const double m = p_.mass[ii];
+        p_.force.x[ii] = s[0] + m * gravity_[0];
+        p_.force.y[ii] = s[1] + m * gravity_[1];
+        p_.force.z[ii] = s[2] + m * gravity_[2];
+        p_.torque.x[ii] = s[3];
+        p_.torque.y[ii] = s[4];
+        p_.torque.z[ii] = s[5];
       }
-      const double m = p_.mass[ii];
-      p_.force.x[ii] = s[0] + m * gravity_[0];
-      p_.force.y[ii] = s[1] + m * gravity_[1];
-      p_.force.z[ii] = s[2] + m * gravity_[2];
-      p_.torque.x[ii] = s[3];
-      p_.torque.y[ii] = s[4];
-      p_.torque.z[ii] = s[5];
-    }
-    if (kick && !failed) {
-      try {
-        kick->second_half(p_, dt, lo, hi);
-        if (sums) part_sums[part] = sum_particles(lo, hi);  // the step's final velocities, in cache
-      } catch (...) {
-        kick_errors[part] = std::current_exception();
+      if (kick && !failed) {
+        try {
+          kick->second_half(p_, dt, lo, hi);
+          if (sums) part_sums[part] = sum_particles(lo, hi);  // the step's final velocities, in cache
+        } catch (...) {
+          kick_errors[part] = std::current_exception();
+        }
       }
-    }
     }
   }
 
