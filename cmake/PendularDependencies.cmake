@@ -6,6 +6,9 @@ find_package(CLI11 QUIET)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GSL REQUIRED)
 find_package(OpenMP REQUIRED)
+# Google Highway (libhwy-dev): the vector force kernels, compiled for each x86 (or
+# Arm, ...) instruction set and dispatched at run time to the best one present.
+find_package(hwy 1.0 REQUIRED)
 
 # SUNDIALS' own CMake config lists optional back-ends (PETSc, hypre) that Debian's
 # -dev package does not install, so locate the two libraries CVODE needs directly.

@@ -8,6 +8,7 @@ add_library(pendular_plugins SHARED
   bridge/young_laplace.cpp
   bridge/tabulated.cpp
   contact/hertz_mindlin.cpp
+  contact/hertz_mindlin_vector.cpp
   contact/linear.cpp
   integrator/velocity_verlet.cpp
   integrator/local_damping.cpp
@@ -25,4 +26,6 @@ add_library(pendular_plugins SHARED
   builtin_anchor.cpp
 )
 target_include_directories(pendular_plugins PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pendular_plugins PUBLIC pendular PRIVATE spdlog::spdlog GSL::gsl pendular_sundials)
+target_link_libraries(pendular_plugins PUBLIC pendular PRIVATE spdlog::spdlog GSL::gsl pendular_sundials hwy::hwy)
+# The vector kernels keep the scalar laws' rounding: no fused multiply-adds.
+set_source_files_properties(contact/hertz_mindlin_vector.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

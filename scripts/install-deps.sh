@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsundials-dev libgsl-dev libyaml-cpp-dev libspdlog-dev
-  libgtest-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev
+  libgtest-dev libcli11-dev libbenchmark-dev nlohmann-json3-dev libhwy-dev
   python3 python3-matplotlib
   openmpi-bin libopenmpi-dev
 )

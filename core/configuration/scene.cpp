@@ -46,6 +46,13 @@ std::vector<ParameterSpec> time_step_parameters() {
   };
 }
 
+std::vector<ParameterSpec> kernel_parameters() {
+  return {ParameterSpec::choice("simd", {"auto", "off"})
+              .defaults_to("auto")
+              .described("auto: the vector force kernels (Google Highway), on the best instruction set this "
+                         "processor has; off: the scalar reference loops (the same forces, bit for bit)")};
+}
+
 std::vector<ParameterSpec> neighbor_parameters() {
   return {ParameterSpec::real("skin", "m").defaults_to(0.0).at_least(0).at_most(10).described(
               "Verlet skin; 0: 0.1 x the mean particle diameter"),
@@ -143,6 +150,7 @@ std::vector<SectionTable> scene_section_tables() {
       {"walls", "six rigid planes on the box bounds", walls_parameters()},
       {"time_step", "the integration time step", time_step_parameters()},
       {"neighbor", "the Verlet list", neighbor_parameters()},
+      {"kernels", "how the force loop computes", kernel_parameters()},
       {"threads", "a number, not a map: OpenMP threads of the run",
        {ParameterSpec::integer("threads").defaults_to(0.0).at_least(0).at_most(1024).described(
            "OpenMP threads; 0: the OpenMP default")}},
@@ -151,7 +159,7 @@ std::vector<SectionTable> scene_section_tables() {
 
 std::vector<std::string> engine_sections() {
   return {"plugins", "particles", "material", "contact", "bridge", "capillary",
-          "integrator", "walls", "time_step", "neighbor", "threads"};
+          "integrator", "walls", "time_step", "neighbor", "kernels", "threads"};
 }
 
 BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra_sections) {
@@ -293,6 +301,9 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   opt.time_step = dt;
   opt.skin = np.real("skin");
   opt.resort_interval = static_cast<long>(np.integer("resort_interval"));
+  const ParameterSet kp = parse_parameters(kernel_parameters(), section_or_empty(f, "kernels"), f.path(), "kernels");
+  out.resolved["kernels"] = to_yaml(kp);
+  opt.simd = kp.choice("simd") == "auto";
   opt.bridge_radii = bridge_radii;
   opt.bridges_initially_active = df.particles.full_radius.empty();
   if (f.has("threads")) {

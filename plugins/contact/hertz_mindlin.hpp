@@ -80,6 +80,11 @@ class HertzMindlin final
     for (int a = 0; a < 3; ++a) out.f[a] = -fn * k.n[a] + ft[a];
   }
 
+  // force() for a batch, several contacts at a time in vector registers (Highway,
+  // dispatched to the best instruction set present; hertz_mindlin_vector.cpp): the
+  // same operations in the same order, without fused multiply-adds, so the same bits.
+  void vector_batch(const ContactBatch& b) const;
+
   // The dimensionless prefactor A in use (after prepare()).
   double damping_prefactor() const { return prefactor_; }
 

@@ -47,6 +47,9 @@ struct ContactBatch {
   double* const* history = nullptr;          // history_size() doubles each, updated
   double* fn = nullptr;
   double* f[3] = {nullptr, nullptr, nullptr};
+  // The engine's kernels setting (SimulationOptions::simd): a law with a vector
+  // kernel may use it; it must give the scalar loop's forces to a few ulp.
+  bool simd = false;
 };
 
 class ContactLaw : public Plugin {
@@ -93,7 +96,11 @@ class ContactLaw : public Plugin {
 //   Constants make_wall(double ri, double mi, double friction) const;
 //   void force(const Constants&, const ContactKinematics&, double* history, ContactForce&) const;  // inline
 // with Constants a trivially copyable struct of doubles; the generic members are
-// implemented once here, and compute_batch inlines force() into its loop.
+// implemented once here, and compute_batch inlines force() into its loop. A law may
+// also define
+//   void vector_batch(const ContactBatch&) const;
+// (vector registers, several contacts at a time), which compute_batch calls when the
+// batch asks for the vector kernels.
 template <class Law, class Constants, int HistorySize, class Base = ContactLaw>
 class ContactLawOf : public Base {
   static_assert(std::is_trivially_copyable_v<Constants> && sizeof(Constants) % sizeof(double) == 0,
@@ -119,6 +126,12 @@ class ContactLawOf : public Base {
   }
   void compute_batch(const ContactBatch& b) const final {
     const Law& l = law();
+    if constexpr (requires { l.vector_batch(b); }) {
+      if (b.simd) {
+        l.vector_batch(b);
+        return;
+      }
+    }
     for (int e = 0; e < b.size; ++e) {
       ContactKinematics k;
       k.overlap = b.overlap[e];

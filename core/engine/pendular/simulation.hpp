@@ -54,6 +54,10 @@ struct SimulationOptions {
   // neighbour rebuild), so that a sample that deforms keeps neighbours in space close
   // in memory; 0: never (the order the scene was loaded in stays).
   long resort_interval = 1000;
+  // The vector force kernels (Highway, the best instruction set present: the pair
+  // selection, and contact laws that have one); false: the scalar reference loops.
+  // Both give the same forces (pendular/pair_select.hpp).
+  bool simd = true;
 };
 
 // The tangential history of one touching pair, keyed by particle ids, for checkpoints.
@@ -98,6 +102,8 @@ class Simulation {
   double time() const { return time_; }
   long step_count() const { return step_; }
   int threads() const { return threads_; }
+  // Whether the vector kernels run (SimulationOptions::simd).
+  bool simd() const { return simd_; }
   double time_step() const { return dt_; }
   bool wet() const { return wet_; }
   const StepCounts& counts() const { return counts_; }
@@ -202,6 +208,7 @@ class Simulation {
   int threads_ = 1;
   int health_interval_ = 100;
   long resort_interval_ = 0;
+  bool simd_ = true;
   long resorts_ = 0;
   // The force loop's share of each thread, as particle ranges [split[t], split[t+1])
   // balanced by neighbour entries (set at every rebuild): a static split keeps the

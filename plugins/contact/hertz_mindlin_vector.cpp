@@ -1,0 +1,138 @@
+// HertzMindlin::vector_batch: HertzMindlin::force() and tangential_with_history() for
+// several contacts at a time in vector registers. Compiled once per instruction set
+// by Highway's foreach_target and dispatched at run time to the best one present.
+//
+// Every operation is the scalar one, in the same order (the comments name the scalar
+// lines), and the file is built without contraction into fused multiply-adds, so each
+// lane rounds exactly as the scalar law does. The scalar law's branches become
+// selections: both sides are computed and the lane keeps its own (a side a lane does
+// not take may hold an infinity or a NaN; it is never kept).
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+
+#include "contact/elastic_contact_law.hpp"
+#include "contact/hertz_mindlin.hpp"
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "contact/hertz_mindlin_vector.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+HWY_BEFORE_NAMESPACE();
+namespace pendular::contact {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+void HertzMindlinBatch(const ContactBatch& b) {
+  const hn::ScalableTag<double> d;
+  using V = hn::Vec<decltype(d)>;
+  const std::size_t lanes = hn::Lanes(d);
+  constexpr std::size_t kMax = 64;  // lanes of the widest vector Highway knows (SVE 2048 bits: 32)
+  HWY_ALIGN double r_eff[kMax], e_eff[kMax], g_eff[kMax], damping[kMax], friction[kMax], ratio_t[kMax];
+  HWY_ALIGN double spring[3][kMax];
+  const V zero = hn::Zero(d), one = hn::Set(d, 1.0), dt = hn::Set(d, b.dt);
+  const std::size_t size = static_cast<std::size_t>(b.size);
+  for (std::size_t k = 0; k < size; k += lanes) {
+    const std::size_t n = std::min(lanes, size - k);
+    // Each contact's constants and spring lie in its own block: gather them into
+    // lanes. Lanes past the batch's end repeat its last contact (finite values; their
+    // results are not stored).
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const std::size_t src = k + std::min(l, n - 1);
+      ElasticPairConstants pc;
+      std::memcpy(static_cast<void*>(&pc), b.constants[src], sizeof pc);
+      r_eff[l] = pc.r_eff;
+      e_eff[l] = pc.e_eff;
+      g_eff[l] = pc.g_eff;
+      damping[l] = pc.damping;
+      friction[l] = pc.friction;
+      ratio_t[l] = pc.damping_ratio_t;
+      const double* xi = b.history[src];
+      for (int a = 0; a < 3; ++a) spring[a][l] = xi[a];
+    }
+    const bool full = n == lanes;
+    const auto valid = hn::FirstN(d, n);
+    auto load = [&](const double* p) { return full ? hn::LoadU(d, p + k) : hn::MaskedLoad(valid, d, p + k); };
+    const V dd = load(b.overlap);
+    const V nv[3] = {load(b.n[0]), load(b.n[1]), load(b.n[2])};
+    const V v[3] = {load(b.v_rel[0]), load(b.v_rel[1]), load(b.v_rel[2])};
+    V xi[3] = {hn::Load(d, spring[0]), hn::Load(d, spring[1]), hn::Load(d, spring[2])};
+
+    // HertzMindlin::force().
+    const V sq = hn::Sqrt(hn::Mul(hn::Load(d, r_eff), dd));                          // sqrt(R* delta)
+    const V q = hn::Sqrt(sq);                                                         // (R* delta)^(1/4)
+    const V kn = hn::Mul(hn::Mul(hn::Set(d, 4.0 / 3.0), hn::Load(d, e_eff)), sq);     // 4/3 E* sq
+    const V kt = hn::Mul(hn::Mul(hn::Set(d, 8.0), hn::Load(d, g_eff)), sq);           // 8 G* sq
+    const V gamma_n = hn::Mul(hn::Load(d, damping), q);
+    const V gamma_t = hn::Mul(gamma_n, hn::Load(d, ratio_t));
+    auto dot = [](const V* a, const V* c) { return hn::Add(hn::Add(hn::Mul(a[0], c[0]), hn::Mul(a[1], c[1])), hn::Mul(a[2], c[2])); };
+    const V vn = dot(v, nv);
+    const V fn = hn::Add(hn::Mul(kn, dd), hn::Mul(gamma_n, vn));
+
+    // tangential_with_history().
+    const V vt[3] = {hn::Sub(v[0], hn::Mul(vn, nv[0])), hn::Sub(v[1], hn::Mul(vn, nv[1])),
+                     hn::Sub(v[2], hn::Mul(vn, nv[2]))};
+    // 1. Into the current tangent plane, magnitude kept (where xn != 0).
+    const V xn = dot(xi, nv);
+    const auto turned = hn::Ne(xn, zero);
+    const V before = dot(xi, xi);
+    const V proj[3] = {hn::Sub(xi[0], hn::Mul(xn, nv[0])), hn::Sub(xi[1], hn::Mul(xn, nv[1])),
+                       hn::Sub(xi[2], hn::Mul(xn, nv[2]))};
+    const V after = dot(proj, proj);
+    const V r = hn::IfThenElse(hn::Gt(before, zero), hn::Div(hn::Mul(xn, xn), before), one);
+    const V series = hn::Add(one, hn::Mul(r, hn::Add(hn::Set(d, 0.5), hn::Mul(hn::Set(d, 0.375), r))));
+    const V root = hn::IfThenElse(hn::Gt(after, zero), hn::Sqrt(hn::Div(before, after)), zero);
+    const V s = hn::IfThenElse(hn::Lt(r, hn::Set(d, 1e-6)), series, root);
+    // 2.-3. Spring increment and trial force.
+    V ft[3];
+    const V minus_kt = hn::Neg(kt);
+    for (int a = 0; a < 3; ++a) {
+      xi[a] = hn::IfThenElse(turned, hn::Mul(proj[a], s), xi[a]);
+      xi[a] = hn::Add(xi[a], hn::Mul(vt[a], dt));
+      ft[a] = hn::Sub(hn::Mul(minus_kt, xi[a]), hn::Mul(gamma_t, vt[a]));
+    }
+    // 4. Coulomb limit; the spring carries the limited force.
+    const V limit = hn::Mul(hn::Load(d, friction), hn::Abs(fn));
+    const V f2 = dot(ft, ft);
+    const auto sliding = hn::Gt(f2, hn::Mul(limit, limit));
+    const V scale = hn::Div(limit, hn::Sqrt(f2));
+    const auto stiff = hn::Gt(kt, zero);
+    for (int a = 0; a < 3; ++a) {
+      ft[a] = hn::IfThenElse(sliding, hn::Mul(ft[a], scale), ft[a]);
+      xi[a] = hn::IfThenElse(sliding, hn::IfThenElse(stiff, hn::Div(hn::Neg(ft[a]), kt), zero), xi[a]);
+    }
+
+    // out.fn = fn; out.f = -fn n + ft.
+    const V minus_fn = hn::Neg(fn);
+    auto store = [&](V x, double* p) {
+      if (full)
+        hn::StoreU(x, d, p + k);
+      else
+        hn::BlendedStore(x, valid, d, p + k);
+    };
+    store(fn, b.fn);
+    for (int a = 0; a < 3; ++a) {
+      store(hn::Add(hn::Mul(minus_fn, nv[a]), ft[a]), b.f[a]);
+      hn::Store(xi[a], d, spring[a]);
+    }
+    for (std::size_t l = 0; l < n; ++l) {
+      double* out = b.history[k + l];
+      for (int a = 0; a < 3; ++a) out[a] = spring[a][l];
+    }
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace pendular::contact
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace pendular::contact {
+
+HWY_EXPORT(HertzMindlinBatch);
+
+void HertzMindlin::vector_batch(const ContactBatch& b) const { HWY_DYNAMIC_DISPATCH(HertzMindlinBatch)(b); }
+
+}  // namespace pendular::contact
+#endif

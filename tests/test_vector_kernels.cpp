@@ -1,0 +1,283 @@
+// The vector kernels (issue 11, item 2: Google Highway, dispatched at run time) against
+// the scalar reference: the pair selection entry for entry, the Hertz-Mindlin batch
+// on batches of every kind (fresh, sticking, sliding, turned springs, walls, every
+// tail length) to the ulp, and whole runs, dry and wet, at one and two threads.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include <hwy/highway.h>
+#include <hwy/targets.h>
+
+#include "cluster_scene.hpp"
+#include "pendular/contact_law.hpp"
+#include "pendular/pair_select.hpp"
+#include "sim_helpers.hpp"
+
+using namespace pendular;
+using namespace test_support;
+
+namespace {
+
+// Distance in units in the last place (0 for equal values, +0 and -0 included).
+std::int64_t ulps(double a, double b) {
+  if (a == b) return 0;
+  if (std::isnan(a) || std::isnan(b) || std::signbit(a) != std::signbit(b)) return INT64_MAX;
+  const auto ia = std::bit_cast<std::int64_t>(std::fabs(a)), ib = std::bit_cast<std::int64_t>(std::fabs(b));
+  return std::llabs(ia - ib);
+}
+
+// Runs f once on every instruction set that Highway compiled the kernels for and this
+// processor supports (AVX-512, AVX2, SSE4, ..., the portable emulation), through
+// Highway's test hook, then gives the dispatcher back the processor's own.
+template <class F>
+void for_each_instruction_set(F f) {
+  const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_GE(targets.size(), 2u);  // at least one vector set and the emulation
+  for (std::int64_t t : targets) {
+    hwy::SetSupportedTargetsForTest(t);
+    SCOPED_TRACE(hwy::TargetName(t));
+    ASSERT_EQ(simd_target(), hwy::TargetName(t));
+    f();
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+}  // namespace
+
+TEST(VectorKernels, RunOnAVectorInstructionSet) {
+  const std::string target = simd_target();
+  std::printf("vector kernels' instruction set: %s\n", target.c_str());
+  EXPECT_NE(target, "none");
+}
+
+// Rows of every length from 0 to 40 over a random cloud, with and without a bridge's
+// extra reach; a third of the entries sit within an ulp or two of their reach (the
+// test's boundary, where a rounding difference would show).
+TEST(VectorKernels, PairSelectionIsTheScalarTestEntryForEntry) { for_each_instruction_set([] {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int np = 500;
+  std::vector<double> x(np), y(np), z(np), r(np);
+  for (int k = 0; k < np; ++k) {
+    x[k] = 1e-4 * u(rng);
+    y[k] = 1e-4 * u(rng);
+    z[k] = 1e-4 * u(rng);
+    r[k] = 1e-5 * (0.9 + 0.2 * u(rng));
+  }
+  long selected_total = 0, boundary_total = 0, entries = 0;
+  for (int with_extra = 0; with_extra < 2; ++with_extra)
+    for (int len = 0; len <= 40; ++len)
+      for (int rep = 0; rep < 5; ++rep) {
+        const int i = static_cast<int>(u(rng) * np) % np;
+        std::vector<int> nb(len);
+        std::vector<double> extra(len, 0.0);
+        for (int e = 0; e < len; ++e) {
+          nb[e] = static_cast<int>(u(rng) * np) % np;
+          const int j = nb[e];
+          const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+          const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+          if (with_extra) extra[e] = 0.5e-5 * u(rng);
+          if (e % 3 == 0) {
+            // Put this entry's reach at its distance, give or take an ulp or two.
+            const double target = dist - (r[i] + r[j]);
+            double ex = with_extra ? target : 0.0;
+            if (with_extra) {
+              for (int s = static_cast<int>(u(rng) * 5) - 2; s > 0; --s) ex = std::nextafter(ex, 1.0);
+              extra[e] = ex;
+            }
+            ++boundary_total;
+          }
+        }
+        std::vector<unsigned char> touching(len), touching_ref(len);
+        for (int e = 0; e < len; ++e) touching[e] = touching_ref[e] = u(rng) < 0.5;
+        // The scalar reference: the force loop's own test.
+        std::vector<std::int64_t> expected;
+        for (int e = 0; e < len; ++e) {
+          const int j = nb[e];
+          const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          const double reach = r[i] + r[j] + (with_extra ? extra[e] : 0.0);
+          if (d2 >= reach * reach) {
+            touching_ref[e] = 0;
+            continue;
+          }
+          expected.push_back(e);
+        }
+        PairRow row;
+        row.x = x.data();
+        row.y = y.data();
+        row.z = z.data();
+        row.radius = r.data();
+        row.neighbors = nb.data();
+        row.extra_reach = with_extra ? extra.data() : nullptr;
+        row.xi = x[i];
+        row.yi = y[i];
+        row.zi = z[i];
+        row.ri = r[i];
+        row.begin = 0;
+        row.end = len;
+        std::vector<std::int64_t> got(len + kPairSelectSlack, -7);
+        const size_t count = select_in_reach(row, got.data(), touching.data());
+        got.resize(count);
+        ASSERT_EQ(got, expected) << "row length " << len << (with_extra ? ", with extra reach" : "");
+        ASSERT_EQ(touching, touching_ref) << "row length " << len;
+        selected_total += static_cast<long>(count);
+        entries += len;
+      }
+  // The rows had entries in reach and out of it.
+  EXPECT_GT(selected_total, entries / 20);
+  EXPECT_LT(selected_total, entries);
+  EXPECT_GT(boundary_total, 100);
+}); }
+
+// Hertz-Mindlin batches of every length from 1 to 70, the vector kernel (b.simd) against
+// the law's scalar loop, from the same springs: fresh, sticking, sliding, springs out of
+// the tangent plane (both the series and the square-root rescaling), and walls.
+TEST(VectorKernels, HertzMindlinBatchGivesTheScalarForcesAndSpringsToTheUlp) { for_each_instruction_set([] {
+  Material mat;
+  mat.friction = 0.5;
+  auto law = make_plugin<ContactLaw>("hertz-mindlin");
+  law->prepare(mat);
+  ASSERT_EQ(law->history_size(), 3);
+  const int cs = law->constants_size();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double m = RHO * 4.0 / 3.0 * std::numbers::pi * R * R * R;
+  long sliding = 0, sticking = 0, turned_series = 0, turned_root = 0, fresh = 0, walls = 0, total = 0;
+  std::int64_t worst = 0;
+  for (int size = 1; size <= 70; ++size)
+    for (int rep = 0; rep < 4; ++rep) {
+      std::vector<double> constants(static_cast<size_t>(size) * cs), overlap(size), n[3], v[3];
+      std::vector<double> hist_scalar(3 * size), hist_vector;
+      for (int a = 0; a < 3; ++a) {
+        n[a].resize(size);
+        v[a].resize(size);
+      }
+      for (int k = 0; k < size; ++k) {
+        const int kind = static_cast<int>((u(rng) + 1.0) * 3.0);  // 0..5
+        const double ri = R * (1.0 + 0.1 * u(rng)), rj = R * (1.0 + 0.1 * u(rng));
+        if (kind == 5) {
+          law->write_wall_constants(ri, m, u(rng) > 0.0 ? 0.3 : 0.0, &constants[k * cs]);
+          ++walls;
+        } else {
+          law->write_pair_constants(ri, rj, m, m, &constants[k * cs]);
+        }
+        overlap[k] = R * std::pow(10.0, -5.0 + 3.0 * (u(rng) + 1.0) / 2.0);
+        double nn[3] = {u(rng), u(rng), u(rng)};
+        const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+        for (int a = 0; a < 3; ++a) n[a][k] = nn[a] / len;
+        const double speed = std::pow(10.0, -4.0 + 4.0 * (u(rng) + 1.0) / 2.0);
+        for (int a = 0; a < 3; ++a) v[a][k] = speed * u(rng);
+        double* h = &hist_scalar[3 * k];
+        if (kind == 0) {
+          h[0] = h[1] = h[2] = 0.0;
+          ++fresh;
+        } else {
+          // A spring in the tangent plane, then tilted out of it by a small or a large angle.
+          double t[3] = {u(rng), u(rng), u(rng)};
+          const double tn = t[0] * n[0][k] + t[1] * n[1][k] + t[2] * n[2][k];
+          const double size_t_spring = overlap[k] * std::pow(10.0, -3.0 + 3.0 * (u(rng) + 1.0) / 2.0);
+          // kind 1: tilts of 1e-5 to 3e-3, whose r = (x.n)^2 / |x|^2 spans the series'
+          // threshold 1e-6; kind 2: 0.2 (the square root).
+          const double tilt = kind == 1 ? 1e-5 * std::pow(300.0, (u(rng) + 1.0) / 2.0) : (kind == 2 ? 0.2 : 0.0);
+          for (int a = 0; a < 3; ++a) h[a] = size_t_spring * (t[a] - tn * n[a][k] + tilt * n[a][k]);
+          if (kind == 1) ++turned_series;
+          if (kind == 2) ++turned_root;
+        }
+      }
+      hist_vector = hist_scalar;
+      auto run = [&](bool simd, std::vector<double>& hist, std::vector<double>& fn, std::vector<double> (&f)[3]) {
+        std::vector<const double*> cp(size);
+        std::vector<double*> hp(size);
+        for (int k = 0; k < size; ++k) {
+          cp[k] = &constants[k * cs];
+          hp[k] = &hist[3 * k];
+        }
+        fn.assign(size, 0.0);
+        for (auto& c : f) c.assign(size, 0.0);
+        ContactBatch b;
+        b.size = size;
+        b.dt = 2e-8;
+        b.overlap = overlap.data();
+        for (int a = 0; a < 3; ++a) {
+          b.n[a] = n[a].data();
+          b.v_rel[a] = v[a].data();
+          b.f[a] = f[a].data();
+        }
+        b.constants = cp.data();
+        b.history = hp.data();
+        b.fn = fn.data();
+        b.simd = simd;
+        law->compute_batch(b);
+      };
+      std::vector<double> fn_s, fn_v, f_s[3], f_v[3];
+      run(false, hist_scalar, fn_s, f_s);
+      run(true, hist_vector, fn_v, f_v);
+      for (int k = 0; k < size; ++k) {
+        std::int64_t d = ulps(fn_s[k], fn_v[k]);
+        for (int a = 0; a < 3; ++a) {
+          d = std::max(d, ulps(f_s[a][k], f_v[a][k]));
+          d = std::max(d, ulps(hist_scalar[3 * k + a], hist_vector[3 * k + a]));
+        }
+        ASSERT_LE(d, 2) << "contact " << k << " of a batch of " << size << ": fn " << fn_s[k] << " / " << fn_v[k];
+        worst = std::max(worst, d);
+        // Sliding: the force sits on the Coulomb limit.
+        const double ft[3] = {f_s[0][k] + fn_s[k] * n[0][k], f_s[1][k] + fn_s[k] * n[1][k],
+                              f_s[2][k] + fn_s[k] * n[2][k]};
+        const double t = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
+        const double mu = constants[k * cs + 5];
+        if (mu > 0.0 && t > 0.999 * mu * std::fabs(fn_s[k])) ++sliding;
+        else if (mu > 0.0) ++sticking;
+        ++total;
+      }
+    }
+  std::printf("%s: %ld contacts: %ld sliding, %ld sticking, %ld fresh, %ld turned (series), %ld turned (root), %ld walls; "
+              "worst difference %lld ulp\n",
+              simd_target().c_str(), total, sliding, sticking, fresh, turned_series, turned_root, walls, static_cast<long long>(worst));
+  // Every branch of the law was taken, many times.
+  EXPECT_GT(sliding, total / 10);
+  EXPECT_GT(sticking, total / 10);
+  EXPECT_GT(fresh, total / 10);
+  EXPECT_GT(turned_series, total / 10);
+  EXPECT_GT(turned_root, total / 10);
+  EXPECT_GT(walls, total / 10);
+}); }
+
+// Whole runs of the busy cluster (frictional walls pressing in, sliding contacts),
+// dry and wet, at one and two threads: the vector kernels give the scalar run bit for
+// bit, positions, velocities, spins and springs.
+TEST(VectorKernels, ARunWithTheVectorKernelsIsTheScalarRunBitForBit) {
+  for (const char* bridge : {"none", "tabulated"})
+    for (int threads : {1, 2}) {
+      auto a = make_cluster(0, threads, bridge, false);
+      auto b = make_cluster(0, threads, bridge, true);
+      ASSERT_FALSE(a->simd());
+      ASSERT_TRUE(b->simd());
+      a->run(400);
+      b->run(400);
+      const Particles& pa = a->particles();
+      const Particles& pb = b->particles();
+      ASSERT_GT(a->counts().contacts, 100);
+      if (std::string(bridge) != "none") {
+        ASSERT_GT(a->counts().bridges, 100);
+      }
+      for (size_t i = 0; i < pa.size(); ++i) {
+        ASSERT_EQ(pa.position.x[i], pb.position.x[i]) << bridge << ", " << threads << " threads, particle " << i;
+        ASSERT_EQ(pa.position.z[i], pb.position.z[i]);
+        ASSERT_EQ(pa.velocity.y[i], pb.velocity.y[i]);
+        ASSERT_EQ(pa.angular_velocity.x[i], pb.angular_velocity.x[i]);
+      }
+      const auto ha = a->export_contact_history(), hb = b->export_contact_history();
+      ASSERT_EQ(ha.size(), hb.size());
+      for (size_t k = 0; k < ha.size(); ++k)
+        for (int c = 0; c < PairHistoryRecord::capacity; ++c) ASSERT_EQ(ha[k].history[c], hb[k].history[c]);
+    }
+}
