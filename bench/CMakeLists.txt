@@ -6,3 +6,7 @@ set_target_properties(bench_bridge_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 add_executable(bench_dem_throughput dem_throughput.cpp)
 target_link_libraries(bench_dem_throughput PRIVATE pendular pendular_plugins)
 set_target_properties(bench_dem_throughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_executable(bench_contact_kernels contact_kernels.cpp)
+target_link_libraries(bench_contact_kernels PRIVATE pendular pendular_plugins benchmark::benchmark hwy::hwy)
+set_target_properties(bench_contact_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

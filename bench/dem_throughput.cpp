@@ -14,6 +14,7 @@
 
 #include "pendular/error.hpp"
 #include "pendular/logging.hpp"
+#include "pendular/simd.hpp"
 #include "pendular/scene.hpp"
 
 namespace pendular {
@@ -52,10 +53,10 @@ int main(int argc, char** argv) {
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double n = static_cast<double>(sim.particles().size());
     std::printf("particles=%ld steps=%ld seconds=%.4f contacts_per_particle=%.3f bridges_per_particle=%.3f "
-                "wall_contacts=%ld rebuilds=%ld neighbour_entries=%zu dt=%.4g\n",
+                "wall_contacts=%ld rebuilds=%ld neighbour_entries=%zu dt=%.4g kernels=%s\n",
                 static_cast<long>(n), steps, secs, 2.0 * sim.counts().contacts / n, 2.0 * sim.counts().bridges / n,
                 sim.counts().wall_contacts, sim.neighbor_list().builds() - builds0, sim.neighbor_list().entries(),
-                sim.time_step());
+                sim.time_step(), sim.simd() ? pendular::simd_target().c_str() : "scalar");
     std::printf("cpu_seconds=%.4f cpu_particle_steps_per_s=%.6g\n", cpu, n * static_cast<double>(steps) / cpu);
     std::printf("particle_steps_per_s=%.6g\n", n * static_cast<double>(steps) / secs);
   } catch (const pendular::InputError& e) {

@@ -34,7 +34,7 @@ add_library(pendular SHARED
   engine/particles.cpp
   engine/walls.cpp
   engine/neighbor_list.cpp
-  engine/pair_select.cpp
+  engine/simd.cpp
   engine/simulation.cpp
   engine/measurements.cpp
   engine/interaction_state.cpp
@@ -66,9 +66,6 @@ target_include_directories(pendular PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_I
 target_link_libraries(pendular
   PUBLIC yaml-cpp OpenMP::OpenMP_CXX
   PRIVATE spdlog::spdlog GSL::gsl pendular_sundials nlohmann_json::nlohmann_json Eigen3::Eigen hwy::hwy ${CMAKE_DL_LIBS})
-# The vector kernels keep the scalar reference's rounding: no fused multiply-adds
-# (pendular/pair_select.hpp).
-set_source_files_properties(engine/pair_select.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(pendular PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 if(MPI_C_FOUND)
   target_link_libraries(pendular PRIVATE MPI::MPI_C)

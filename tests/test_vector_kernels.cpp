@@ -1,7 +1,7 @@
 // The vector kernels (issue 11, item 2: Google Highway, dispatched at run time) against
-// the scalar reference: the pair selection entry for entry, the Hertz-Mindlin batch
-// on batches of every kind (fresh, sticking, sliding, turned springs, walls, every
-// tail length) to the ulp, and whole runs, dry and wet, at one and two threads.
+// the scalar reference: the Hertz-Mindlin batch on batches of every kind (fresh,
+// sticking, sliding, turned springs, walls, every tail length) to the ulp on every
+// instruction set, and whole runs, dry and wet, at one and two threads, bit for bit.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -18,7 +18,7 @@
 
 #include "cluster_scene.hpp"
 #include "pendular/contact_law.hpp"
-#include "pendular/pair_select.hpp"
+#include "pendular/simd.hpp"
 #include "sim_helpers.hpp"
 
 using namespace pendular;
@@ -57,86 +57,6 @@ TEST(VectorKernels, RunOnAVectorInstructionSet) {
   std::printf("vector kernels' instruction set: %s\n", target.c_str());
   EXPECT_NE(target, "none");
 }
-
-// Rows of every length from 0 to 40 over a random cloud, with and without a bridge's
-// extra reach; a third of the entries sit within an ulp or two of their reach (the
-// test's boundary, where a rounding difference would show).
-TEST(VectorKernels, PairSelectionIsTheScalarTestEntryForEntry) { for_each_instruction_set([] {
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const int np = 500;
-  std::vector<double> x(np), y(np), z(np), r(np);
-  for (int k = 0; k < np; ++k) {
-    x[k] = 1e-4 * u(rng);
-    y[k] = 1e-4 * u(rng);
-    z[k] = 1e-4 * u(rng);
-    r[k] = 1e-5 * (0.9 + 0.2 * u(rng));
-  }
-  long selected_total = 0, boundary_total = 0, entries = 0;
-  for (int with_extra = 0; with_extra < 2; ++with_extra)
-    for (int len = 0; len <= 40; ++len)
-      for (int rep = 0; rep < 5; ++rep) {
-        const int i = static_cast<int>(u(rng) * np) % np;
-        std::vector<int> nb(len);
-        std::vector<double> extra(len, 0.0);
-        for (int e = 0; e < len; ++e) {
-          nb[e] = static_cast<int>(u(rng) * np) % np;
-          const int j = nb[e];
-          const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-          const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-          if (with_extra) extra[e] = 0.5e-5 * u(rng);
-          if (e % 3 == 0) {
-            // Put this entry's reach at its distance, give or take an ulp or two.
-            const double target = dist - (r[i] + r[j]);
-            double ex = with_extra ? target : 0.0;
-            if (with_extra) {
-              for (int s = static_cast<int>(u(rng) * 5) - 2; s > 0; --s) ex = std::nextafter(ex, 1.0);
-              extra[e] = ex;
-            }
-            ++boundary_total;
-          }
-        }
-        std::vector<unsigned char> touching(len), touching_ref(len);
-        for (int e = 0; e < len; ++e) touching[e] = touching_ref[e] = u(rng) < 0.5;
-        // The scalar reference: the force loop's own test.
-        std::vector<std::int64_t> expected;
-        for (int e = 0; e < len; ++e) {
-          const int j = nb[e];
-          const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-          const double d2 = dx * dx + dy * dy + dz * dz;
-          const double reach = r[i] + r[j] + (with_extra ? extra[e] : 0.0);
-          if (d2 >= reach * reach) {
-            touching_ref[e] = 0;
-            continue;
-          }
-          expected.push_back(e);
-        }
-        PairRow row;
-        row.x = x.data();
-        row.y = y.data();
-        row.z = z.data();
-        row.radius = r.data();
-        row.neighbors = nb.data();
-        row.extra_reach = with_extra ? extra.data() : nullptr;
-        row.xi = x[i];
-        row.yi = y[i];
-        row.zi = z[i];
-        row.ri = r[i];
-        row.begin = 0;
-        row.end = len;
-        std::vector<std::int64_t> got(len + kPairSelectSlack, -7);
-        const size_t count = select_in_reach(row, got.data(), touching.data());
-        got.resize(count);
-        ASSERT_EQ(got, expected) << "row length " << len << (with_extra ? ", with extra reach" : "");
-        ASSERT_EQ(touching, touching_ref) << "row length " << len;
-        selected_total += static_cast<long>(count);
-        entries += len;
-      }
-  // The rows had entries in reach and out of it.
-  EXPECT_GT(selected_total, entries / 20);
-  EXPECT_LT(selected_total, entries);
-  EXPECT_GT(boundary_total, 100);
-}); }
 
 // Hertz-Mindlin batches of every length from 1 to 70, the vector kernel (b.simd) against
 // the law's scalar loop, from the same springs: fresh, sticking, sliding, springs out of

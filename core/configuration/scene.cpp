@@ -49,8 +49,9 @@ std::vector<ParameterSpec> time_step_parameters() {
 std::vector<ParameterSpec> kernel_parameters() {
   return {ParameterSpec::choice("simd", {"auto", "off"})
               .defaults_to("auto")
-              .described("auto: the vector force kernels (Google Highway), on the best instruction set this "
-                         "processor has; off: the scalar reference loops (the same forces, bit for bit)")};
+              .described("auto: the vector force kernels (Google Highway: the hertz-mindlin batch), on the best "
+                         "instruction set this processor has; off: the scalar reference loops (the same forces, bit "
+                         "for bit)")};
 }
 
 std::vector<ParameterSpec> neighbor_parameters() {

@@ -15,7 +15,6 @@
 #endif
 
 #include "pendular/error.hpp"
-#include "pendular/pair_select.hpp"
 
 namespace pendular {
 namespace {
@@ -386,7 +385,6 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     // Contacts whose history is not advanced (diagnostic evaluations, smooth walls)
     // work on copies here.
     std::vector<double> scratch(static_cast<size_t>(kChunk) * std::max(h, 1), 0.0);
-    std::vector<std::int64_t> selected;  // a row's entries in reach (vector path)
 
     // One interacting pair (particle pair or particle-wall pair) into the chunk: the
     // shared geometry (arms to the point of action, the relative velocity there).
@@ -551,20 +549,19 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       cnt = StepCounts{};
       wall_f = {};
       rec = records ? &thread_records[part] : nullptr;
-      PairRow row;
-      row.x = x;
-      row.y = y;
-      row.z = z;
-      row.radius = rad;
-      row.neighbors = neighbors;
-      row.extra_reach = bridge ? bridge_rupture : nullptr;
       for (size_t ii = force_split_[part]; ii < force_split_[part + 1]; ++ii) {
         const int i = static_cast<int>(ii);
         const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-        // One entry of the row within reach (d2 < (ri + rj + rupture)^2): touching,
-        // or bridged, or (rounding) neither.
-        auto in_reach = [&](std::int64_t e, double dx, double dy, double dz, double d2, double sum_r) {
+        for (std::int64_t e = offsets[i], e_end = offsets[i + 1]; e < e_end; ++e) {
           const int j = neighbors[e];
+          const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          const double sum_r = ri + rad[j];
+          const double reach = sum_r + (bridge ? bridge_rupture[e] : 0.0);
+          if (d2 >= reach * reach) {
+            if (update_history && touching[e]) touching[e] = 0;
+            continue;
+          }
           const double dist = std::sqrt(d2);
           const double gap = dist - sum_r;
           const double inv = 1.0 / dist;
@@ -573,7 +570,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           const bool has_bridge = bridge && gap <= bridge_rupture[e];
           const bool fresh = !touching[e];
           if (update_history && fresh == contact) touching[e] = contact ? 1 : 0;
-          if (!contact && !has_bridge) return;
+          if (!contact && !has_bridge) continue;
           // The bridge's pair record (with its per-pair series) is read when the chunk
           // is flushed, up to a chunk later: fetch it now, so that the read finds it in
           // cache instead of waiting on memory.
@@ -589,39 +586,6 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
               contact ? pair_constants + e * cs : nullptr, contact ? history + e * h : nullptr, fresh,
               has_bridge ? bridge_pairs + e : nullptr);
           if (ch.size == kChunk) flush();
-        };
-        const std::int64_t e_begin = offsets[i], e_end = offsets[i + 1];
-        if (simd) {
-          // The entries in reach, selected in vector registers (the same test, the
-          // same rounding: pair_select.hpp); those out of reach lose their flag.
-          const size_t room = static_cast<size_t>(e_end - e_begin) + kPairSelectSlack;
-          if (selected.size() < room) selected.resize(room);
-          row.xi = xi;
-          row.yi = yi;
-          row.zi = zi;
-          row.ri = ri;
-          row.begin = e_begin;
-          row.end = e_end;
-          const size_t count = select_in_reach(row, selected.data(), update_history ? touching : nullptr);
-          for (size_t s = 0; s < count; ++s) {
-            const std::int64_t e = selected[s];
-            const int j = neighbors[e];
-            const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-            in_reach(e, dx, dy, dz, dx * dx + dy * dy + dz * dz, ri + rad[j]);
-          }
-        } else {
-          for (std::int64_t e = e_begin; e < e_end; ++e) {
-            const int j = neighbors[e];
-            const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-            const double d2 = dx * dx + dy * dy + dz * dz;
-            const double sum_r = ri + rad[j];
-            const double reach = sum_r + (bridge ? bridge_rupture[e] : 0.0);
-            if (d2 >= reach * reach) {
-              if (update_history && touching[e]) touching[e] = 0;
-              continue;
-            }
-            in_reach(e, dx, dy, dz, d2, sum_r);
-          }
         }
         // Planar walls, through the same geometry: the wall is the pair's j, moving
         // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.

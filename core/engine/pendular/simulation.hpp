@@ -54,9 +54,9 @@ struct SimulationOptions {
   // neighbour rebuild), so that a sample that deforms keeps neighbours in space close
   // in memory; 0: never (the order the scene was loaded in stays).
   long resort_interval = 1000;
-  // The vector force kernels (Highway, the best instruction set present: the pair
-  // selection, and contact laws that have one); false: the scalar reference loops.
-  // Both give the same forces (pendular/pair_select.hpp).
+  // The vector force kernels (Highway, the best instruction set present: the contact
+  // laws that have one, pendular/simd.hpp); false: the scalar reference loops. Both
+  // give the same forces, bit for bit.
   bool simd = true;
 };
 

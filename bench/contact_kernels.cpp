@@ -1,0 +1,129 @@
+// The force loop's kernels, scalar reference against vector (kernels.simd), per call:
+//   BM_HertzMindlinBatch/<simd>: one batch of 64 contacts (a chunk of the force loop:
+//     random overlaps, normals and relative velocities; a third sliding; springs tilted
+//     out of the tangent plane), nanoseconds per contact.
+// The springs are reset before each batch (a 1.5 kB copy, timed with it, the same for
+// both paths) so that every call sees the same mix. Run: build/release/bin/bench_contact_kernels
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include <hwy/highway.h>
+#include <hwy/targets.h>
+
+#include "pendular/contact_law.hpp"
+#include "pendular/logging.hpp"
+#include "pendular/simd.hpp"
+#include "pendular/registry.hpp"
+
+namespace pendular {
+int builtin_plugins_anchor();
+}
+
+namespace {
+
+using namespace pendular;
+constexpr double R = 1e-5, RHO = 2500.0;
+constexpr int kBatch = 64;
+
+struct HertzBatchData {
+  std::unique_ptr<ContactLaw> law;
+  int cs = 0;
+  std::vector<double> constants, overlap, n[3], v[3], spring0, spring, fn, f[3];
+  std::vector<const double*> cp;
+  std::vector<double*> hp;
+  ContactBatch b;
+
+  HertzBatchData() {
+    builtin_plugins_anchor();
+    const auto& reg = Registry::global();
+    law = reg.create<ContactLaw>("hertz-mindlin", parse_parameter_overrides(reg.info("contact", "hertz-mindlin").parameters, {}, "--set"));
+    Material mat;
+    mat.friction = 0.5;
+    law->prepare(mat);
+    cs = law->constants_size();
+    const double m = RHO * 4.0 / 3.0 * std::numbers::pi * R * R * R;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    constants.resize(kBatch * cs);
+    overlap.resize(kBatch);
+    spring0.resize(3 * kBatch);
+    fn.resize(kBatch);
+    for (int a = 0; a < 3; ++a) {
+      n[a].resize(kBatch);
+      v[a].resize(kBatch);
+      f[a].resize(kBatch);
+    }
+    for (int k = 0; k < kBatch; ++k) {
+      law->write_pair_constants(R * (1 + 0.1 * u(rng)), R * (1 + 0.1 * u(rng)), m, m, &constants[k * cs]);
+      overlap[k] = 1e-3 * R * (1.5 + u(rng));
+      double nn[3] = {u(rng), u(rng), u(rng)};
+      const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      for (int a = 0; a < 3; ++a) n[a][k] = nn[a] / len;
+      const double speed = k % 3 == 0 ? 1.0 : 1e-3;  // a third sliding
+      for (int a = 0; a < 3; ++a) v[a][k] = speed * u(rng);
+      for (int a = 0; a < 3; ++a) spring0[3 * k + a] = 1e-3 * overlap[k] * (u(rng) + 1e-4 * n[a][k]);
+    }
+    spring = spring0;
+    for (int k = 0; k < kBatch; ++k) {
+      cp.push_back(&constants[k * cs]);
+      hp.push_back(&spring[3 * k]);
+    }
+    b.size = kBatch;
+    b.dt = 2e-9;
+    b.overlap = overlap.data();
+    for (int a = 0; a < 3; ++a) {
+      b.n[a] = n[a].data();
+      b.v_rel[a] = v[a].data();
+      b.f[a] = f[a].data();
+    }
+    b.constants = cp.data();
+    b.history = hp.data();
+    b.fn = fn.data();
+  }
+};
+
+void BM_HertzMindlinBatch(benchmark::State& state) {
+  static HertzBatchData data;
+  data.b.simd = state.range(0) != 0;
+  for (auto _ : state) {
+    std::copy(data.spring0.begin(), data.spring0.end(), data.spring.begin());  // ~50 ns, both paths
+    data.law->compute_batch(data.b);
+    benchmark::DoNotOptimize(data.fn.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kBatch);
+  state.SetLabel(data.b.simd ? "vector " + simd_target() : "scalar");
+}
+BENCHMARK(BM_HertzMindlinBatch)->ArgName("simd")->Arg(0)->Arg(1);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  pendular::setup_logging("warn");
+  // BENCH_TARGET=AVX2 (or SSE4, SCALAR, ...): the vector kernels on that instruction set
+  // instead of the best one present (Highway's test hook).
+  if (const char* want = std::getenv("BENCH_TARGET")) {
+    bool found = false;
+    for (std::int64_t t : hwy::SupportedAndGeneratedTargets())
+      if (std::string(hwy::TargetName(t)) == want) {
+        hwy::SetSupportedTargetsForTest(t);
+        found = true;
+      }
+    if (!found) {
+      std::fprintf(stderr, "BENCH_TARGET=%s: not compiled in or not supported here\n", want);
+      return 2;
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}
