@@ -153,7 +153,7 @@ TEST(VectorKernels, HertzMindlinBatchGivesTheScalarForcesAndSpringsToTheUlp) { f
         const double ft[3] = {f_s[0][k] + fn_s[k] * n[0][k], f_s[1][k] + fn_s[k] * n[1][k],
                               f_s[2][k] + fn_s[k] * n[2][k]};
         const double t = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
-        const double mu = constants[k * cs + 5];
+        const double mu = constants[k * cs + 2];  // HertzPairBlock::friction
         if (mu > 0.0 && t > 0.999 * mu * std::fabs(fn_s[k])) ++sliding;
         else if (mu > 0.0) ++sticking;
         ++total;

@@ -114,6 +114,7 @@ void HertzMindlin::prepare(const Material& m) {
   const double nu = m.poisson_ratio;
   e_star_ = m.youngs_modulus / (2.0 * (1.0 - nu * nu));
   g_star_ = m.shear_modulus() / (2.0 * (2.0 - nu));
+  ratio_t_ = 2.0 * std::sqrt(g_star_ / e_star_);
   if (exact_) {
     if (calibrated_for_ != m.restitution) {
       prefactor_ = calibrate(m.restitution) / std::sqrt(1.5);
@@ -138,10 +139,6 @@ ElasticPairConstants HertzMindlin::constants(double r_eff, double m_eff, double 
   pc.damping_ratio_t = 2.0 * std::sqrt(pc.g_eff / pc.e_eff);
   pc.friction = friction;
   return pc;
-}
-
-ElasticPairConstants HertzMindlin::make_pair(double ri, double rj, double mi, double mj) const {
-  return constants(ri * rj / (ri + rj), mi * mj / (mi + mj), material_.friction);
 }
 
 double HertzMindlin::critical_time_step(const ElasticPairConstants& pc, double v) const {

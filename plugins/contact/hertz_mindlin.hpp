@@ -29,8 +29,19 @@
 
 namespace pendular::contact {
 
-class HertzMindlin final
-    : public ContactLawOf<HertzMindlin, ElasticPairConstants, kTangentialHistory, ElasticContactLaw> {
+// The engine's block of constants per pair: what varies from pair to pair. The moduli
+// and the tangential damping ratio are the material's (one material for every
+// particle and the walls) and live in the law. Three doubles, not the seven of
+// ElasticPairConstants: the force loop reads the block of every contact at every step,
+// and loading the 56-byte block was measured at ~40 % of the law's time on the dense
+// packing (cache misses, not arithmetic).
+struct HertzPairBlock {
+  double r_eff = 0.0;    // R*
+  double damping = 0.0;  // A sqrt(2 E* m*)
+  double friction = 0.0;
+};
+
+class HertzMindlin final : public ContactLawOf<HertzMindlin, HertzPairBlock, kTangentialHistory, ElasticContactLaw> {
  public:
   explicit HertzMindlin(const ParameterSet& p);
   static std::string summary();
@@ -39,15 +50,15 @@ class HertzMindlin final
   void prepare(const Material& material) override;
   // pc.damping = A sqrt(2 E* m*), so that gamma_n = pc.damping (R* delta)^(1/4).
   ElasticPairConstants pair_constants(double ri, double rj, double mi, double mj) const override {
-    return make_pair(ri, rj, mi, mj);
+    return constants(ri * rj / (ri + rj), mi * mj / (mi + mj), material_.friction);
   }
   // A wall carries the particles' material (as LIGGGHTS' walls do, for comparisons):
   // the same-material E* = E/(2(1-nu^2)) and G* = G/(2(2-nu)), with R* = ri, m* = mi,
   // and no friction (smooth walls).
-  ElasticPairConstants wall_constants(double ri, double mi) const override { return make_wall(ri, mi, 0.0); }
+  ElasticPairConstants wall_constants(double ri, double mi) const override { return constants(ri, mi, 0.0); }
   void compute(const ElasticPairConstants& pc, const ContactKinematics& k, double* history,
                ContactForce& out) const override {
-    force(pc, k, history, out);
+    force_with(pc.r_eff, pc.e_eff, pc.g_eff, pc.damping, pc.damping_ratio_t, pc.friction, k, history, out);
   }
   // The undamped Hertz contact duration t_c = 2.9432 delta_max / v, with
   // delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), divided by 20 (about 20 steps
@@ -59,23 +70,28 @@ class HertzMindlin final
 
   // ContactLawOf's hooks (the engine's path). A wall's friction is the engine's
   // wall_friction (0: smooth).
-  ElasticPairConstants make_pair(double ri, double rj, double mi, double mj) const;
-  ElasticPairConstants make_wall(double ri, double mi, double friction) const { return constants(ri, mi, friction); }
-  // Inline: the batch loop calls it per contact.
-  void force(const ElasticPairConstants& pc, const ContactKinematics& k, double* history, ContactForce& out) const {
+  HertzPairBlock make_pair(double ri, double rj, double mi, double mj) const { return block(pair_constants(ri, rj, mi, mj)); }
+  HertzPairBlock make_wall(double ri, double mi, double friction) const { return block(constants(ri, mi, friction)); }
+  // Inline: the batch loop calls it per contact. The material's values are the ones
+  // constants() writes into ElasticPairConstants, so both paths give the same bits.
+  void force(const HertzPairBlock& c, const ContactKinematics& k, double* history, ContactForce& out) const {
+    force_with(c.r_eff, e_star_, g_star_, c.damping, ratio_t_, c.friction, k, history, out);
+  }
+  static void force_with(double r_eff, double e_eff, double g_eff, double damping, double damping_ratio_t,
+                         double friction, const ContactKinematics& k, double* history, ContactForce& out) {
     const double d = k.overlap;
-    const double sq = std::sqrt(pc.r_eff * d);  // sqrt(R* delta)
-    const double q = std::sqrt(sq);             // (R* delta)^(1/4)
-    const double kn = 4.0 / 3.0 * pc.e_eff * sq;
-    const double kt = 8.0 * pc.g_eff * sq;
-    const double gamma_n = pc.damping * q;
-    // sqrt(S_t / S_n) = 2 sqrt(G* / E*): pair constants, so the ratio is taken from them
-    // once per pair rather than per step (a sqrt and a division per contact).
-    const double gamma_t = gamma_n * pc.damping_ratio_t;
+    const double sq = std::sqrt(r_eff * d);  // sqrt(R* delta)
+    const double q = std::sqrt(sq);          // (R* delta)^(1/4)
+    const double kn = 4.0 / 3.0 * e_eff * sq;
+    const double kt = 8.0 * g_eff * sq;
+    const double gamma_n = damping * q;
+    // sqrt(S_t / S_n) = 2 sqrt(G* / E*): the material's, so the ratio is taken once
+    // rather than per step (a sqrt and a division per contact).
+    const double gamma_t = gamma_n * damping_ratio_t;
     const double vn = k.v_rel[0] * k.n[0] + k.v_rel[1] * k.n[1] + k.v_rel[2] * k.n[2];
     const double fn = kn * d + gamma_n * vn;
     double ft[3];
-    tangential_with_history(k, vn, kt, gamma_t, pc.friction, fn, history, ft);
+    tangential_with_history(k, vn, kt, gamma_t, friction, fn, history, ft);
     out.fn = fn;
     for (int a = 0; a < 3; ++a) out.f[a] = -fn * k.n[a] + ft[a];
   }
@@ -96,10 +112,12 @@ class HertzMindlin final
 
  private:
   ElasticPairConstants constants(double r_eff, double m_eff, double friction) const;
+  static HertzPairBlock block(const ElasticPairConstants& pc) { return {pc.r_eff, pc.damping, pc.friction}; }
 
   bool exact_ = true;
   Material material_;
   double e_star_ = 0.0, g_star_ = 0.0;
+  double ratio_t_ = 0.0;  // 2 sqrt(G* / E*), as constants() writes damping_ratio_t
   double prefactor_ = 0.0;
   double calibrated_for_ = -1.0;  // the restitution prefactor_ was calibrated for
   bool prepared_ = false;

@@ -11,7 +11,6 @@
 #include <cstddef>
 #include <cstring>
 
-#include "contact/elastic_contact_law.hpp"
 #include "contact/hertz_mindlin.hpp"
 
 #undef HWY_TARGET_INCLUDE
@@ -24,30 +23,30 @@ namespace pendular::contact {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-void HertzMindlinBatch(const ContactBatch& b) {
+// e_star, g_star, ratio_t: the law's material values (HertzMindlin::force()).
+void HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, double ratio_t) {
   const hn::ScalableTag<double> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t lanes = hn::Lanes(d);
   constexpr std::size_t kMax = 64;  // lanes of the widest vector Highway knows (SVE 2048 bits: 32)
-  HWY_ALIGN double r_eff[kMax], e_eff[kMax], g_eff[kMax], damping[kMax], friction[kMax], ratio_t[kMax];
+  HWY_ALIGN double r_eff[kMax], damping[kMax], friction[kMax];
   HWY_ALIGN double spring[3][kMax];
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0), dt = hn::Set(d, b.dt);
+  // The scalar law's 4.0 / 3.0 * e_eff and 8.0 * g_eff, rounded as there.
+  const V kn_per_sq = hn::Set(d, 4.0 / 3.0 * e_star), kt_per_sq = hn::Set(d, 8.0 * g_star), ratio = hn::Set(d, ratio_t);
   const std::size_t size = static_cast<std::size_t>(b.size);
   for (std::size_t k = 0; k < size; k += lanes) {
     const std::size_t n = std::min(lanes, size - k);
-    // Each contact's constants and spring lie in its own block: gather them into
+    // Each contact's block of constants and its spring lie elsewhere: gather them into
     // lanes. Lanes past the batch's end repeat its last contact (finite values; their
     // results are not stored).
     for (std::size_t l = 0; l < lanes; ++l) {
       const std::size_t src = k + std::min(l, n - 1);
-      ElasticPairConstants pc;
+      HertzPairBlock pc;
       std::memcpy(static_cast<void*>(&pc), b.constants[src], sizeof pc);
       r_eff[l] = pc.r_eff;
-      e_eff[l] = pc.e_eff;
-      g_eff[l] = pc.g_eff;
       damping[l] = pc.damping;
       friction[l] = pc.friction;
-      ratio_t[l] = pc.damping_ratio_t;
       const double* xi = b.history[src];
       for (int a = 0; a < 3; ++a) spring[a][l] = xi[a];
     }
@@ -62,10 +61,10 @@ void HertzMindlinBatch(const ContactBatch& b) {
     // HertzMindlin::force().
     const V sq = hn::Sqrt(hn::Mul(hn::Load(d, r_eff), dd));                          // sqrt(R* delta)
     const V q = hn::Sqrt(sq);                                                         // (R* delta)^(1/4)
-    const V kn = hn::Mul(hn::Mul(hn::Set(d, 4.0 / 3.0), hn::Load(d, e_eff)), sq);     // 4/3 E* sq
-    const V kt = hn::Mul(hn::Mul(hn::Set(d, 8.0), hn::Load(d, g_eff)), sq);           // 8 G* sq
+    const V kn = hn::Mul(kn_per_sq, sq);                                              // (4/3 E*) sq
+    const V kt = hn::Mul(kt_per_sq, sq);                                              // (8 G*) sq
     const V gamma_n = hn::Mul(hn::Load(d, damping), q);
-    const V gamma_t = hn::Mul(gamma_n, hn::Load(d, ratio_t));
+    const V gamma_t = hn::Mul(gamma_n, ratio);
     auto dot = [](const V* a, const V* c) { return hn::Add(hn::Add(hn::Mul(a[0], c[0]), hn::Mul(a[1], c[1])), hn::Mul(a[2], c[2])); };
     const V vn = dot(v, nv);
     const V fn = hn::Add(hn::Mul(kn, dd), hn::Mul(gamma_n, vn));
@@ -132,7 +131,9 @@ namespace pendular::contact {
 
 HWY_EXPORT(HertzMindlinBatch);
 
-void HertzMindlin::vector_batch(const ContactBatch& b) const { HWY_DYNAMIC_DISPATCH(HertzMindlinBatch)(b); }
+void HertzMindlin::vector_batch(const ContactBatch& b) const {
+  HWY_DYNAMIC_DISPATCH(HertzMindlinBatch)(b, e_star_, g_star_, ratio_t_);
+}
 
 }  // namespace pendular::contact
 #endif
