@@ -94,14 +94,14 @@ struct HertzBatchData {
 
 void BM_HertzMindlinBatch(benchmark::State& state) {
   static HertzBatchData data;
-  data.b.simd = state.range(0) != 0;
+  data.b.simd = state.range(0) != 0 ? SimdMode::always : SimdMode::off;
   for (auto _ : state) {
     std::copy(data.spring0.begin(), data.spring0.end(), data.spring.begin());  // ~50 ns, both paths
     data.law->compute_batch(data.b);
     benchmark::DoNotOptimize(data.fn.data());
   }
   state.SetItemsProcessed(state.iterations() * kBatch);
-  state.SetLabel(data.b.simd ? "vector " + simd_target() : "scalar");
+  state.SetLabel(data.b.simd == SimdMode::always ? "vector " + simd_target() : "scalar");
 }
 BENCHMARK(BM_HertzMindlinBatch)->ArgName("simd")->Arg(0)->Arg(1);
 

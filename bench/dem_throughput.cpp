@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
                 "wall_contacts=%ld rebuilds=%ld neighbour_entries=%zu dt=%.4g kernels=%s\n",
                 static_cast<long>(n), steps, secs, 2.0 * sim.counts().contacts / n, 2.0 * sim.counts().bridges / n,
                 sim.counts().wall_contacts, sim.neighbor_list().builds() - builds0, sim.neighbor_list().entries(),
-                sim.time_step(), sim.simd() ? pendular::simd_target().c_str() : "scalar");
+                sim.time_step(), sim.simd() == pendular::SimdMode::off ? "scalar" : pendular::simd_target().c_str());
     std::printf("cpu_seconds=%.4f cpu_particle_steps_per_s=%.6g\n", cpu, n * static_cast<double>(steps) / cpu);
     std::printf("particle_steps_per_s=%.6g\n", n * static_cast<double>(steps) / secs);
   } catch (const pendular::InputError& e) {

@@ -45,7 +45,7 @@ inline Particles shuffled_cluster() {
 }
 
 inline std::unique_ptr<Simulation> make_cluster(long resort_interval, int threads, const std::string& bridge,
-                                                bool simd = true) {
+                                                SimdMode simd = SimdMode::automatic) {
   SceneSpec s;
   s.material.friction = 0.5;
   s.bridge = bridge;

@@ -17,6 +17,7 @@
 #include <hwy/targets.h>
 
 #include "cluster_scene.hpp"
+#include "contact/hertz_mindlin.hpp"
 #include "pendular/contact_law.hpp"
 #include "pendular/simd.hpp"
 #include "sim_helpers.hpp"
@@ -51,6 +52,21 @@ void for_each_instruction_set(F f) {
 }
 
 }  // namespace
+
+// kernels.simd: auto takes the vector path only where it was measured faster: AVX2
+// and AVX-512, not the two-lane sets.
+TEST(VectorKernels, AutoTakesTheVectorPathOnlyOnTheWideInstructionSets) {
+  for (std::int64_t t : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(t);
+    const std::string name = hwy::TargetName(t);
+    const bool wide = name.rfind("AVX", 0) == 0;
+    EXPECT_EQ(contact::HertzMindlin::vector_pays(), wide) << name;
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  EXPECT_EQ(parse_simd_mode("auto"), SimdMode::automatic);
+  EXPECT_STREQ(simd_mode_name(parse_simd_mode("always")), "always");
+  EXPECT_THROW(parse_simd_mode("avx"), std::invalid_argument);
+}
 
 TEST(VectorKernels, RunOnAVectorInstructionSet) {
   const std::string target = simd_target();
@@ -135,7 +151,7 @@ TEST(VectorKernels, HertzMindlinBatchGivesTheScalarForcesAndSpringsToTheUlp) { f
         b.constants = cp.data();
         b.history = hp.data();
         b.fn = fn.data();
-        b.simd = simd;
+        b.simd = simd ? SimdMode::always : SimdMode::off;
         law->compute_batch(b);
       };
       std::vector<double> fn_s, fn_v, f_s[3], f_v[3];
@@ -177,10 +193,9 @@ TEST(VectorKernels, HertzMindlinBatchGivesTheScalarForcesAndSpringsToTheUlp) { f
 TEST(VectorKernels, ARunWithTheVectorKernelsIsTheScalarRunBitForBit) {
   for (const char* bridge : {"none", "tabulated"})
     for (int threads : {1, 2}) {
-      auto a = make_cluster(0, threads, bridge, false);
-      auto b = make_cluster(0, threads, bridge, true);
-      ASSERT_FALSE(a->simd());
-      ASSERT_TRUE(b->simd());
+      auto a = make_cluster(0, threads, bridge, SimdMode::off);
+      auto b = make_cluster(0, threads, bridge, SimdMode::automatic);
+      ASSERT_TRUE(contact::HertzMindlin::vector_pays());  // so that b runs the vector kernel (AVX2 or wider)
       a->run(400);
       b->run(400);
       const Particles& pa = a->particles();

@@ -47,11 +47,12 @@ std::vector<ParameterSpec> time_step_parameters() {
 }
 
 std::vector<ParameterSpec> kernel_parameters() {
-  return {ParameterSpec::choice("simd", {"auto", "off"})
+  return {ParameterSpec::choice("simd", {"auto", "off", "always"})
               .defaults_to("auto")
-              .described("auto: the vector force kernels (Google Highway: the hertz-mindlin batch), on the best "
-                         "instruction set this processor has; off: the scalar reference loops (the same forces, bit "
-                         "for bit)")};
+              .described("auto: the vector force kernels (Google Highway: the hertz-mindlin batch) where they were "
+                         "measured faster on the instruction set this processor has (AVX2, AVX-512); off: the scalar "
+                         "reference loops (the same forces, bit for bit); always: the vector kernels on any "
+                         "instruction set (tests, benchmarks)")};
 }
 
 std::vector<ParameterSpec> neighbor_parameters() {
@@ -304,7 +305,7 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   opt.resort_interval = static_cast<long>(np.integer("resort_interval"));
   const ParameterSet kp = parse_parameters(kernel_parameters(), section_or_empty(f, "kernels"), f.path(), "kernels");
   out.resolved["kernels"] = to_yaml(kp);
-  opt.simd = kp.choice("simd") == "auto";
+  opt.simd = parse_simd_mode(kp.choice("simd"));
   opt.bridge_radii = bridge_radii;
   opt.bridges_initially_active = df.particles.full_radius.empty();
   if (f.has("threads")) {

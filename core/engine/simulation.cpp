@@ -216,7 +216,7 @@ void Simulation::update_part_reach() {
   if (force_split_.size() != static_cast<size_t>(threads_) + 1 || force_split_.back() != p_.size()) {
     // No split yet (the first build) or one of another particle count: an even one.
     force_split_.resize(static_cast<size_t>(threads_) + 1);
-    for (int t = 0; t <= threads_; ++t) force_split_[t] = p_.size() * static_cast<size_t>(t) / threads_;
+    for (int t = 0; t < threads_; ++t) even_range(p_.size(), threads_, t, force_split_[t], force_split_[t + 1]);
   }
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
@@ -360,7 +360,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   double* wall_history = wall_history_.data();
   unsigned char* wall_touching = wall_touching_.data();
   const double dt = dt_;
-  const bool simd = simd_;
+  const SimdMode simd = simd_;
 
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
   std::vector<StepCounts> thread_counts(threads_);

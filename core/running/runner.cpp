@@ -215,8 +215,8 @@ RunResult run_scene(const RunOptions& opt) {
     spdlog::info("{} OpenMP thread{}; idle threads {}", sim.threads(), sim.threads() == 1 ? "" : "s",
                  policy ? std::string("wait as OMP_WAIT_POLICY=") + policy
                         : spin ? std::string("spin GOMP_SPINCOUNT=") + spin : std::string("spin (libgomp's default)"));
-    spdlog::info("force kernels: {}", sim.simd() ? "vector, instruction set " + simd_target() + " (kernels.simd: auto)"
-                                                 : std::string("scalar reference (kernels.simd: off)"));
+    spdlog::info("force kernels: kernels.simd: {}; vector instruction set here: {}", simd_mode_name(sim.simd()),
+                 simd_target());
   }
   const fs::path out(opt.out_dir);
   const std::string csv_path = (out / "timeseries.csv").string();

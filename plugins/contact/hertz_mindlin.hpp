@@ -99,7 +99,13 @@ class HertzMindlin final : public ContactLawOf<HertzMindlin, HertzPairBlock, kTa
   // force() for a batch, several contacts at a time in vector registers (Highway,
   // dispatched to the best instruction set present; hertz_mindlin_vector.cpp): the
   // same operations in the same order, without fused multiply-adds, so the same bits.
-  void vector_batch(const ContactBatch& b) const;
+  // Returns false (the scalar loop runs) where b.simd is automatic and vector_pays() is not.
+  bool vector_batch(const ContactBatch& b) const;
+  // Whether the vector path is faster than the scalar loop on the instruction set the
+  // dispatcher picks here: AVX2 and AVX-512 (measured 1.4x and 2.1x per contact); not
+  // SSE4 or narrower (two lanes: measured 1.3x slower, both branches of every selection
+  // computed).
+  static bool vector_pays();
 
   // The dimensionless prefactor A in use (after prepare()).
   double damping_prefactor() const { return prefactor_; }

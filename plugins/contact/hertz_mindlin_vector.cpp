@@ -9,6 +9,7 @@
 // not take may hold an infinity or a NaN; it is never kept).
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 
 #include "contact/hertz_mindlin.hpp"
@@ -131,8 +132,20 @@ namespace pendular::contact {
 
 HWY_EXPORT(HertzMindlinBatch);
 
-void HertzMindlin::vector_batch(const ContactBatch& b) const {
+bool HertzMindlin::vector_pays() {
+  const std::int64_t usable = hwy::SupportedTargets() & HWY_TARGETS;
+  const std::int64_t best = usable & -usable;  // the dispatcher's pick (best = lowest bit)
+#if HWY_ARCH_X86
+  return best != 0 && best <= HWY_AVX2;  // AVX2, AVX-512 and its variants
+#else
+  return best != 0 && best != HWY_SCALAR && best != HWY_EMU128;  // not measured: any real vector set
+#endif
+}
+
+bool HertzMindlin::vector_batch(const ContactBatch& b) const {
+  if (b.simd == SimdMode::automatic && !vector_pays()) return false;
   HWY_DYNAMIC_DISPATCH(HertzMindlinBatch)(b, e_star_, g_star_, ratio_t_);
+  return true;
 }
 
 }  // namespace pendular::contact

@@ -18,6 +18,7 @@
 
 #include "pendular/material.hpp"
 #include "pendular/plugin.hpp"
+#include "pendular/simd.hpp"
 
 namespace pendular {
 
@@ -48,8 +49,9 @@ struct ContactBatch {
   double* fn = nullptr;
   double* f[3] = {nullptr, nullptr, nullptr};
   // The engine's kernels setting (SimulationOptions::simd): a law with a vector
-  // kernel may use it; it must give the scalar loop's forces to a few ulp.
-  bool simd = false;
+  // kernel may use it (automatic: where it is faster here; always: in any case); it
+  // must give the scalar loop's forces to a few ulp.
+  SimdMode simd = SimdMode::off;
 };
 
 class ContactLaw : public Plugin {
@@ -98,9 +100,11 @@ class ContactLaw : public Plugin {
 // with Constants a trivially copyable struct of doubles; the generic members are
 // implemented once here, and compute_batch inlines force() into its loop. A law may
 // also define
-//   void vector_batch(const ContactBatch&) const;
+//   bool vector_batch(const ContactBatch&) const;
 // (vector registers, several contacts at a time), which compute_batch calls when the
-// batch asks for the vector kernels.
+// batch asks for the vector kernels; it returns false, having done nothing, where its
+// vector path does not pay (b.simd automatic on a narrow instruction set), and the
+// scalar loop runs.
 template <class Law, class Constants, int HistorySize, class Base = ContactLaw>
 class ContactLawOf : public Base {
   static_assert(std::is_trivially_copyable_v<Constants> && sizeof(Constants) % sizeof(double) == 0,
@@ -127,10 +131,7 @@ class ContactLawOf : public Base {
   void compute_batch(const ContactBatch& b) const final {
     const Law& l = law();
     if constexpr (requires { l.vector_batch(b); }) {
-      if (b.simd) {
-        l.vector_batch(b);
-        return;
-      }
+      if (b.simd != SimdMode::off && l.vector_batch(b)) return;
     }
     for (int e = 0; e < b.size; ++e) {
       ContactKinematics k;

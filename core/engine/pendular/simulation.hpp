@@ -26,6 +26,7 @@
 #include "pendular/material.hpp"
 #include "pendular/neighbor_list.hpp"
 #include "pendular/particles.hpp"
+#include "pendular/simd.hpp"
 #include "pendular/walls.hpp"
 
 namespace pendular {
@@ -57,7 +58,7 @@ struct SimulationOptions {
   // The vector force kernels (Highway, the best instruction set present: the contact
   // laws that have one, pendular/simd.hpp); false: the scalar reference loops. Both
   // give the same forces, bit for bit.
-  bool simd = true;
+  SimdMode simd = SimdMode::automatic;
 };
 
 // The tangential history of one touching pair, keyed by particle ids, for checkpoints.
@@ -103,7 +104,7 @@ class Simulation {
   long step_count() const { return step_; }
   int threads() const { return threads_; }
   // Whether the vector kernels run (SimulationOptions::simd).
-  bool simd() const { return simd_; }
+  SimdMode simd() const { return simd_; }
   double time_step() const { return dt_; }
   bool wet() const { return wet_; }
   const StepCounts& counts() const { return counts_; }
@@ -208,7 +209,7 @@ class Simulation {
   int threads_ = 1;
   int health_interval_ = 100;
   long resort_interval_ = 0;
-  bool simd_ = true;
+  SimdMode simd_ = SimdMode::automatic;
   long resorts_ = 0;
   // The force loop's share of each thread, as particle ranges [split[t], split[t+1])
   // balanced by neighbour entries (set at every rebuild): a static split keeps the
