@@ -24,8 +24,23 @@ namespace pendular::contact {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// e_star, g_star, ratio_t: the law's material values (HertzMindlin::force()).
-void HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, double ratio_t) {
+// Whether this instruction set's vector path is faster than the scalar loop (measured,
+// bench/contact_kernels.cpp): AVX2 and AVX-512 (1.4x and 2.1x per contact), not SSE4
+// or narrower (two lanes: 1.3x slower, both sides of every selection computed). Known
+// when compiling for the target: no CPU query per batch.
+constexpr bool kVectorPays =
+#if HWY_ARCH_X86
+    HWY_TARGET <= HWY_AVX2;  // AVX2, AVX-512 and its variants (better targets have lower bits)
+#else
+    HWY_TARGET != HWY_SCALAR && HWY_TARGET != HWY_EMU128;  // not measured: any real vector set
+#endif
+
+bool VectorPays() { return kVectorPays; }
+
+// e_star, g_star, ratio_t: the law's material values (HertzMindlin::force()). Returns
+// false, having done nothing, where only_if_faster and the vector path does not pay.
+bool HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, double ratio_t, bool only_if_faster) {
+  if (only_if_faster && !kVectorPays) return false;
   const hn::ScalableTag<double> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t lanes = hn::Lanes(d);
@@ -121,6 +136,7 @@ void HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, doub
       for (int a = 0; a < 3; ++a) out[a] = spring[a][l];
     }
   }
+  return true;
 }
 
 }  // namespace HWY_NAMESPACE
@@ -132,20 +148,15 @@ namespace pendular::contact {
 
 HWY_EXPORT(HertzMindlinBatch);
 
-bool HertzMindlin::vector_pays() {
-  const std::int64_t usable = hwy::SupportedTargets() & HWY_TARGETS;
-  const std::int64_t best = usable & -usable;  // the dispatcher's pick (best = lowest bit)
-#if HWY_ARCH_X86
-  return best != 0 && best <= HWY_AVX2;  // AVX2, AVX-512 and its variants
-#else
-  return best != 0 && best != HWY_SCALAR && best != HWY_EMU128;  // not measured: any real vector set
-#endif
-}
+HWY_EXPORT(VectorPays);
+
+// Both through the dispatcher, which keeps its pick: hwy::SupportedTargets() (Highway
+// 1.0) runs CPUID at every call, a trap to the hypervisor in a VM (measured: asking it
+// per batch made whole steps 5x slower).
+bool HertzMindlin::vector_pays() { return HWY_DYNAMIC_DISPATCH(VectorPays)(); }
 
 bool HertzMindlin::vector_batch(const ContactBatch& b) const {
-  if (b.simd == SimdMode::automatic && !vector_pays()) return false;
-  HWY_DYNAMIC_DISPATCH(HertzMindlinBatch)(b, e_star_, g_star_, ratio_t_);
-  return true;
+  return HWY_DYNAMIC_DISPATCH(HertzMindlinBatch)(b, e_star_, g_star_, ratio_t_, b.simd == SimdMode::automatic);
 }
 
 }  // namespace pendular::contact
