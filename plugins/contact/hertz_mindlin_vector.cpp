@@ -66,9 +66,17 @@ bool HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, doub
       const double* xi = b.history[src];
       for (int a = 0; a < 3; ++a) spring[a][l] = xi[a];
     }
+    // A batch's last block may be partial: its inputs and outputs go through a
+    // whole-register copy on the stack, so that no access leaves the batch's arrays.
+    // (Highway 1.0's MaskedLoad and BlendedStore on SSE4 load or store the whole
+    // register: AddressSanitizer caught the read past the end.)
     const bool full = n == lanes;
-    const auto valid = hn::FirstN(d, n);
-    auto load = [&](const double* p) { return full ? hn::LoadU(d, p + k) : hn::MaskedLoad(valid, d, p + k); };
+    auto load = [&](const double* p) {
+      if (full) return hn::LoadU(d, p + k);
+      HWY_ALIGN double tail[kMax] = {};
+      for (std::size_t l = 0; l < n; ++l) tail[l] = p[k + l];
+      return hn::Load(d, tail);
+    };
     const V dd = load(b.overlap);
     const V nv[3] = {load(b.n[0]), load(b.n[1]), load(b.n[2])};
     const V v[3] = {load(b.v_rel[0]), load(b.v_rel[1]), load(b.v_rel[2])};
@@ -121,10 +129,13 @@ bool HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, doub
     // out.fn = fn; out.f = -fn n + ft.
     const V minus_fn = hn::Neg(fn);
     auto store = [&](V x, double* p) {
-      if (full)
+      if (full) {
         hn::StoreU(x, d, p + k);
-      else
-        hn::BlendedStore(x, valid, d, p + k);
+        return;
+      }
+      HWY_ALIGN double tail[kMax];
+      hn::Store(x, d, tail);
+      for (std::size_t l = 0; l < n; ++l) p[k + l] = tail[l];
     };
     store(fn, b.fn);
     for (int a = 0; a < 3; ++a) {
