@@ -10,3 +10,15 @@ median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else pr
 ratio_median() {
   paste <(tr ' ' '\n' <<< "$1") <(tr ' ' '\n' <<< "$2") | awk 'NF == 2 && $2 != 0 { print $1 / $2 }' | median
 }
+
+# The dense10k benchmarks' set-up (needs $root): sets bin, bench_dem_throughput of
+# $BUILD (default build/release, built if missing), and data, bench/data/dense10k.data
+# (made by bench/make-dense-packing.sh if missing).
+dense10k_setup() {
+  bin=${BUILD:-$root/build/release}/bin/bench_dem_throughput
+  if [ ! -x "$bin" ]; then
+    (cd "$root" && cmake --preset release -G Ninja > /dev/null && cmake --build --preset release --target bench_dem_throughput > /dev/null)
+  fi
+  data=$root/bench/data/dense10k.data
+  [ -f "$data" ] || bash "$root/bench/make-dense-packing.sh" "$data" >&2
+}

@@ -12,14 +12,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-5}
 steps=${2:-2000}
-build=${BUILD:-$root/build/release}
-bin=$build/bin/bench_dem_throughput
-if [ ! -x "$bin" ]; then
-  (cd "$root" && cmake --preset release -G Ninja > /dev/null && cmake --build --preset release --target bench_dem_throughput > /dev/null)
-fi
-data=$root/bench/data/dense10k.data
-[ -f "$data" ] || bash "$root/bench/make-dense-packing.sh" "$data" >&2
 . "$root/bench/lib.sh"
+dense10k_setup
 run() {
   OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE "$bin" "$root/bench/configs/dense10k_$1.yaml" --set threads=1 \
     --set kernels.simd="$2" --steps "$steps" --warmup 200 | sed -n 's/.*cpu_particle_steps_per_s=//p'

@@ -14,15 +14,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-5}
 steps=${2:-1500}
-build=${BUILD:-$root/build/release}
-bin=$build/bin/bench_dem_throughput
-if [ ! -x "$bin" ]; then
-  (cd "$root" && cmake --preset release -G Ninja > /dev/null && cmake --build --preset release --target bench_dem_throughput > /dev/null)
-fi
-data=$root/bench/data/dense10k.data
-[ -f "$data" ] || bash "$root/bench/make-dense-packing.sh" "$data" >&2
 cfg=$root/bench/configs/dense10k_dry.yaml
 . "$root/bench/lib.sh"
+dense10k_setup
 # run THREADS POLICY: POLICY is passive or spin (libgomp's default: no variable set).
 run() {
   local policy=()

@@ -16,19 +16,13 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-3}
 steps=${2:-2000}
-build=${BUILD:-$root/build/release}
-bin=$build/bin/bench_dem_throughput
 if ! command -v liggghts > /dev/null; then
   echo "vs-liggghts.sh: installing LIGGGHTS (Debian package liggghts)" >&2
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
   $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq liggghts > /dev/null
 fi
-if [ ! -x "$bin" ]; then
-  (cd "$root" && cmake --preset release -G Ninja > /dev/null && cmake --build --preset release --target bench_dem_throughput > /dev/null)
-fi
-data=$root/bench/data/dense10k.data
-[ -f "$data" ] || bash "$root/bench/make-dense-packing.sh" "$data" >&2
 . "$root/bench/lib.sh"
+dense10k_setup
 pend() { "$bin" "$@" --steps "$steps" --warmup 200 | sed -n 's/^particle_steps_per_s=//p'; }
 lig=(); dry=(); wet=(); two=()
 for r in $(seq "$repeats"); do
