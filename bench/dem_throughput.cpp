@@ -4,10 +4,13 @@
 // Also the process CPU time of the timed steps (cpu_particle_steps_per_s): on a machine
 // shared with other work a one-thread run gets a varying share of a core, and its CPU
 // time is then the steadier figure (for several threads it sums over them).
+// state_fnv1a: a hash of the bits of every position, velocity and spin at the end, so
+// that two builds (or options) meant to give the same bits can be seen to.
 //   bench_dem_throughput SCENE.yaml [--steps N] [--warmup N] [--set path.key=value ...]
 #include <chrono>
 #include <ctime>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -20,6 +23,23 @@
 namespace pendular {
 int builtin_plugins_anchor();
 }
+
+namespace {
+// FNV-1a over the bytes of the final kinematic state.
+std::uint64_t state_fnv1a(const pendular::Particles& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const std::vector<double>& v) {
+    const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+    for (size_t k = 0; k < v.size() * sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  for (const pendular::Vec3Array* a : {&p.position, &p.velocity, &p.angular_velocity}) {
+    mix(a->x);
+    mix(a->y);
+    mix(a->z);
+  }
+  return h;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   pendular::builtin_plugins_anchor();
@@ -58,6 +78,7 @@ int main(int argc, char** argv) {
                 sim.counts().wall_contacts, sim.neighbor_list().builds() - builds0, sim.neighbor_list().entries(),
                 sim.time_step(), sim.simd() == pendular::SimdMode::off ? "scalar" : pendular::simd_target().c_str());
     std::printf("cpu_seconds=%.4f cpu_particle_steps_per_s=%.6g\n", cpu, n * static_cast<double>(steps) / cpu);
+    std::printf("state_fnv1a=%016llx\n", static_cast<unsigned long long>(state_fnv1a(sim.particles())));
     std::printf("particle_steps_per_s=%.6g\n", n * static_cast<double>(steps) / secs);
   } catch (const pendular::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

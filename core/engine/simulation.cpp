@@ -48,16 +48,22 @@ constexpr int kChunk = 64;
 // The interacting pairs of one chunk between the geometry pass and the force scatter:
 // every pair (j < 0: wall -1 - j) with its normal, gap and arms; the contacts among
 // them as the contact law's batch, the bridges as the bridge model's.
+// A pair with no contact (or no bridge) points at slot kNone of the results, which
+// holds zeros: the scatter then adds its forces without a jump per pair.
+constexpr int kNone = kChunk;
 struct PairChunk {
   int size = 0, nc = 0, nb = 0;
-  int i[kChunk], j[kChunk], contact[kChunk], bridge[kChunk];  // slot in the sub-batch, -1: none
+  int i[kChunk], j[kChunk], contact[kChunk], bridge[kChunk];  // slot in the sub-batch, kNone: none
   double gap[kChunk], ai[kChunk], aj[kChunk], n[3][kChunk];
-  double overlap[kChunk], cn[3][kChunk], v_rel[3][kChunk], fn[kChunk], f[3][kChunk];
+  double overlap[kChunk], cn[3][kChunk], v_rel[3][kChunk], fn[kChunk + 1], f[3][kChunk + 1];
   const double* constants[kChunk];
   double* history[kChunk];
   const BridgePair* pairs[kChunk];
-  double bgap[kChunk], bforce[kChunk];
+  double bgap[kChunk], bforce[kChunk + 1];
 };
+
+// Entries of one neighbour row per reach pass.
+constexpr int kRowBlock = 32;
 
 }  // namespace
 
@@ -382,6 +388,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     std::vector<Interaction>* rec = nullptr;
     auto chunk_ptr = std::make_unique<PairChunk>();
     PairChunk& ch = *chunk_ptr;
+    ch.fn[kNone] = ch.bforce[kNone] = 0.0;
+    for (int a = 0; a < 3; ++a) ch.f[a][kNone] = 0.0;
     // Contacts whose history is not advanced (diagnostic evaluations, smooth walls)
     // work on copies here.
     std::vector<double> scratch(static_cast<size_t>(kChunk) * std::max(h, 1), 0.0);
@@ -399,8 +407,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       ch.ai[k] = ai;
       ch.aj[k] = aj;
       for (int c = 0; c < 3; ++c) ch.n[c][k] = nrm[c];
-      ch.contact[k] = -1;
-      ch.bridge[k] = -1;
+      ch.contact[k] = kNone;
+      ch.bridge[k] = kNone;
       if (constants) {
         const int c = ch.nc++;
         ch.contact[k] = c;
@@ -459,13 +467,12 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         const int i = ch.i[k], j = ch.j[k];
         const double nrm[3] = {ch.n[0][k], ch.n[1][k], ch.n[2][k]};
         const int c = ch.contact[k], bb = ch.bridge[k];
-        double fc[3] = {0, 0, 0}, fw[3] = {0, 0, 0};
+        double fc[3], fw[3] = {0, 0, 0};
         double* bi = buf + static_cast<size_t>(i) * kBuf;
         const double arm_i[3] = {ch.ai[k] * nrm[0], ch.ai[k] * nrm[1], ch.ai[k] * nrm[2]};
-        if (c >= 0) {
-          for (int a = 0; a < 3; ++a) fc[a] = ch.f[a][c];
-          cnt.contact_force_sum += std::fabs(ch.fn[c]);
-        }
+        // A pair without a contact reads kNone's zeros: no jump on whether it has one.
+        for (int a = 0; a < 3; ++a) fc[a] = ch.f[a][c];
+        cnt.contact_force_sum += std::fabs(ch.fn[c]);
         if (j < 0) {
           // A wall: smooth (the paper) keeps the normal component only.
           const int w = -1 - j;
@@ -483,24 +490,24 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           ++cnt.wall_contacts;
         } else {
           double* bj = buf + static_cast<size_t>(j) * kBuf;
-          if (c >= 0) {
-            // Torques: the tangential part about each centre (the normal part has no arm).
-            const double arm_j[3] = {-ch.aj[k] * nrm[0], -ch.aj[k] * nrm[1], -ch.aj[k] * nrm[2]};
-            double ti[3], tj[3];
-            cross(arm_i, fc, ti);
-            const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
-            cross(arm_j, mfc, tj);
-            for (int a = 0; a < 3; ++a) {
-              bi[3 + a] += ti[a];
-              bj[3 + a] += tj[a];
-            }
-            ++cnt.contacts;
+          // Torques: the tangential part about each centre (the normal part has no arm);
+          // zero, added, for a bridge alone.
+          const double arm_j[3] = {-ch.aj[k] * nrm[0], -ch.aj[k] * nrm[1], -ch.aj[k] * nrm[2]};
+          double ti[3], tj[3];
+          cross(arm_i, fc, ti);
+          const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
+          cross(arm_j, mfc, tj);
+          for (int a = 0; a < 3; ++a) {
+            bi[3 + a] += ti[a];
+            bj[3 + a] += tj[a];
           }
-          if (bb >= 0) {
-            // Eq. (1): attractive, along the line of centres, at max(D, 0).
+          cnt.contacts += c != kNone;
+          if (bridge) {
+            // Eq. (1): attractive, along the line of centres, at max(D, 0); kNone's zero
+            // for a contact without a bridge.
             const double f = ch.bforce[bb];
             for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
-            ++cnt.bridges;
+            cnt.bridges += bb != kNone;
           }
           for (int a = 0; a < 3; ++a) {
             const double f = fc[a] + fw[a];
@@ -513,8 +520,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           it.i = i;
           it.j = j;
           it.gap = ch.gap[k];
-          it.contact = c >= 0;
-          it.bridge = bb >= 0;
+          it.contact = c != kNone;
+          it.bridge = bb != kNone;
           const double pos_i[3] = {x[i], y[i], z[i]};
           for (int a = 0; a < 3; ++a) {
             it.normal[a] = nrm[a];
@@ -552,40 +559,101 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       for (size_t ii = force_split_[part]; ii < force_split_[part + 1]; ++ii) {
         const int i = static_cast<int>(ii);
         const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-        for (std::int64_t e = offsets[i], e_end = offsets[i + 1]; e < e_end; ++e) {
-          const int j = neighbors[e];
-          const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-          const double d2 = dx * dx + dy * dy + dz * dz;
-          const double sum_r = ri + rad[j];
-          const double reach = sum_r + (bridge ? bridge_rupture[e] : 0.0);
-          if (d2 >= reach * reach) {
-            if (update_history && touching[e]) touching[e] = 0;
-            continue;
+        const double vi[3] = {vx[i], vy[i], vz[i]}, spin_i[3] = {wx[i], wy[i], wz[i]};
+        // The row in blocks: first the reach test over a block's entries, then the
+        // pairs in reach. Neither pass jumps on a pair's outcome (an entry in reach, a
+        // contact, a bridge is kept by advancing a count), so out-of-order execution
+        // overlaps pairs instead of restarting at every mispredicted branch: ~55 % of a
+        // dense sample's entries are in reach, a coin toss for the predictor.
+        for (std::int64_t e0 = offsets[i], e_end = offsets[i + 1]; e0 < e_end; e0 += kRowBlock) {
+          const int m = static_cast<int>(std::min<std::int64_t>(kRowBlock, e_end - e0));
+          std::int64_t sel[kRowBlock];
+          double sdx[kRowBlock], sdy[kRowBlock], sdz[kRowBlock], sd2[kRowBlock], ssum[kRowBlock];
+          int ns = 0;
+          for (int q = 0; q < m; ++q) {
+            const std::int64_t e = e0 + q;
+            const int j = neighbors[e];
+            const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const double d2 = dx * dx + dy * dy + dz * dz;
+            const double sum_r = ri + rad[j];
+            const double reach = sum_r + (bridge ? bridge_rupture[e] : 0.0);
+            const bool in_reach = d2 < reach * reach;
+            sel[ns] = e;
+            sdx[ns] = dx;
+            sdy[ns] = dy;
+            sdz[ns] = dz;
+            sd2[ns] = d2;
+            ssum[ns] = sum_r;
+            ns += in_reach;
+            // Out of reach: no contact now (a pair in reach is set below).
+            if (update_history) touching[e] &= static_cast<unsigned char>(in_reach);
           }
-          const double dist = std::sqrt(d2);
-          const double gap = dist - sum_r;
-          const double inv = 1.0 / dist;
-          const double nrm[3] = {dx * inv, dy * inv, dz * inv};
-          const bool contact = gap < 0.0;
-          const bool has_bridge = bridge && gap <= bridge_rupture[e];
-          const bool fresh = !touching[e];
-          if (update_history && fresh == contact) touching[e] = contact ? 1 : 0;
-          if (!contact && !has_bridge) continue;
-          // The bridge's pair record (with its per-pair series) is read when the chunk
-          // is flushed, up to a chunk later: fetch it now, so that the read finds it in
-          // cache instead of waiting on memory.
-          // Its first two lines: the rupture distance and up to 15 series terms.
-          if (has_bridge) {
-            const char* rec = reinterpret_cast<const char*>(bridge_pairs + e);
-            __builtin_prefetch(rec);
-            __builtin_prefetch(rec + 64);
+          for (int q = 0; q < ns; ++q) {
+            const std::int64_t e = sel[q];
+            const int j = neighbors[e];
+            const double dist = std::sqrt(sd2[q]);
+            const double gap = dist - ssum[q];
+            const double inv = 1.0 / dist;
+            const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
+            const bool contact = gap < 0.0;
+            const bool has_bridge = bridge && gap <= bridge_rupture[e];
+            const bool fresh = !touching[e];
+            if (update_history) touching[e] = contact;
+            if (!contact && !has_bridge) continue;  // in reach by rounding only
+            // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
+            const double ai = ri + 0.5 * gap, aj = rad[j] + 0.5 * gap;
+            const int k = ch.size++;
+            ch.i[k] = i;
+            ch.j[k] = j;
+            ch.gap[k] = gap;
+            ch.ai[k] = ai;
+            ch.aj[k] = aj;
+            for (int c = 0; c < 3; ++c) ch.n[c][k] = nrm[c];
+            // The next contact slot is filled whether or not the pair touches; only a
+            // contact claims it.
+            const int c = ch.nc;
+            ch.contact[k] = contact ? c : kNone;
+            ch.nc += contact;
+            ch.overlap[c] = -gap;
+            // Velocity of i relative to j at the point of action, rotation included.
+            const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
+            const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
+            const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
+            double ci[3], cj[3];
+            cross(spin_i, arm_i, ci);
+            cross(wj, arm_j, cj);
+            ch.v_rel[0][c] = vi[0] + ci[0] - vj[0] - cj[0];
+            ch.v_rel[1][c] = vi[1] + ci[1] - vj[1] - cj[1];
+            ch.v_rel[2][c] = vi[2] + ci[2] - vj[2] - cj[2];
+            for (int a = 0; a < 3; ++a) ch.cn[a][c] = nrm[a];
+            ch.constants[c] = pair_constants + e * cs;
+            double* hist = history + e * h;
+            if (update_history) {
+              if (contact && fresh)
+                for (int r = 0; r < h; ++r) hist[r] = 0.0;
+              ch.history[c] = hist;
+            } else {
+              double* work = &scratch[static_cast<size_t>(c) * h];
+              for (int r = 0; r < h; ++r) work[r] = fresh ? 0.0 : hist[r];
+              ch.history[c] = work;
+            }
+            if (bridge) {
+              // The bridge's pair record (with its per-pair series) is read when the
+              // chunk is flushed, up to a chunk later: fetch its first two lines (the
+              // rupture distance and up to 15 series terms) now.
+              const char* rec = reinterpret_cast<const char*>(bridge_pairs + e);
+              __builtin_prefetch(rec);
+              __builtin_prefetch(rec + 64);
+              const int b = ch.nb;
+              ch.bridge[k] = has_bridge ? b : kNone;
+              ch.nb += has_bridge;
+              ch.pairs[b] = bridge_pairs + e;
+              ch.bgap[b] = gap;
+            } else {
+              ch.bridge[k] = kNone;
+            }
+            if (ch.size == kChunk) flush();
           }
-          const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
-          // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
-          add(i, j, gap, nrm, ri + 0.5 * gap, rad[j] + 0.5 * gap, vj, wj,
-              contact ? pair_constants + e * cs : nullptr, contact ? history + e * h : nullptr, fresh,
-              has_bridge ? bridge_pairs + e : nullptr);
-          if (ch.size == kChunk) flush();
         }
         // Planar walls, through the same geometry: the wall is the pair's j, moving
         // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.
