@@ -2,6 +2,9 @@
 //   BM_HertzMindlinBatch/<simd>: one batch of 64 contacts (a chunk of the force loop:
 //     random overlaps, normals and relative velocities; a third sliding; springs tilted
 //     out of the tangent plane), nanoseconds per contact.
+//   BM_TabulatedSeriesBatch/<simd>: one chunk of 64 bridges of the tabulated toroidal
+//     model at 20 kPa (radii 0.9-1.1 R, gaps from contact to beyond rupture), its
+//     per-pair series, nanoseconds per bridge.
 // The springs are reset before each batch (a 1.5 kB copy, timed with it, the same for
 // both paths) so that every call sees the same mix. Run: build/release/bin/bench_contact_kernels
 #include <benchmark/benchmark.h>
@@ -20,6 +23,7 @@
 #include <hwy/highway.h>
 #include <hwy/targets.h>
 
+#include "pendular/bridge_model.hpp"
 #include "pendular/contact_law.hpp"
 #include "pendular/logging.hpp"
 #include "pendular/simd.hpp"
@@ -104,6 +108,42 @@ void BM_HertzMindlinBatch(benchmark::State& state) {
   state.SetLabel(data.b.simd == SimdMode::always ? "vector " + simd_target() : "scalar");
 }
 BENCHMARK(BM_HertzMindlinBatch)->ArgName("simd")->Arg(0)->Arg(1);
+
+struct SeriesBatchData {
+  std::unique_ptr<BridgeModel> model;
+  std::vector<BridgePair> pairs;
+  std::vector<const BridgePair*> ptrs;
+  std::vector<double> gaps, out;
+
+  SeriesBatchData() {
+    builtin_plugins_anchor();
+    const auto& reg = Registry::global();
+    model = reg.create<BridgeModel>("tabulated", parse_parameter_overrides(reg.info("bridge", "tabulated").parameters, {}, "--set"));
+    model->prepare({20e3, 0.073, 0.0}, {0.9 * R, 1.1 * R});
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < kBatch; ++k) {
+      pairs.push_back(model->pair(R * (0.9 + 0.2 * u(rng)), R * (0.9 + 0.2 * u(rng))));
+      gaps.push_back(pairs.back().rupture_distance * (-0.1 + 1.2 * u(rng)));
+    }
+    for (const auto& p : pairs) ptrs.push_back(&p);
+    out.resize(kBatch);
+  }
+};
+
+void BM_TabulatedSeriesBatch(benchmark::State& state) {
+  static SeriesBatchData data;
+  const bool vector = state.range(0) != 0;
+  for (auto _ : state) {
+    if (!vector || !data.model->vector_force_batch(data.ptrs.data(), data.gaps.data(), data.out.data(), kBatch,
+                                                   SimdMode::always))
+      data.model->force_batch(data.ptrs.data(), data.gaps.data(), data.out.data(), kBatch);
+    benchmark::DoNotOptimize(data.out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * kBatch);
+  state.SetLabel(vector ? "vector " + simd_target() : "scalar");
+}
+BENCHMARK(BM_TabulatedSeriesBatch)->ArgName("simd")->Arg(0)->Arg(1);
 
 }  // namespace
 

@@ -7,6 +7,7 @@ add_library(pendular_plugins SHARED
   bridge/toroidal.cpp
   bridge/young_laplace.cpp
   bridge/tabulated.cpp
+  bridge/tabulated_vector.cpp
   contact/hertz_mindlin.cpp
   contact/hertz_mindlin_vector.cpp
   contact/linear.cpp
@@ -28,4 +29,5 @@ add_library(pendular_plugins SHARED
 target_include_directories(pendular_plugins PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pendular_plugins PUBLIC pendular PRIVATE spdlog::spdlog GSL::gsl pendular_sundials hwy::hwy)
 # The vector kernels keep the scalar laws' rounding: no fused multiply-adds.
-set_source_files_properties(contact/hertz_mindlin_vector.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(contact/hertz_mindlin_vector.cpp bridge/tabulated_vector.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,14 +1,19 @@
 // The vector kernels (issue 11, item 2: Google Highway, dispatched at run time) against
 // the scalar reference: the Hertz-Mindlin batch on batches of every kind (fresh,
 // sticking, sliding, turned springs, walls, every tail length) to the ulp on every
-// instruction set, and whole runs, dry and wet, at one and two threads, bit for bit.
+// instruction set; the tabulated bridges' series batch (in contact, in the gap, at and
+// beyond rupture, every tail length, several term counts) likewise; and whole runs,
+// dry and wet, at one and two threads, bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -16,6 +21,8 @@
 #include <hwy/highway.h>
 #include <hwy/targets.h>
 
+#include "bridge/tabulated.hpp"
+#include "bridge_helpers.hpp"
 #include "cluster_scene.hpp"
 #include "contact/hertz_mindlin.hpp"
 #include "pendular/contact_law.hpp"
@@ -61,6 +68,7 @@ TEST(VectorKernels, AutoTakesTheVectorPathOnlyOnTheWideInstructionSets) {
     const std::string name = hwy::TargetName(t);
     const bool wide = name.rfind("AVX", 0) == 0;
     EXPECT_EQ(contact::HertzMindlin::vector_pays(), wide) << name;
+    EXPECT_EQ(bridge::TabulatedBridge::series_vector_pays(), wide) << name;
   }
   hwy::SetSupportedTargetsForTest(0);
   EXPECT_EQ(parse_simd_mode("auto"), SimdMode::automatic);
@@ -186,6 +194,67 @@ TEST(VectorKernels, HertzMindlinBatchGivesTheScalarForcesAndSpringsToTheUlp) { f
   EXPECT_GT(turned_root, total / 10);
   EXPECT_GT(walls, total / 10);
 }); }
+
+// The tabulated bridges' series batch in vector registers against the scalar batch
+// (force_batch), batches of every length from 1 to 70, on each instruction set: bridges
+// in contact (D < 0: the force at D = 0), across the gap, at and beyond the rupture
+// distance, for suctions whose series need different numbers of terms.
+TEST(VectorKernels, TabulatedSeriesBatchGivesTheScalarForcesBitForBit) {
+  constexpr double R = 1e-5;
+  struct Case {
+    double suction;
+    std::unique_ptr<BridgeModel> model;
+    std::vector<BridgePair> pairs;
+    std::vector<double> gaps;
+  };
+  std::vector<Case> cases;
+  for (double suction : {2e3, 20e3, 200e3}) {
+    Case c{suction, make_bridge("tabulated", {}, suction, 0.073, 0.0, 0.8 * R, 1.25 * R), {}, {}};
+    const auto& tab = dynamic_cast<const bridge::TabulatedBridge&>(*c.model);
+    ASSERT_GE(tab.series_terms(), 6);
+    ASSERT_LE(tab.series_terms(), BridgePair::series_capacity);
+    std::printf("suction %g Pa: series of %d terms\n", suction, tab.series_terms());
+    std::mt19937 rng(static_cast<unsigned>(suction));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < 70; ++k) {
+      c.pairs.push_back(c.model->pair(R * (0.8 + 0.45 * u(rng)), R * (0.8 + 0.45 * u(rng))));
+      const double rd = c.pairs.back().rupture_distance;
+      double gap = rd * (-0.2 + 1.4 * u(rng));
+      if (k % 10 == 3) gap = rd;                // at rupture: a bridge
+      if (k % 10 == 7) gap = -0.0;              // the signed zero
+      if (k % 10 == 9) gap = rd * (1 + 1e-15);  // just beyond
+      c.gaps.push_back(gap);
+    }
+    cases.push_back(std::move(c));
+  }
+  for_each_instruction_set([&] {
+    long total = 0, beyond = 0, touching = 0, worst = 0;
+    for (const Case& c : cases) {
+      std::vector<const BridgePair*> ptrs;
+      for (const auto& p : c.pairs) ptrs.push_back(&p);
+      for (int length = 1; length <= 70; ++length) {
+        std::vector<double> scalar(length + 1, -7.0), vector(length + 1, -7.0);
+        c.model->force_batch(ptrs.data(), c.gaps.data(), scalar.data(), length);
+        ASSERT_FALSE(c.model->vector_force_batch(ptrs.data(), c.gaps.data(), vector.data(), length, SimdMode::off));
+        ASSERT_TRUE(c.model->vector_force_batch(ptrs.data(), c.gaps.data(), vector.data(), length, SimdMode::always));
+        for (int k = 0; k < length; ++k) {
+          worst = std::max(worst, ulps(vector[k], scalar[k]));
+          EXPECT_EQ(std::bit_cast<std::uint64_t>(vector[k]), std::bit_cast<std::uint64_t>(scalar[k]))
+              << "suction " << c.suction << ", batch of " << length << ", bridge " << k << ": " << vector[k]
+              << " against " << scalar[k];
+          ++total;
+          beyond += c.gaps[k] > c.pairs[k].rupture_distance;
+          touching += c.gaps[k] <= 0.0;
+        }
+        EXPECT_EQ(vector[length], -7.0) << "written past the batch's end";
+      }
+    }
+    std::printf("tabulated series batch on %s: %ld bridges, worst %ld ulp\n", simd_target().c_str(), total, worst);
+    EXPECT_EQ(worst, 0);
+    EXPECT_GT(beyond, total / 20);
+    EXPECT_GT(touching, total / 20);
+  });
+}
 
 // Whole runs of the busy cluster (frictional walls pressing in, sliding contacts),
 // dry and wet, at one and two threads: the vector kernels give the scalar run bit for

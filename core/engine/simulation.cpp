@@ -462,7 +462,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         b.simd = simd;
         law.compute_batch(b);
       }
-      if (ch.nb > 0) bridge->force_batch(ch.pairs, ch.bgap, ch.bforce, ch.nb);
+      if (ch.nb > 0 && !bridge->vector_force_batch(ch.pairs, ch.bgap, ch.bforce, ch.nb, simd))
+        bridge->force_batch(ch.pairs, ch.bgap, ch.bforce, ch.nb);
       for (int k = 0; k < ch.size; ++k) {
         const int i = ch.i[k], j = ch.j[k];
         const double nrm[3] = {ch.n[0][k], ch.n[1][k], ch.n[2][k]};

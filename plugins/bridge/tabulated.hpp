@@ -56,6 +56,14 @@ class TabulatedBridge : public BridgeModel {
   BridgeState evaluate(const BridgePair& pair, double gap) const override;
   double force(const BridgePair& pair, double gap) const override;
   void force_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count) const override;
+  // The series batch in vector registers (tabulated_vector.cpp, Highway, dispatched at
+  // run time): the scalar loop's operations in its order, so the same bits. Where the
+  // series serves (6 to 16 terms) and simd asks (automatic: AVX2 and AVX-512).
+  bool vector_force_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count,
+                          SimdMode simd) const override;
+  // Whether the vector path is faster than the scalar loop on the instruction set the
+  // dispatcher picks here (what simd: auto follows).
+  static bool series_vector_pays();
   std::string preparation_report() const override { return report_; }
   double measured_force_error() const override { return max_force_error_; }
 

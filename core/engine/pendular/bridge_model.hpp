@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pendular/plugin.hpp"
+#include "pendular/simd.hpp"
 
 namespace pendular {
 
@@ -86,6 +87,16 @@ class BridgeModel : public Plugin {
   // overrides it with a loop that inlines its own force.
   virtual void force_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count) const {
     for (int k = 0; k < count; ++k) out[k] = force(*pairs[k], gaps[k]);
+  }
+
+  // The same chunk in vector registers, where the model has such a kernel and the
+  // engine's kernels setting (`simd`, SimulationOptions::simd) asks for it: it must
+  // give force_batch()'s values to a few ulp. Returns false, having written nothing,
+  // where it does not apply (no kernel, simd off, or automatic on an instruction set
+  // where the kernel was not measured faster); the engine then calls force_batch().
+  virtual bool vector_force_batch(const BridgePair* const* /*pairs*/, const double* /*gaps*/, double* /*out*/,
+                                  int /*count*/, SimdMode /*simd*/) const {
+    return false;
   }
 
   // A line for the log about what prepare() did (table sizes, measured errors).
