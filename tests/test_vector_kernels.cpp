@@ -60,14 +60,14 @@ void for_each_instruction_set(F f) {
 
 }  // namespace
 
-// kernels.simd: auto takes the vector path only where it was measured faster: AVX2
-// and AVX-512, not the two-lane sets.
-TEST(VectorKernels, AutoTakesTheVectorPathOnlyOnTheWideInstructionSets) {
+// kernels.simd: auto takes the vector path only where it was measured faster: the law
+// on SSE4, AVX2 and AVX-512; the bridges' series on AVX2 and AVX-512.
+TEST(VectorKernels, AutoTakesTheVectorPathOnlyWhereItWasMeasuredFaster) {
   for (std::int64_t t : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(t);
     const std::string name = hwy::TargetName(t);
     const bool wide = name.rfind("AVX", 0) == 0;
-    EXPECT_EQ(contact::HertzMindlin::vector_pays(), wide) << name;
+    EXPECT_EQ(contact::HertzMindlin::vector_pays(), wide || name == "SSE4") << name;
     EXPECT_EQ(bridge::TabulatedBridge::series_vector_pays(), wide) << name;
   }
   hwy::SetSupportedTargetsForTest(0);

@@ -10,6 +10,7 @@
 // u = -1, finite, and keeps 0).
 #include <algorithm>
 #include <cstddef>
+#include <type_traits>
 
 #include "bridge/tabulated.hpp"
 
@@ -36,65 +37,106 @@ constexpr bool kSeriesVectorPays =
 
 bool SeriesVectorPays() { return kSeriesVectorPays; }
 
+// The record's leading doubles, as the transposition loads them: the rupture distance,
+// then the terms, contiguous (BridgePair's layout).
+static_assert(std::is_standard_layout_v<BridgePair>);
+static_assert(offsetof(BridgePair, series) == sizeof(double));
+static_assert(alignof(BridgePair) % 64 == 0);
+
+// v[0..L): L bridges' records, L consecutive doubles each (one per lane), into L
+// vectors of one double for all L bridges each: v[f] = the f-th double of bridges
+// 0..L-1 in lane order. log2(L) rounds of ConcatEven / ConcatOdd (on AVX-512 one
+// two-source permute each): each round moves one bit of the field index into the
+// vector index and one bit of the bridge index into the lane.
+template <class D, class V>
+HWY_INLINE void transpose(D d, V* v, std::size_t lanes) {
+#if HWY_TARGET == HWY_SCALAR
+  (void)d, (void)v, (void)lanes;  // one lane: nothing to move (and no ConcatEven here)
+#else
+  V next[8];
+  for (std::size_t width = 1; width < lanes; width *= 2) {
+    for (std::size_t p = 0; p < lanes / 2; ++p) {
+      next[p] = hn::ConcatEven(d, v[2 * p + 1], v[2 * p]);
+      next[lanes / 2 + p] = hn::ConcatOdd(d, v[2 * p + 1], v[2 * p]);
+    }
+    for (std::size_t p = 0; p < lanes; ++p) v[p] = next[p];
+  }
+#endif
+}
+
 // out[k]: pair k's series of `terms` terms at gaps[k]. Returns false, having done
 // nothing, where only_if_faster and the vector path does not pay.
 bool TabulatedSeriesBatch(const BridgePair* const* pairs, const double* gaps, double* out, int count, int terms,
                           bool only_if_faster) {
   if (only_if_faster && !kSeriesVectorPays) return false;
-  const hn::ScalableTag<double> d;
+  // At most 8 lanes: 8 doubles are a record's cache line, and the transposition's
+  // arrays are sized for it.
+  const hn::CappedTag<double, 8> d;
   using V = hn::Vec<decltype(d)>;
   const std::size_t lanes = hn::Lanes(d);
-  // The batch in blocks of up to 64 bridges. Each bridge's rupture distance and terms
-  // lie in its own record (the first cache line holds the distance and seven terms):
-  // first the whole block is transposed into arrays (a term's values for successive
-  // bridges side by side), then the vector pass reads them. Two passes, not one per
-  // register: a vector load of values stored a moment before would wait for the
-  // stores to drain (no forwarding from several stores into one load), and measured
-  // slower than the scalar loop.
-  constexpr std::size_t kBlock = 64;
-  constexpr int kTerms = BridgePair::series_capacity;
-  HWY_ALIGN double rupture[kBlock], gap_in[kBlock], coef[kTerms][kBlock], result[kBlock];
+  // The record's doubles this reads: the rupture distance and the terms, in groups of
+  // one register (the last group may reach into aux; BridgePair is 192 bytes).
+  const std::size_t fields = 1 + static_cast<std::size_t>(terms);
+  const std::size_t groups = (fields + lanes - 1) / lanes;
+  constexpr std::size_t kFields = 24;  // 1 + 16 terms, rounded up to whole lines
+  static_assert(sizeof(BridgePair) >= kFields * sizeof(double));
+  HWY_ALIGN double tail[8];
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0), two = hn::Set(d, 2.0), minus_one = hn::Set(d, -1.0);
   const std::size_t size = static_cast<std::size_t>(count);
-  for (std::size_t b = 0; b < size; b += kBlock) {
-    const std::size_t m_block = std::min(kBlock, size - b);
-    // Rounded up to whole registers; the lanes past the batch's end repeat its last
-    // bridge (finite values; their results are not stored).
-    const std::size_t padded = (m_block + lanes - 1) / lanes * lanes;
-    for (std::size_t l = 0; l < padded; ++l) {
-      const std::size_t src = b + std::min(l, m_block - 1);
-      const BridgePair& p = *pairs[src];
-      rupture[l] = p.rupture_distance;
-      gap_in[l] = gaps[src];
-      for (int m = 0; m < terms; ++m) coef[m][l] = p.series[m];
-    }
-    for (std::size_t k = 0; k < padded; k += lanes) {
-      const V rd = hn::Load(d, rupture + k);
-      const V g_raw = hn::Load(d, gap_in + k);
-      // gap = std::max(gaps[k], 0.0): (gap < 0) ? 0 : gap.
-      const V gap = hn::IfThenElse(hn::Lt(g_raw, zero), zero, g_raw);
-      // u = gap > rupture ? -1 : sqrt(std::max(0.0, 1.0 - gap / rupture)), where
-      // std::max(0.0, q) is (0 < q) ? q : 0.
-      const V q = hn::Sub(one, hn::Div(gap, rd));
-      const V root = hn::Sqrt(hn::IfThenElse(hn::Lt(zero, q), q, zero));
-      const V u = hn::IfThenElse(hn::Gt(gap, rd), minus_one, root);
-      // numerics::chebyshev_value: x = 2u - 1, Clenshaw's recurrence from the last
-      // term, b0 = x2 * b1 - b2 + c[m], then x * b1 - b2 + c[0].
-      const V x = hn::Sub(hn::Mul(two, u), one);
-      const V x2 = hn::Mul(two, x);
-      V b1 = zero, b2 = zero;
-      for (int m = terms - 1; m >= 1; --m) {
-        const V b0 = hn::Add(hn::Sub(hn::Mul(x2, b1), b2), hn::Load(d, coef[m] + k));
-        b2 = b1;
-        b1 = b0;
+  for (std::size_t k = 0; k < size; k += lanes) {
+    const std::size_t n = std::min(lanes, size - k);
+    // Each bridge's record is loaded a register at a time and transposed in
+    // registers (storing values and loading them back as a vector would wait for
+    // the stores to drain: measured slower than the scalar loop). Lanes past the
+    // batch's end repeat its last bridge (finite values; their results are not
+    // stored).
+    V col[kFields];
+    for (std::size_t g = 0; g < groups; ++g) {
+      V rows[8];
+      for (std::size_t l = 0; l < lanes; ++l) {
+        const double* record = reinterpret_cast<const double*>(pairs[k + std::min(l, n - 1)]);
+        rows[l] = hn::LoadU(d, record + g * lanes);
       }
-      const V value = hn::Add(hn::Sub(hn::Mul(x, b1), b2), hn::Load(d, coef[0] + k));
-      // out = u < 0 ? 0 : value.
-      hn::Store(hn::IfThenElse(hn::Lt(u, zero), zero, value), d, result + k);
+      transpose(d, rows, lanes);
+      for (std::size_t l = 0; l < lanes; ++l) col[g * lanes + l] = rows[l];
     }
-    // Through the block's array, so that no store leaves the batch's (Highway 1.0's
-    // BlendedStore on SSE4 writes the whole register).
-    for (std::size_t l = 0; l < m_block; ++l) out[b + l] = result[l];
+    V g_raw;
+    if (n == lanes) {
+      g_raw = hn::LoadU(d, gaps + k);
+    } else {
+      for (std::size_t l = 0; l < lanes; ++l) tail[l] = gaps[k + std::min(l, n - 1)];
+      g_raw = hn::Load(d, tail);
+    }
+    const V rd = col[0];
+    // gap = std::max(gaps[k], 0.0): (gap < 0) ? 0 : gap.
+    const V gap = hn::IfThenElse(hn::Lt(g_raw, zero), zero, g_raw);
+    // u = gap > rupture ? -1 : sqrt(std::max(0.0, 1.0 - gap / rupture)), where
+    // std::max(0.0, q) is (0 < q) ? q : 0.
+    const V q = hn::Sub(one, hn::Div(gap, rd));
+    const V root = hn::Sqrt(hn::IfThenElse(hn::Lt(zero, q), q, zero));
+    const V u = hn::IfThenElse(hn::Gt(gap, rd), minus_one, root);
+    // numerics::chebyshev_value: x = 2u - 1, Clenshaw's recurrence from the last term,
+    // b0 = x2 * b1 - b2 + c[m], then x * b1 - b2 + c[0] (term m is field 1 + m).
+    const V x = hn::Sub(hn::Mul(two, u), one);
+    const V x2 = hn::Mul(two, x);
+    V b1 = zero, b2 = zero;
+    for (int m = terms - 1; m >= 1; --m) {
+      const V b0 = hn::Add(hn::Sub(hn::Mul(x2, b1), b2), col[1 + m]);
+      b2 = b1;
+      b1 = b0;
+    }
+    const V value = hn::Add(hn::Sub(hn::Mul(x, b1), b2), col[1]);
+    // out = u < 0 ? 0 : value.
+    const V f = hn::IfThenElse(hn::Lt(u, zero), zero, value);
+    // A partial last block goes through a whole-register copy on the stack, so that no
+    // store leaves the batch's array (Highway 1.0's BlendedStore on SSE4 writes the
+    // whole register).
+    if (n == lanes) {
+      hn::StoreU(f, d, out + k);
+    } else {
+      hn::Store(f, d, tail);
+      for (std::size_t l = 0; l < n; ++l) out[k + l] = tail[l];
+    }
   }
   return true;
 }

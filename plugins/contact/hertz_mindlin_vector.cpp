@@ -25,12 +25,12 @@ namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 // Whether this instruction set's vector path is faster than the scalar loop (measured,
-// bench/contact_kernels.cpp): AVX2 and AVX-512 (1.4x and 2.1x per contact), not SSE4
-// or narrower (two lanes: 1.3x slower, both sides of every selection computed). Known
-// when compiling for the target: no CPU query per batch.
+// bench/contact_kernels.cpp, since the constants are gathered a block at a time):
+// AVX-512 3.2x, AVX2 2.2x, SSE4 1.3x per contact; not SSSE3 or the one-lane fallback
+// (0.7x). Known when compiling for the target: no CPU query per batch.
 constexpr bool kVectorPays =
 #if HWY_ARCH_X86
-    HWY_TARGET <= HWY_AVX2;  // AVX2, AVX-512 and its variants (better targets have lower bits)
+    HWY_TARGET <= HWY_SSE4;  // SSE4, AVX2, AVX-512 and its variants (better targets have lower bits)
 #else
     HWY_TARGET != HWY_SCALAR && HWY_TARGET != HWY_EMU128;  // not measured: any real vector set
 #endif
@@ -45,27 +45,36 @@ bool HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, doub
   using V = hn::Vec<decltype(d)>;
   const std::size_t lanes = hn::Lanes(d);
   constexpr std::size_t kMax = 64;  // lanes of the widest vector Highway knows (SVE 2048 bits: 32)
-  HWY_ALIGN double r_eff[kMax], damping[kMax], friction[kMax];
-  HWY_ALIGN double spring[3][kMax];
+  // The batch in blocks of kMax contacts (the engine's chunks are 64).
+  constexpr std::size_t kBlock = 64;
+  static_assert(kBlock >= kMax);
+  HWY_ALIGN double r_eff[kBlock], damping[kBlock], friction[kBlock];
+  HWY_ALIGN double spring[3][kBlock];
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0), dt = hn::Set(d, b.dt);
   // The scalar law's 4.0 / 3.0 * e_eff and 8.0 * g_eff, rounded as there.
   const V kn_per_sq = hn::Set(d, 4.0 / 3.0 * e_star), kt_per_sq = hn::Set(d, 8.0 * g_star), ratio = hn::Set(d, ratio_t);
   const std::size_t size = static_cast<std::size_t>(b.size);
-  for (std::size_t k = 0; k < size; k += lanes) {
-    const std::size_t n = std::min(lanes, size - k);
-    // Each contact's block of constants and its spring lie elsewhere: gather them into
-    // lanes. Lanes past the batch's end repeat its last contact (finite values; their
-    // results are not stored).
-    for (std::size_t l = 0; l < lanes; ++l) {
-      const std::size_t src = k + std::min(l, n - 1);
-      HertzPairBlock pc;
-      std::memcpy(static_cast<void*>(&pc), b.constants[src], sizeof pc);
-      r_eff[l] = pc.r_eff;
-      damping[l] = pc.damping;
-      friction[l] = pc.friction;
-      const double* xi = b.history[src];
-      for (int a = 0; a < 3; ++a) spring[a][l] = xi[a];
-    }
+  for (std::size_t b0 = 0; b0 < size; b0 += kBlock) {
+  const std::size_t block = std::min(kBlock, size - b0);
+  // Each contact's block of constants and its spring lie elsewhere: gathered for the
+  // whole block first, then read by the vector pass. (Gathered just before each
+  // register's load, the load waited for the scalar stores to drain: no forwarding
+  // from several stores into one load.) Lanes past the batch's end repeat its last
+  // contact (finite values; their results are not stored).
+  const std::size_t padded = (block + lanes - 1) / lanes * lanes;
+  for (std::size_t l = 0; l < padded; ++l) {
+    const std::size_t src = b0 + std::min(l, block - 1);
+    HertzPairBlock pc;
+    std::memcpy(static_cast<void*>(&pc), b.constants[src], sizeof pc);
+    r_eff[l] = pc.r_eff;
+    damping[l] = pc.damping;
+    friction[l] = pc.friction;
+    const double* xi = b.history[src];
+    for (int a = 0; a < 3; ++a) spring[a][l] = xi[a];
+  }
+  for (std::size_t kb = 0; kb < block; kb += lanes) {
+    const std::size_t k = b0 + kb;  // the contact in the batch
+    const std::size_t n = std::min(lanes, block - kb);
     // A batch's last block may be partial: its inputs and outputs go through a
     // whole-register copy on the stack, so that no access leaves the batch's arrays.
     // (Highway 1.0's MaskedLoad and BlendedStore on SSE4 load or store the whole
@@ -80,14 +89,14 @@ bool HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, doub
     const V dd = load(b.overlap);
     const V nv[3] = {load(b.n[0]), load(b.n[1]), load(b.n[2])};
     const V v[3] = {load(b.v_rel[0]), load(b.v_rel[1]), load(b.v_rel[2])};
-    V xi[3] = {hn::Load(d, spring[0]), hn::Load(d, spring[1]), hn::Load(d, spring[2])};
+    V xi[3] = {hn::Load(d, spring[0] + kb), hn::Load(d, spring[1] + kb), hn::Load(d, spring[2] + kb)};
 
     // HertzMindlin::force().
-    const V sq = hn::Sqrt(hn::Mul(hn::Load(d, r_eff), dd));                          // sqrt(R* delta)
+    const V sq = hn::Sqrt(hn::Mul(hn::Load(d, r_eff + kb), dd));                          // sqrt(R* delta)
     const V q = hn::Sqrt(sq);                                                         // (R* delta)^(1/4)
     const V kn = hn::Mul(kn_per_sq, sq);                                              // (4/3 E*) sq
     const V kt = hn::Mul(kt_per_sq, sq);                                              // (8 G*) sq
-    const V gamma_n = hn::Mul(hn::Load(d, damping), q);
+    const V gamma_n = hn::Mul(hn::Load(d, damping + kb), q);
     const V gamma_t = hn::Mul(gamma_n, ratio);
     auto dot = [](const V* a, const V* c) { return hn::Add(hn::Add(hn::Mul(a[0], c[0]), hn::Mul(a[1], c[1])), hn::Mul(a[2], c[2])); };
     const V vn = dot(v, nv);
@@ -116,7 +125,7 @@ bool HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, doub
       ft[a] = hn::Sub(hn::Mul(minus_kt, xi[a]), hn::Mul(gamma_t, vt[a]));
     }
     // 4. Coulomb limit; the spring carries the limited force.
-    const V limit = hn::Mul(hn::Load(d, friction), hn::Abs(fn));
+    const V limit = hn::Mul(hn::Load(d, friction + kb), hn::Abs(fn));
     const V f2 = dot(ft, ft);
     const auto sliding = hn::Gt(f2, hn::Mul(limit, limit));
     const V scale = hn::Div(limit, hn::Sqrt(f2));
@@ -140,12 +149,14 @@ bool HertzMindlinBatch(const ContactBatch& b, double e_star, double g_star, doub
     store(fn, b.fn);
     for (int a = 0; a < 3; ++a) {
       store(hn::Add(hn::Mul(minus_fn, nv[a]), ft[a]), b.f[a]);
-      hn::Store(xi[a], d, spring[a]);
+      hn::Store(xi[a], d, spring[a] + kb);
     }
-    for (std::size_t l = 0; l < n; ++l) {
-      double* out = b.history[k + l];
-      for (int a = 0; a < 3; ++a) out[a] = spring[a][l];
-    }
+  }
+  // The springs back into each contact's history.
+  for (std::size_t l = 0; l < block; ++l) {
+    double* out = b.history[b0 + l];
+    for (int a = 0; a < 3; ++a) out[a] = spring[a][l];
+  }
   }
   return true;
 }
