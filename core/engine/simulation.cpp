@@ -394,12 +394,9 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     // work on copies here.
     std::vector<double> scratch(static_cast<size_t>(kChunk) * std::max(h, 1), 0.0);
 
-    // One interacting pair (particle pair or particle-wall pair) into the chunk: the
-    // shared geometry (arms to the point of action, the relative velocity there).
-    // `hist` is the stored history (null: none kept), `fresh` whether the contact
-    // just formed; `bp` the bridge's pair constants when a bridge acts.
-    auto add = [&](int i, int j, double gap, const double nrm[3], double ai, double aj, const double vj[3],
-                   const double wj[3], const double* constants, double* hist, bool fresh, const BridgePair* bp) {
+    // A pair's slot in the chunk and its geometry (for add() below, and for the
+    // particle pairs' branch-free staging).
+    auto claim_pair = [&](int i, int j, double gap, const double nrm[3], double ai, double aj) {
       const int k = ch.size++;
       ch.i[k] = i;
       ch.j[k] = j;
@@ -407,6 +404,15 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       ch.ai[k] = ai;
       ch.aj[k] = aj;
       for (int c = 0; c < 3; ++c) ch.n[c][k] = nrm[c];
+      return k;
+    };
+    // One interacting pair (the walls' path) into the chunk: the shared geometry (arms
+    // to the point of action, the relative velocity there). `hist` is the stored
+    // history (null: none kept), `fresh` whether the contact just formed; `bp` the
+    // bridge's pair constants when a bridge acts.
+    auto add = [&](int i, int j, double gap, const double nrm[3], double ai, double aj, const double vj[3],
+                   const double wj[3], const double* constants, double* hist, bool fresh, const BridgePair* bp) {
+      const int k = claim_pair(i, j, gap, nrm, ai, aj);
       ch.contact[k] = kNone;
       ch.bridge[k] = kNone;
       if (constants) {
@@ -603,13 +609,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             if (!contact && !has_bridge) continue;  // in reach by rounding only
             // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
             const double ai = ri + 0.5 * gap, aj = rad[j] + 0.5 * gap;
-            const int k = ch.size++;
-            ch.i[k] = i;
-            ch.j[k] = j;
-            ch.gap[k] = gap;
-            ch.ai[k] = ai;
-            ch.aj[k] = aj;
-            for (int c = 0; c < 3; ++c) ch.n[c][k] = nrm[c];
+            const int k = claim_pair(i, j, gap, nrm, ai, aj);
             // The next contact slot is filled whether or not the pair touches; only a
             // contact claims it.
             const int c = ch.nc;
