@@ -394,7 +394,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     // work on copies here.
     std::vector<double> scratch(static_cast<size_t>(kChunk) * std::max(h, 1), 0.0);
 
-    // A pair's slot in the chunk and its geometry (for add() below, and for the
+    // A pair's slot in the chunk and its geometry (for add_wall() below, and for the
     // particle pairs' branch-free staging).
     auto claim_pair = [&](int i, int j, double gap, const double nrm[3], double ai, double aj) {
       const int k = ch.size++;
@@ -406,47 +406,39 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       for (int c = 0; c < 3; ++c) ch.n[c][k] = nrm[c];
       return k;
     };
-    // One interacting pair (the walls' path) into the chunk: the shared geometry (arms
-    // to the point of action, the relative velocity there). `hist` is the stored
-    // history (null: none kept), `fresh` whether the contact just formed; `bp` the
-    // bridge's pair constants when a bridge acts.
-    auto add = [&](int i, int j, double gap, const double nrm[3], double ai, double aj, const double vj[3],
-                   const double wj[3], const double* constants, double* hist, bool fresh, const BridgePair* bp) {
-      const int k = claim_pair(i, j, gap, nrm, ai, aj);
-      ch.contact[k] = kNone;
+    // A particle's contact with wall w into the chunk (the particle pairs take the
+    // branch-free staging below): the geometry as for a particle pair, with the wall
+    // as j at the contact point (arm 0), moving at `vw`, not rotating. `hist` is the
+    // stored history (null: none kept), `fresh` whether the contact just formed.
+    auto add_wall = [&](int i, int w, double gap, const double nrm[3], double ai, const double vw[3],
+                        const double* constants, double* hist, bool fresh) {
+      const double aj = 0.0, wj[3] = {0.0, 0.0, 0.0};
+      const int k = claim_pair(i, -1 - w, gap, nrm, ai, aj);
       ch.bridge[k] = kNone;
-      if (constants) {
-        const int c = ch.nc++;
-        ch.contact[k] = c;
-        ch.overlap[c] = -gap;
-        // Velocity of i relative to j at the point of action, rotation included.
-        const double wi[3] = {wx[i], wy[i], wz[i]};
-        const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
-        const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
-        double ci[3], cj[3];
-        cross(wi, arm_i, ci);
-        cross(wj, arm_j, cj);
-        ch.v_rel[0][c] = vx[i] + ci[0] - vj[0] - cj[0];
-        ch.v_rel[1][c] = vy[i] + ci[1] - vj[1] - cj[1];
-        ch.v_rel[2][c] = vz[i] + ci[2] - vj[2] - cj[2];
-        for (int a = 0; a < 3; ++a) ch.cn[a][c] = nrm[a];
-        ch.constants[c] = constants;
-        double* work = &scratch[static_cast<size_t>(c) * h];
-        if (hist && update_history) {
-          if (fresh)
-            for (int q = 0; q < h; ++q) hist[q] = 0.0;
-          work = hist;
-        } else {
-          for (int q = 0; q < h; ++q) work[q] = (hist && !fresh) ? hist[q] : 0.0;
-        }
-        ch.history[c] = work;
+      const int c = ch.nc++;
+      ch.contact[k] = c;
+      ch.overlap[c] = -gap;
+      // Velocity of i relative to the wall at the point of action, rotation included.
+      const double wi[3] = {wx[i], wy[i], wz[i]};
+      const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
+      const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
+      double ci[3], cj[3];
+      cross(wi, arm_i, ci);
+      cross(wj, arm_j, cj);
+      ch.v_rel[0][c] = vx[i] + ci[0] - vw[0] - cj[0];
+      ch.v_rel[1][c] = vy[i] + ci[1] - vw[1] - cj[1];
+      ch.v_rel[2][c] = vz[i] + ci[2] - vw[2] - cj[2];
+      for (int a = 0; a < 3; ++a) ch.cn[a][c] = nrm[a];
+      ch.constants[c] = constants;
+      double* work = &scratch[static_cast<size_t>(c) * h];
+      if (hist && update_history) {
+        if (fresh)
+          for (int q = 0; q < h; ++q) hist[q] = 0.0;
+        work = hist;
+      } else {
+        for (int q = 0; q < h; ++q) work[q] = (hist && !fresh) ? hist[q] : 0.0;
       }
-      if (bp) {
-        const int b = ch.nb++;
-        ch.bridge[k] = b;
-        ch.pairs[b] = bp;
-        ch.bgap[b] = gap;
-      }
+      ch.history[c] = work;
     };
 
     // The chunk's laws, one call each, then the forces and torques into the buffers
@@ -660,7 +652,6 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.
         if (walls_.enabled) {
           const double pos_i[3] = {xi, yi, zi};
-          const double still[3] = {0, 0, 0};
           for (int w = 0; w < 6; ++w) {
             const Wall& wall = walls_.walls[w];
             // Signed distance from the centre to the plane, toward the wall.
@@ -681,8 +672,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
               fresh = !wall_touching[wi];
               if (update_history) wall_touching[wi] = 1;
             }
-            add(i, -1 - w, gap, nrm, ri + 0.5 * gap, 0.0, vw, still, wall_constants + static_cast<size_t>(i) * cs, hist,
-                fresh, nullptr);
+            add_wall(i, w, gap, nrm, ri + 0.5 * gap, vw, wall_constants + static_cast<size_t>(i) * cs, hist, fresh);
             if (ch.size == kChunk) flush();
           }
         }

@@ -26,8 +26,8 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 // Whether this instruction set's vector path is faster than the scalar loop (measured,
 // bench/contact_kernels.cpp, BM_TabulatedSeriesBatch, 64 bridges at 20 kPa: scalar
-// 5.5 ns per bridge, AVX-512 and AVX2 4.3 ns, SSE4 6.6 ns). Known when compiling for
-// the target: no CPU query per batch.
+// 5.47 ns per bridge, AVX-512 2.41 ns, AVX2 3.45 ns, SSE4 5.81 ns, the one-lane
+// fallback 10.5 ns). Known when compiling for the target: no CPU query per batch.
 constexpr bool kSeriesVectorPays =
 #if HWY_ARCH_X86
     HWY_TARGET <= HWY_AVX2;  // AVX2, AVX-512 and its variants (better targets have lower bits)
