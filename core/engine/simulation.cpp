@@ -45,21 +45,27 @@ constexpr int kBuf = 6;  // fx fy fz tx ty tz per particle in the thread buffers
 // enough that a chunk's arrays (~12 kB) stay in L1.
 constexpr int kChunk = 64;
 
-// The interacting pairs of one chunk between the geometry pass and the force scatter:
-// every pair (j < 0: wall -1 - j) with its normal, gap and arms; the contacts among
-// them as the contact law's batch, the bridges as the bridge model's.
-// A pair with no contact (or no bridge) points at slot kNone of the results, which
-// holds zeros: the scatter then adds its forces without a jump per pair.
-constexpr int kNone = kChunk;
+// The interacting pairs of one chunk between the geometry pass and the force scatter,
+// in two lists: the contacts (particle pairs and particle-wall pairs, j < 0: wall
+// -1 - j), each with its normal, arms and relative velocity, the contact law's batch;
+// and the bridges without a contact, which need only their normal (a bridge's force
+// lies along the line of centres: no torque, no relative velocity). The bridges of
+// both lists are the bridge model's batch. A contact without a bridge points at slot
+// kNone of the bridge forces, which holds a zero: the scatter adds it without a jump.
+constexpr int kNone = 2 * kChunk;
 struct PairChunk {
-  int size = 0, nc = 0, nb = 0;
-  int i[kChunk], j[kChunk], contact[kChunk], bridge[kChunk];  // slot in the sub-batch, kNone: none
-  double gap[kChunk], ai[kChunk], aj[kChunk], n[3][kChunk];
-  double overlap[kChunk], cn[3][kChunk], v_rel[3][kChunk], fn[kChunk + 1], f[3][kChunk + 1];
+  int nc = 0, no = 0, nb = 0;  // contacts, bridges without a contact, bridges
+  // Per contact.
+  int i[kChunk], j[kChunk], bridge[kChunk];  // bridge: slot in the bridge batch, kNone: none
+  double ai[kChunk], aj[kChunk], n[3][kChunk], overlap[kChunk], v_rel[3][kChunk], fn[kChunk], f[3][kChunk];
   const double* constants[kChunk];
   double* history[kChunk];
-  const BridgePair* pairs[kChunk];
-  double bgap[kChunk], bforce[kChunk + 1];
+  // Per bridge without a contact.
+  int oi[kChunk], oj[kChunk], obridge[kChunk];
+  double on[3][kChunk], ogap[kChunk];
+  // Per bridge.
+  const BridgePair* pairs[2 * kChunk];
+  double bgap[2 * kChunk], bforce[2 * kChunk + 1];
 };
 
 // Entries of one neighbour row per reach pass.
@@ -388,35 +394,25 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     std::vector<Interaction>* rec = nullptr;
     auto chunk_ptr = std::make_unique<PairChunk>();
     PairChunk& ch = *chunk_ptr;
-    ch.fn[kNone] = ch.bforce[kNone] = 0.0;
-    for (int a = 0; a < 3; ++a) ch.f[a][kNone] = 0.0;
+    ch.bforce[kNone] = 0.0;
     // Contacts whose history is not advanced (diagnostic evaluations, smooth walls)
     // work on copies here.
     std::vector<double> scratch(static_cast<size_t>(kChunk) * std::max(h, 1), 0.0);
 
-    // A pair's slot in the chunk and its geometry (for add_wall() below, and for the
-    // particle pairs' branch-free staging).
-    auto claim_pair = [&](int i, int j, double gap, const double nrm[3], double ai, double aj) {
-      const int k = ch.size++;
-      ch.i[k] = i;
-      ch.j[k] = j;
-      ch.gap[k] = gap;
-      ch.ai[k] = ai;
-      ch.aj[k] = aj;
-      for (int c = 0; c < 3; ++c) ch.n[c][k] = nrm[c];
-      return k;
-    };
-    // A particle's contact with wall w into the chunk (the particle pairs take the
-    // branch-free staging below): the geometry as for a particle pair, with the wall
-    // as j at the contact point (arm 0), moving at `vw`, not rotating. `hist` is the
-    // stored history (null: none kept), `fresh` whether the contact just formed.
+    // A particle's contact with wall w into the chunk (the particle pairs' are staged
+    // below): the geometry as for a particle pair, with the wall as j at the contact
+    // point (arm 0), moving at `vw`, not rotating. `hist` is the stored history (null:
+    // none kept), `fresh` whether the contact just formed.
     auto add_wall = [&](int i, int w, double gap, const double nrm[3], double ai, const double vw[3],
                         const double* constants, double* hist, bool fresh) {
       const double aj = 0.0, wj[3] = {0.0, 0.0, 0.0};
-      const int k = claim_pair(i, -1 - w, gap, nrm, ai, aj);
-      ch.bridge[k] = kNone;
       const int c = ch.nc++;
-      ch.contact[k] = c;
+      ch.i[c] = i;
+      ch.j[c] = -1 - w;
+      ch.ai[c] = ai;
+      ch.aj[c] = aj;
+      for (int a = 0; a < 3; ++a) ch.n[a][c] = nrm[a];
+      ch.bridge[c] = kNone;
       ch.overlap[c] = -gap;
       // Velocity of i relative to the wall at the point of action, rotation included.
       const double wi[3] = {wx[i], wy[i], wz[i]};
@@ -428,7 +424,6 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       ch.v_rel[0][c] = vx[i] + ci[0] - vw[0] - cj[0];
       ch.v_rel[1][c] = vy[i] + ci[1] - vw[1] - cj[1];
       ch.v_rel[2][c] = vz[i] + ci[2] - vw[2] - cj[2];
-      for (int a = 0; a < 3; ++a) ch.cn[a][c] = nrm[a];
       ch.constants[c] = constants;
       double* work = &scratch[static_cast<size_t>(c) * h];
       if (hist && update_history) {
@@ -450,7 +445,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         b.dt = dt;
         b.overlap = ch.overlap;
         for (int c = 0; c < 3; ++c) {
-          b.n[c] = ch.cn[c];
+          b.n[c] = ch.n[c];
           b.v_rel[c] = ch.v_rel[c];
           b.f[c] = ch.f[c];
         }
@@ -462,15 +457,31 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       }
       if (ch.nb > 0 && !bridge->vector_force_batch(ch.pairs, ch.bgap, ch.bforce, ch.nb, simd))
         bridge->force_batch(ch.pairs, ch.bgap, ch.bforce, ch.nb);
-      for (int k = 0; k < ch.size; ++k) {
-        const int i = ch.i[k], j = ch.j[k];
-        const double nrm[3] = {ch.n[0][k], ch.n[1][k], ch.n[2][k]};
-        const int c = ch.contact[k], bb = ch.bridge[k];
-        double fc[3], fw[3] = {0, 0, 0};
+      // An interaction's record (diagnostic evaluations only).
+      auto record = [&](int i, int j, double gap, const double nrm[3], double ai, const double fc[3],
+                        const double fw[3], bool contact, bool has_bridge) {
+        Interaction it;
+        it.i = i;
+        it.j = j;
+        it.gap = gap;
+        it.contact = contact;
+        it.bridge = has_bridge;
+        const double pos_i[3] = {x[i], y[i], z[i]};
+        for (int a = 0; a < 3; ++a) {
+          it.normal[a] = nrm[a];
+          it.point[a] = pos_i[a] + ai * nrm[a];
+          it.contact_force[a] = fc[a];
+          it.capillary_force[a] = fw[a];
+        }
+        rec->push_back(it);
+      };
+      for (int c = 0; c < ch.nc; ++c) {
+        const int i = ch.i[c], j = ch.j[c];
+        const double nrm[3] = {ch.n[0][c], ch.n[1][c], ch.n[2][c]};
+        const int bb = ch.bridge[c];
+        double fc[3] = {ch.f[0][c], ch.f[1][c], ch.f[2][c]}, fw[3] = {0, 0, 0};
         double* bi = buf + static_cast<size_t>(i) * kBuf;
-        const double arm_i[3] = {ch.ai[k] * nrm[0], ch.ai[k] * nrm[1], ch.ai[k] * nrm[2]};
-        // A pair without a contact reads kNone's zeros: no jump on whether it has one.
-        for (int a = 0; a < 3; ++a) fc[a] = ch.f[a][c];
+        const double arm_i[3] = {ch.ai[c] * nrm[0], ch.ai[c] * nrm[1], ch.ai[c] * nrm[2]};
         cnt.contact_force_sum += std::fabs(ch.fn[c]);
         if (j < 0) {
           // A wall: smooth (the paper) keeps the normal component only.
@@ -489,9 +500,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           ++cnt.wall_contacts;
         } else {
           double* bj = buf + static_cast<size_t>(j) * kBuf;
-          // Torques: the tangential part about each centre (the normal part has no arm);
-          // zero, added, for a bridge alone.
-          const double arm_j[3] = {-ch.aj[k] * nrm[0], -ch.aj[k] * nrm[1], -ch.aj[k] * nrm[2]};
+          // Torques: the tangential part about each centre (the normal part has no arm).
+          const double arm_j[3] = {-ch.aj[c] * nrm[0], -ch.aj[c] * nrm[1], -ch.aj[c] * nrm[2]};
           double ti[3], tj[3];
           cross(arm_i, fc, ti);
           const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
@@ -500,7 +510,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             bi[3 + a] += ti[a];
             bj[3 + a] += tj[a];
           }
-          cnt.contacts += c != kNone;
+          ++cnt.contacts;
           if (bridge) {
             // Eq. (1): attractive, along the line of centres, at max(D, 0); kNone's zero
             // for a contact without a bridge.
@@ -514,38 +524,41 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             bj[a] -= f;
           }
         }
+        if (rec) record(i, j, -ch.overlap[c], nrm, ch.ai[c], fc, fw, true, bb != kNone);
+      }
+      // The bridges without a contact: Eq. (1), along the line of centres, no torque.
+      for (int o = 0; o < ch.no; ++o) {
+        const int i = ch.oi[o], j = ch.oj[o];
+        const double nrm[3] = {ch.on[0][o], ch.on[1][o], ch.on[2][o]};
+        const double f = ch.bforce[ch.obridge[o]];
+        const double fw[3] = {f * nrm[0], f * nrm[1], f * nrm[2]};
+        double* bi = buf + static_cast<size_t>(i) * kBuf;
+        double* bj = buf + static_cast<size_t>(j) * kBuf;
+        for (int a = 0; a < 3; ++a) {
+          bi[a] += fw[a];
+          bj[a] -= fw[a];
+        }
         if (rec) {
-          Interaction it;
-          it.i = i;
-          it.j = j;
-          it.gap = ch.gap[k];
-          it.contact = c != kNone;
-          it.bridge = bb != kNone;
-          const double pos_i[3] = {x[i], y[i], z[i]};
-          for (int a = 0; a < 3; ++a) {
-            it.normal[a] = nrm[a];
-            it.point[a] = pos_i[a] + ch.ai[k] * nrm[a];
-            it.contact_force[a] = fc[a];
-            it.capillary_force[a] = fw[a];
-          }
-          rec->push_back(it);
+          const double zero[3] = {0, 0, 0};
+          record(i, j, ch.ogap[o], nrm, rad[i] + 0.5 * ch.ogap[o], zero, fw, false, true);
         }
       }
-      ch.size = ch.nc = ch.nb = 0;
+      cnt.bridges += ch.no;
+      ch.nc = ch.no = ch.nb = 0;
     };
     // A model that fails (a bridge model's solver, a run-time plugin) must not throw
     // out of the parallel region (std::terminate): the thread keeps its first failure,
     // drops the chunk, and the step ends with that error, in thread order.
     auto flush = [&]() {
       if (thread_errors[part]) {
-        ch.size = ch.nc = ch.nb = 0;
+        ch.nc = ch.no = ch.nb = 0;
         return;
       }
       try {
         flush_chunk();
       } catch (...) {
         thread_errors[part] = std::current_exception();
-        ch.size = ch.nc = ch.nb = 0;
+        ch.nc = ch.no = ch.nb = 0;
       }
     };
 
@@ -598,15 +611,26 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             const bool has_bridge = bridge && gap <= bridge_rupture[e];
             const bool fresh = !touching[e];
             if (update_history) touching[e] = contact;
-            if (!contact && !has_bridge) continue;  // in reach by rounding only
+            if (bridge) {
+              // The bridge's pair record (with its per-pair series) is read when the
+              // chunk is flushed, up to a chunk later: fetch its first two lines (the
+              // rupture distance and up to 15 series terms) now.
+              const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
+              __builtin_prefetch(record);
+              __builtin_prefetch(record + 64);
+            }
+            // Neither pass jumps on the outcome: the next contact slot is filled
+            // whether or not the pair touches, and only a contact claims it; likewise
+            // the next bridge slot, and the next slot of the bridges without a contact.
             // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
             const double ai = ri + 0.5 * gap, aj = rad[j] + 0.5 * gap;
-            const int k = claim_pair(i, j, gap, nrm, ai, aj);
-            // The next contact slot is filled whether or not the pair touches; only a
-            // contact claims it.
             const int c = ch.nc;
-            ch.contact[k] = contact ? c : kNone;
             ch.nc += contact;
+            ch.i[c] = i;
+            ch.j[c] = j;
+            ch.ai[c] = ai;
+            ch.aj[c] = aj;
+            for (int a = 0; a < 3; ++a) ch.n[a][c] = nrm[a];
             ch.overlap[c] = -gap;
             // Velocity of i relative to j at the point of action, rotation included.
             const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
@@ -618,7 +642,6 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             ch.v_rel[0][c] = vi[0] + ci[0] - vj[0] - cj[0];
             ch.v_rel[1][c] = vi[1] + ci[1] - vj[1] - cj[1];
             ch.v_rel[2][c] = vi[2] + ci[2] - vj[2] - cj[2];
-            for (int a = 0; a < 3; ++a) ch.cn[a][c] = nrm[a];
             ch.constants[c] = pair_constants + e * cs;
             double* hist = history + e * h;
             if (update_history) {
@@ -631,21 +654,22 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
               ch.history[c] = work;
             }
             if (bridge) {
-              // The bridge's pair record (with its per-pair series) is read when the
-              // chunk is flushed, up to a chunk later: fetch its first two lines (the
-              // rupture distance and up to 15 series terms) now.
-              const char* rec = reinterpret_cast<const char*>(bridge_pairs + e);
-              __builtin_prefetch(rec);
-              __builtin_prefetch(rec + 64);
-              const int b = ch.nb;
-              ch.bridge[k] = has_bridge ? b : kNone;
+              const int b = ch.nb, o = ch.no;
               ch.nb += has_bridge;
+              ch.bridge[c] = has_bridge ? b : kNone;
               ch.pairs[b] = bridge_pairs + e;
               ch.bgap[b] = gap;
+              ch.no += has_bridge && !contact;
+              ch.oi[o] = i;
+              ch.oj[o] = j;
+              for (int a = 0; a < 3; ++a) ch.on[a][o] = nrm[a];
+              ch.ogap[o] = gap;
+              ch.obridge[o] = b;
             } else {
-              ch.bridge[k] = kNone;
+              ch.bridge[c] = kNone;
             }
-            if (ch.size == kChunk) flush();
+            if (ch.nc == kChunk || ch.no == kChunk) flush();
+            // Neither: in reach by rounding only.
           }
         }
         // Planar walls, through the same geometry: the wall is the pair's j, moving
@@ -673,7 +697,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
               if (update_history) wall_touching[wi] = 1;
             }
             add_wall(i, w, gap, nrm, ri + 0.5 * gap, vw, wall_constants + static_cast<size_t>(i) * cs, hist, fresh);
-            if (ch.size == kChunk) flush();
+            if (ch.nc == kChunk) flush();
           }
         }
       }
