@@ -126,7 +126,7 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
   buffers_.assign(threads_, std::vector<double>(p_.size() * kBuf, 0.0));
   if (wall_friction_ > 0.0) {
     wall_history_.assign(p_.size() * 6 * history_size_, 0.0);
-    wall_touching_.assign(p_.size() * 6, 0);
+    wall_touching_.assign(p_.size() * 6, Touch::apart);
   }
   rebuild_neighbors();
   balance_threads();
@@ -159,7 +159,7 @@ void Simulation::rebuild_neighbors() {
   const int cs = constants_size_;
   std::vector<double> cc(n * cs);
   std::vector<double> hist(n * h, 0.0);
-  std::vector<unsigned char> touch(n, 0);
+  std::vector<Touch> touch(n, Touch::apart);
   std::vector<BridgePair> bp(wet_ ? n : 0);
   std::vector<double> br(wet_ ? n : 0, 0.0);
   std::swap(cc, contact_constants_);
@@ -201,7 +201,7 @@ void Simulation::balance_threads() {
   std::vector<std::int64_t> cost(np + 1, 0);
   for (size_t i = 0; i < np; ++i) {
     std::int64_t c = kRowCost + (off[i + 1] - off[i]);
-    for (std::int64_t e = off[i]; e < off[i + 1]; ++e) c += kContactCost * touching_[e];
+    for (std::int64_t e = off[i]; e < off[i + 1]; ++e) c += kContactCost * (touching_[e] == Touch::touching);
     cost[i + 1] = cost[i] + c;
   }
   force_split_.assign(static_cast<size_t>(threads_) + 1, np);
@@ -255,7 +255,7 @@ void Simulation::resort_particles() {
   if (!wall_touching_.empty()) {
     // Frictional walls: six histories per particle move with it.
     std::vector<double> wh(wall_history_.size());
-    std::vector<unsigned char> wt(wall_touching_.size());
+    std::vector<Touch> wt(wall_touching_.size());
     for (size_t k = 0; k < n; ++k) {
       const size_t o = order[k];
       std::copy_n(&wall_touching_[o * 6], 6, &wt[k * 6]);
@@ -273,7 +273,7 @@ void Simulation::resort_particles() {
   const size_t m = r.from.size();
   const size_t cs = static_cast<size_t>(constants_size_);
   std::vector<double> cc(m * cs), hist(m * h);
-  std::vector<unsigned char> touch(m);
+  std::vector<Touch> touch(m);
   std::vector<BridgePair> bp(bridge_pairs_.empty() ? 0 : m);
   std::vector<double> br(bridge_rupture_.empty() ? 0 : m);
   const auto& off = nlist_.offsets();
@@ -368,9 +368,9 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   const BridgePair* bridge_pairs = bridge_pairs_.data();
   const double* bridge_rupture = bridge_rupture_.data();
   double* history = history_.data();
-  unsigned char* touching = touching_.data();
+  Touch* touching = touching_.data();
   double* wall_history = wall_history_.data();
-  unsigned char* wall_touching = wall_touching_.data();
+  Touch* wall_touching = wall_touching_.data();
   const double dt = dt_;
   const SimdMode simd = simd_;
 
@@ -598,7 +598,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             ssum[ns] = sum_r;
             ns += in_reach;
             // Out of reach: no contact now (a pair in reach is set below).
-            if (update_history) touching[e] &= static_cast<unsigned char>(in_reach);
+            if (update_history)  // as a bitwise and: a select here compiles to a jump per entry
+              touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(in_reach));
           }
           for (int q = 0; q < ns; ++q) {
             const std::int64_t e = sel[q];
@@ -609,8 +610,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
             const bool contact = gap < 0.0;
             const bool has_bridge = bridge && gap <= bridge_rupture[e];
-            const bool fresh = !touching[e];
-            if (update_history) touching[e] = contact;
+            const bool fresh = touching[e] == Touch::apart;
+            if (update_history) touching[e] = Touch(contact);
             if (bridge) {
               // The bridge's pair record (with its per-pair series) is read when the
               // chunk is flushed, up to a chunk later: fetch its first two lines (the
@@ -683,7 +684,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             const double gap = dist - ri;
             const size_t wi = static_cast<size_t>(i) * 6 + w;
             if (gap >= 0.0) {
-              if (!smooth_walls && update_history) wall_touching[wi] = 0;
+              if (!smooth_walls && update_history) wall_touching[wi] = Touch::apart;
               continue;
             }
             double nrm[3] = {0, 0, 0}, vw[3] = {0, 0, 0};
@@ -693,8 +694,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             bool fresh = true;
             if (!smooth_walls) {
               hist = wall_history + wi * h;
-              fresh = !wall_touching[wi];
-              if (update_history) wall_touching[wi] = 1;
+              fresh = wall_touching[wi] == Touch::apart;
+              if (update_history) wall_touching[wi] = Touch::touching;
             }
             add_wall(i, w, gap, nrm, ri + 0.5 * gap, vw, wall_constants + static_cast<size_t>(i) * cs, hist, fresh);
             if (ch.nc == kChunk) flush();
@@ -882,7 +883,7 @@ std::vector<PairHistoryRecord> Simulation::export_contact_history() const {
   const auto& nb = nlist_.neighbors();
   for (size_t i = 0; i + 1 < off.size(); ++i) {
     for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
-      if (!touching_[e]) continue;
+      if (touching_[e] == Touch::apart) continue;
       PairHistoryRecord r;
       r.id_i = p_.id[i];
       r.id_j = p_.id[nb[e]];
@@ -894,7 +895,7 @@ std::vector<PairHistoryRecord> Simulation::export_contact_history() const {
     for (size_t i = 0; i < p_.size(); ++i)
       for (int w = 0; w < 6; ++w) {
         const size_t wi = i * 6 + w;
-        if (!wall_touching_[wi]) continue;
+        if (wall_touching_[wi] == Touch::apart) continue;
         PairHistoryRecord r;
         r.id_i = p_.id[i];
         r.id_j = -1 - w;
@@ -909,7 +910,7 @@ void Simulation::import_contact_history(const std::vector<PairHistoryRecord>& re
   const int h = history_size_;
   std::unordered_map<std::int64_t, int> index;
   for (size_t i = 0; i < p_.size(); ++i) index[p_.id[i]] = static_cast<int>(i);
-  std::fill(touching_.begin(), touching_.end(), 0);
+  std::fill(touching_.begin(), touching_.end(), Touch::apart);
   std::fill(history_.begin(), history_.end(), 0.0);
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
@@ -921,7 +922,7 @@ void Simulation::import_contact_history(const std::vector<PairHistoryRecord>& re
       if (r.id_j < -6) throw RunError("checkpoint: contact history names wall " + std::to_string(-1 - r.id_j) + "; walls are 0 to 5");
       if (wall_friction_ <= 0.0) continue;
       const size_t wi = static_cast<size_t>(i) * 6 + static_cast<size_t>(-1 - r.id_j);
-      wall_touching_[wi] = 1;
+      wall_touching_[wi] = Touch::touching;
       for (int k = 0; k < h; ++k) wall_history_[wi * h + k] = r.history[k];
       continue;
     }
@@ -932,7 +933,7 @@ void Simulation::import_contact_history(const std::vector<PairHistoryRecord>& re
     bool found = false;
     for (std::int64_t e = off[a]; e < off[a + 1] && !found; ++e) {
       if (nb[e] != b) continue;
-      touching_[e] = 1;
+      touching_[e] = Touch::touching;
       // History is stored for the (lower index, higher index) orientation; a pair
       // exported with the other orientation reverses its sign.
       const double sign = (p_.id[a] == r.id_i) ? 1.0 : -1.0;

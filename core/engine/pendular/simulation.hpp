@@ -229,7 +229,11 @@ class Simulation {
   // Per neighbour-list entry (aligned with nlist_.neighbors()).
   std::vector<double> contact_constants_;  // constants_size_ per entry
   std::vector<double> history_;            // history_size_ per entry
-  std::vector<unsigned char> touching_;  // in contact at the last step
+  // In contact at the last step. An enumeration, not a character type: a store through
+  // unsigned char may alias any object, and the force loop's flag stores then made the
+  // compiler reload every pointer it had in registers after each pair (2-3 % of a step).
+  enum class Touch : unsigned char { apart = 0, touching = 1 };
+  std::vector<Touch> touching_;
   std::vector<BridgePair> bridge_pairs_;
   // Each entry's rupture distance apart from its BridgePair: the pair loop tests every
   // entry's reach, and a BridgePair (with its per-pair series) is several cache lines.
@@ -238,7 +242,7 @@ class Simulation {
   double wall_friction_ = 0.0;
   std::vector<double> wall_constants_;  // constants_size_ per particle (one set for all six walls)
   std::vector<double> wall_history_;
-  std::vector<unsigned char> wall_touching_;
+  std::vector<Touch> wall_touching_;
   double gravity_[3] = {0.0, 0.0, 0.0};
   // Per-thread accumulation buffers: force xyz, torque xyz for each particle.
   std::vector<std::vector<double>> buffers_;
