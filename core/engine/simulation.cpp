@@ -68,8 +68,9 @@ struct PairChunk {
   double bgap[2 * kChunk], bforce[2 * kChunk + 1];
 };
 
-// Entries of one neighbour row per reach pass.
-constexpr int kRowBlock = 32;
+// Neighbour entries per reach pass: whole rows (a longer row alone, in blocks). Measured
+// on the dense 10k scene against one row per pass: 32 entries 1.045x, 64 1.056x, 128 1.066x.
+constexpr int kRowBlock = 128;
 
 }  // namespace
 
@@ -167,8 +168,10 @@ void Simulation::rebuild_neighbors() {
   std::swap(br, bridge_rupture_);
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
+  entry_row_.resize(n);
   for (size_t i = 0; i + 1 < off.size(); ++i) {
     for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
+      entry_row_[e] = static_cast<int>(i);
       const std::int64_t o = old[e];
       if (o >= 0) {
         for (int k = 0; k < cs; ++k) contact_constants_[e * cs + k] = cc[o * cs + k];
@@ -365,6 +368,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   // vector's data pointer after each such store.
   const std::int64_t* offsets = off.data();
   const int* neighbors = nb.data();
+  const int* entry_row = entry_row_.data();
   const BridgePair* bridge_pairs = bridge_pairs_.data();
   const double* bridge_rupture = bridge_rupture_.data();
   double* history = history_.data();
@@ -403,7 +407,11 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     // below): the geometry as for a particle pair, with the wall as j at the contact
     // point (arm 0), moving at `vw`, not rotating. `hist` is the stored history (null:
     // none kept), `fresh` whether the contact just formed.
-    auto add_wall = [&](int i, int w, double gap, const double nrm[3], double ai, const double vw[3],
+    // The lambdas take the pair loop's read-only inputs by value: captured by
+    // reference, a variable has its address taken, OpenMP then shares it through a
+    // pointer, and the pair loop reloads it after every store of a pointer or an int
+    // (which might alias it), twice per pair.
+    auto add_wall = [&, vx, vy, vz, wx, wy, wz, h, update_history](int i, int w, double gap, const double nrm[3], double ai, const double vw[3],
                         const double* constants, double* hist, bool fresh) {
       const double aj = 0.0, wj[3] = {0.0, 0.0, 0.0};
       const int c = ch.nc++;
@@ -438,7 +446,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
 
     // The chunk's laws, one call each, then the forces and torques into the buffers
     // in pair order (so a fixed thread count gives identical sums).
-    auto flush_chunk = [&]() {
+    auto flush_chunk = [&, x, y, z, rad, bridge, dt, simd, smooth_walls]() {
       if (ch.nc > 0) {
         ContactBatch b;
         b.size = ch.nc;
@@ -563,34 +571,41 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     };
 
     for (part = tid; part < threads_; part += team) {
+      // The buffers hold zeros here: they are allocated so, and the reduction below
+      // puts the zeros back as it reads each value (while its line is in cache).
       buf = buffers_[part].data();
-      std::fill(buf + force_split_[part] * kBuf, buf + part_reach_[part] * kBuf, 0.0);
       cnt = StepCounts{};
       wall_f = {};
       rec = records ? &thread_records[part] : nullptr;
-      for (size_t ii = force_split_[part]; ii < force_split_[part + 1]; ++ii) {
-        const int i = static_cast<int>(ii);
-        const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-        const double vi[3] = {vx[i], vy[i], vz[i]}, spin_i[3] = {wx[i], wy[i], wz[i]};
-        // The row in blocks: first the reach test over a block's entries, then the
-        // pairs in reach. Neither pass jumps on a pair's outcome (an entry in reach, a
-        // contact, a bridge is kept by advancing a count), so out-of-order execution
-        // overlaps pairs instead of restarting at every mispredicted branch: ~55 % of a
-        // dense sample's entries are in reach, a coin toss for the predictor.
-        for (std::int64_t e0 = offsets[i], e_end = offsets[i + 1]; e0 < e_end; e0 += kRowBlock) {
+      // The part's rows in batches of whole rows, at most kRowBlock entries (a longer
+      // row alone, a block at a time): first the reach test over a block's entries,
+      // then the pairs in reach. Neither pass jumps on a pair's outcome (an entry in
+      // reach, a contact, a bridge is kept by advancing a count), so out-of-order
+      // execution overlaps pairs instead of restarting at every mispredicted branch:
+      // ~55 % of a dense sample's entries are in reach, a coin toss for the predictor.
+      // And the passes run over several rows at once: a loop's exit is mispredicted
+      // once per batch, not twice per row (rows hold 4 entries on average).
+      const size_t part_end = force_split_[part + 1];
+      for (size_t i0 = force_split_[part], i1 = i0; i0 < part_end; i0 = i1) {
+        const std::int64_t batch_begin = offsets[i0];
+        i1 = i0 + 1;
+        while (i1 < part_end && offsets[i1 + 1] - batch_begin <= kRowBlock) ++i1;
+        for (std::int64_t e0 = batch_begin, e_end = offsets[i1]; e0 < e_end; e0 += kRowBlock) {
           const int m = static_cast<int>(std::min<std::int64_t>(kRowBlock, e_end - e0));
           std::int64_t sel[kRowBlock];
+          int si[kRowBlock];
           double sdx[kRowBlock], sdy[kRowBlock], sdz[kRowBlock], sd2[kRowBlock], ssum[kRowBlock];
           int ns = 0;
           for (int q = 0; q < m; ++q) {
             const std::int64_t e = e0 + q;
-            const int j = neighbors[e];
-            const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const int i = entry_row[e], j = neighbors[e];
+            const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
             const double d2 = dx * dx + dy * dy + dz * dz;
-            const double sum_r = ri + rad[j];
+            const double sum_r = rad[i] + rad[j];
             const double reach = sum_r + (bridge ? bridge_rupture[e] : 0.0);
             const bool in_reach = d2 < reach * reach;
             sel[ns] = e;
+            si[ns] = i;
             sdx[ns] = dx;
             sdy[ns] = dy;
             sdz[ns] = dz;
@@ -603,7 +618,9 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           }
           for (int q = 0; q < ns; ++q) {
             const std::int64_t e = sel[q];
-            const int j = neighbors[e];
+            const int i = si[q], j = neighbors[e];
+            const double ri = rad[i];
+            const double vi[3] = {vx[i], vy[i], vz[i]}, spin_i[3] = {wx[i], wy[i], wz[i]};
             const double dist = std::sqrt(sd2[q]);
             const double gap = dist - ssum[q];
             const double inv = 1.0 / dist;
@@ -673,33 +690,40 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             // Neither: in reach by rounding only.
           }
         }
-        // Planar walls, through the same geometry: the wall is the pair's j, moving
-        // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.
-        if (walls_.enabled) {
-          const double pos_i[3] = {xi, yi, zi};
-          for (int w = 0; w < 6; ++w) {
-            const Wall& wall = walls_.walls[w];
-            // Signed distance from the centre to the plane, toward the wall.
-            const double dist = wall.side > 0 ? wall.position - pos_i[wall.axis] : pos_i[wall.axis] - wall.position;
-            const double gap = dist - ri;
-            const size_t wi = static_cast<size_t>(i) * 6 + w;
-            if (gap >= 0.0) {
-              if (!smooth_walls && update_history) wall_touching[wi] = Touch::apart;
-              continue;
-            }
-            double nrm[3] = {0, 0, 0}, vw[3] = {0, 0, 0};
-            nrm[wall.axis] = wall.side > 0 ? 1.0 : -1.0;
-            vw[wall.axis] = wall.velocity;
-            double* hist = nullptr;
-            bool fresh = true;
-            if (!smooth_walls) {
-              hist = wall_history + wi * h;
-              fresh = wall_touching[wi] == Touch::apart;
-              if (update_history) wall_touching[wi] = Touch::touching;
-            }
-            add_wall(i, w, gap, nrm, ri + 0.5 * gap, vw, wall_constants + static_cast<size_t>(i) * cs, hist, fresh);
-            if (ch.nc == kChunk) flush();
+      }
+      // Planar walls, through the same geometry: the wall is the pair's j, moving
+      // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.
+      // After all the part's pairs: each particle's buffer sums its pairs, then its
+      // walls, as when each row was followed by its walls (no later row reaches a lower
+      // index), and the chunks of pairs do not depend on where rows or batches begin
+      // (entries out of reach, which a list rebuilt elsewhere has others of).
+      flush();
+      for (size_t ii = walls_.enabled ? force_split_[part] : part_end; ii < part_end; ++ii) {
+        const int i = static_cast<int>(ii);
+        const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+        const double pos_i[3] = {xi, yi, zi};
+        for (int w = 0; w < 6; ++w) {
+          const Wall& wall = walls_.walls[w];
+          // Signed distance from the centre to the plane, toward the wall.
+          const double dist = wall.side > 0 ? wall.position - pos_i[wall.axis] : pos_i[wall.axis] - wall.position;
+          const double gap = dist - ri;
+          const size_t wi = static_cast<size_t>(i) * 6 + w;
+          if (gap >= 0.0) {
+            if (!smooth_walls && update_history) wall_touching[wi] = Touch::apart;
+            continue;
           }
+          double nrm[3] = {0, 0, 0}, vw[3] = {0, 0, 0};
+          nrm[wall.axis] = wall.side > 0 ? 1.0 : -1.0;
+          vw[wall.axis] = wall.velocity;
+          double* hist = nullptr;
+          bool fresh = true;
+          if (!smooth_walls) {
+            hist = wall_history + wi * h;
+            fresh = wall_touching[wi] == Touch::apart;
+            if (update_history) wall_touching[wi] = Touch::touching;
+          }
+          add_wall(i, w, gap, nrm, ri + 0.5 * gap, vw, wall_constants + static_cast<size_t>(i) * cs, hist, fresh);
+          if (ch.nc == kChunk) flush();
         }
       }
       flush();
@@ -720,8 +744,11 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         double s[kBuf] = {0, 0, 0, 0, 0, 0};
         for (int t = 0; t < threads_; ++t) {
           if (ii < force_split_[t] || ii >= part_reach_[t]) continue;  // a range part t's pairs never touch
-          const double* b = buffers_[t].data() + ii * kBuf;
-          for (int c = 0; c < kBuf; ++c) s[c] += b[c];
+          double* b = buffers_[t].data() + ii * kBuf;
+          for (int c = 0; c < kBuf; ++c) {
+            s[c] += b[c];
+            b[c] = 0.0;
+          }
         }
         const double m = p_.mass[ii];
         p_.force.x[ii] = s[0] + m * gravity_[0];

@@ -228,6 +228,7 @@ class Simulation {
   int history_size_ = 0;    // ... and of history per contact
   // Per neighbour-list entry (aligned with nlist_.neighbors()).
   std::vector<double> contact_constants_;  // constants_size_ per entry
+  std::vector<int> entry_row_;             // the entry's row: its particle i
   std::vector<double> history_;            // history_size_ per entry
   // In contact at the last step. An enumeration, not a character type: a store through
   // unsigned char may alias any object, and the force loop's flag stores then made the
