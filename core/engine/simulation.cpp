@@ -571,9 +571,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     };
 
     for (part = tid; part < threads_; part += team) {
-      // The buffers hold zeros here: they are allocated so, and the reduction below
-      // puts the zeros back as it reads each value (while its line is in cache).
       buf = buffers_[part].data();
+      std::fill(buf + force_split_[part] * kBuf, buf + part_reach_[part] * kBuf, 0.0);
       cnt = StepCounts{};
       wall_f = {};
       rec = records ? &thread_records[part] : nullptr;
@@ -744,11 +743,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         double s[kBuf] = {0, 0, 0, 0, 0, 0};
         for (int t = 0; t < threads_; ++t) {
           if (ii < force_split_[t] || ii >= part_reach_[t]) continue;  // a range part t's pairs never touch
-          double* b = buffers_[t].data() + ii * kBuf;
-          for (int c = 0; c < kBuf; ++c) {
-            s[c] += b[c];
-            b[c] = 0.0;
-          }
+          const double* b = buffers_[t].data() + ii * kBuf;
+          for (int c = 0; c < kBuf; ++c) s[c] += b[c];
         }
         const double m = p_.mass[ii];
         p_.force.x[ii] = s[0] + m * gravity_[0];
