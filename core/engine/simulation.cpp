@@ -697,10 +697,25 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       // index), and the chunks of pairs do not depend on where rows or batches begin
       // (entries out of reach, which a list rebuilt elsewhere has others of).
       flush();
+      // First whether a particle touches any wall, without a jump per wall: ~4 in 5
+      // particles of a dense sample touch none. The gap is computed as below (the
+      // distance toward the wall as a signed difference, exactly).
+      double wall_at[6], wall_sign[6];
+      int wall_axis[6];
+      for (int w = 0; w < 6; ++w) {
+        wall_at[w] = walls_.walls[w].position;
+        wall_sign[w] = walls_.walls[w].side > 0 ? 1.0 : -1.0;
+        wall_axis[w] = walls_.walls[w].axis;
+      }
       for (size_t ii = walls_.enabled ? force_split_[part] : part_end; ii < part_end; ++ii) {
         const int i = static_cast<int>(ii);
         const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
         const double pos_i[3] = {xi, yi, zi};
+        if (smooth_walls) {  // frictional walls also clear the flags of walls not touched
+          bool any = false;
+          for (int w = 0; w < 6; ++w) any |= !(wall_sign[w] * (wall_at[w] - pos_i[wall_axis[w]]) - ri >= 0.0);
+          if (!any) continue;
+        }
         for (int w = 0; w < 6; ++w) {
           const Wall& wall = walls_.walls[w];
           // Signed distance from the centre to the plane, toward the wall.
