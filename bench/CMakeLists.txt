@@ -4,7 +4,7 @@ target_link_libraries(bench_bridge_models PRIVATE pendular pendular_plugins benc
 set_target_properties(bench_bridge_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_executable(bench_dem_throughput dem_throughput.cpp)
-target_link_libraries(bench_dem_throughput PRIVATE pendular pendular_plugins)
+target_link_libraries(bench_dem_throughput PRIVATE pendular pendular_plugins hwy::hwy)
 set_target_properties(bench_dem_throughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 add_executable(bench_contact_kernels contact_kernels.cpp)

@@ -23,6 +23,7 @@
 #include <hwy/highway.h>
 #include <hwy/targets.h>
 
+#include "bench_target.hpp"
 #include "pendular/bridge_model.hpp"
 #include "pendular/contact_law.hpp"
 #include "pendular/logging.hpp"
@@ -149,20 +150,7 @@ BENCHMARK(BM_TabulatedSeriesBatch)->ArgName("simd")->Arg(0)->Arg(1);
 
 int main(int argc, char** argv) {
   pendular::setup_logging("warn");
-  // BENCH_TARGET=AVX2 (or SSE4, SCALAR, ...): the vector kernels on that instruction set
-  // instead of the best one present (Highway's test hook).
-  if (const char* want = std::getenv("BENCH_TARGET")) {
-    bool found = false;
-    for (std::int64_t t : hwy::SupportedAndGeneratedTargets())
-      if (std::string(hwy::TargetName(t)) == want) {
-        hwy::SetSupportedTargetsForTest(t);
-        found = true;
-      }
-    if (!found) {
-      std::fprintf(stderr, "BENCH_TARGET=%s: not compiled in or not supported here\n", want);
-      return 2;
-    }
-  }
+  if (!bench_support::apply_bench_target()) return 2;
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   return 0;

@@ -6,7 +6,7 @@
 // time is then the steadier figure (for several threads it sums over them).
 // state_fnv1a: a hash of the bits of every position, velocity and spin at the end, so
 // that two builds (or options) meant to give the same bits can be seen to.
-//   bench_dem_throughput SCENE.yaml [--steps N] [--warmup N] [--set path.key=value ...]
+//   [BENCH_TARGET=AVX2] bench_dem_throughput SCENE.yaml [--steps N] [--warmup N] [--set path.key=value ...]
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_target.hpp"
 #include "pendular/error.hpp"
 #include "pendular/logging.hpp"
 #include "pendular/simd.hpp"
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s SCENE.yaml [--steps N] [--warmup N] [--set path.key=value ...]\n", argv[0]);
     return 2;
   }
+  if (!bench_support::apply_bench_target()) return 2;
   long steps = 2000, warmup = 200;
   std::vector<std::string> sets;
   for (int a = 2; a < argc; ++a) {

@@ -35,6 +35,7 @@ add_library(pendular SHARED
   engine/walls.cpp
   engine/neighbor_list.cpp
   engine/simd.cpp
+  engine/contact_scatter.cpp
   engine/simulation.cpp
   engine/measurements.cpp
   engine/interaction_state.cpp
@@ -66,6 +67,9 @@ target_include_directories(pendular PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_I
 target_link_libraries(pendular
   PUBLIC yaml-cpp OpenMP::OpenMP_CXX
   PRIVATE spdlog::spdlog GSL::gsl pendular_sundials nlohmann_json::nlohmann_json Eigen3::Eigen hwy::hwy ${CMAKE_DL_LIBS})
+# The vector kernels give the scalar loops' bits: no contraction into fused multiply-adds
+# where an instruction set has them.
+set_source_files_properties(engine/contact_scatter.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(pendular PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 if(MPI_C_FOUND)
   target_link_libraries(pendular PRIVATE MPI::MPI_C)

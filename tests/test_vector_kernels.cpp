@@ -26,6 +26,7 @@
 #include "cluster_scene.hpp"
 #include "contact/hertz_mindlin.hpp"
 #include "pendular/contact_law.hpp"
+#include "pendular/contact_scatter.hpp"
 #include "pendular/simd.hpp"
 #include "sim_helpers.hpp"
 
@@ -61,7 +62,8 @@ void for_each_instruction_set(F f) {
 }  // namespace
 
 // kernels.simd: auto takes the vector path only where it was measured faster: the law
-// on SSE4, AVX2 and AVX-512; the bridges' series on AVX2 and AVX-512.
+// on SSE4, AVX2 and AVX-512; the bridges' series and the scatter's sums on AVX2 and
+// AVX-512.
 TEST(VectorKernels, AutoTakesTheVectorPathOnlyWhereItWasMeasuredFaster) {
   for (std::int64_t t : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(t);
@@ -69,6 +71,7 @@ TEST(VectorKernels, AutoTakesTheVectorPathOnlyWhereItWasMeasuredFaster) {
     const bool wide = name.rfind("AVX", 0) == 0;
     EXPECT_EQ(contact::HertzMindlin::vector_pays(), wide || name == "SSE4") << name;
     EXPECT_EQ(bridge::TabulatedBridge::series_vector_pays(), wide) << name;
+    EXPECT_EQ(contact_scatter_vector_pays(), wide) << name;
   }
   hwy::SetSupportedTargetsForTest(0);
   EXPECT_EQ(parse_simd_mode("auto"), SimdMode::automatic);
@@ -253,6 +256,71 @@ TEST(VectorKernels, TabulatedSeriesBatchGivesTheScalarForcesBitForBit) {
     EXPECT_EQ(worst, 0);
     EXPECT_GT(beyond, total / 20);
     EXPECT_GT(touching, total / 20);
+  });
+}
+
+// The scatter's per-contact sums (pendular/contact_scatter.hpp): the force i gains and
+// j loses, with and without bridges (slot kNone's zero among them), and both torques,
+// bit for bit the scalar loop's on every instruction set, for every batch length.
+TEST(VectorKernels, ContactScatterBatchGivesTheScalarSumsBitForBit) {
+  constexpr int kMax = 70, kPad = contact_scatter_padding;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> n[3], f[3], ai(kMax + kPad), aj(kMax + kPad), bforce(kMax + 1);
+  std::vector<int> slot(kMax + kPad, kMax);  // kMax: the zero slot
+  for (int a = 0; a < 3; ++a) {
+    n[a].resize(kMax + kPad);
+    f[a].resize(kMax + kPad);
+  }
+  for (int k = 0; k < kMax; ++k) {
+    double v[3] = {u(rng), u(rng), u(rng)};
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int a = 0; a < 3; ++a) {
+      n[a][k] = v[a] / len;
+      f[a][k] = 1e-3 * u(rng) * (k % 7 == 2 ? 1e-300 : 1.0);  // some subnormal products
+    }
+    if (k % 9 == 4) f[0][k] = -0.0;  // the signed zero
+    ai[k] = 1e-5 * (1.0 + 0.1 * u(rng));
+    aj[k] = 1e-5 * (1.0 + 0.1 * u(rng));
+    bforce[k] = -1e-4 * (1.0 + u(rng));
+    slot[k] = k % 3 == 0 ? kMax : (k * 7) % kMax;  // a third without a bridge
+  }
+  bforce[kMax] = 0.0;
+  for_each_instruction_set([&] {
+    long total = 0;
+    for (bool wet : {false, true})
+      for (int length = 1; length <= kMax; ++length) {
+        std::vector<double> out[2][9];
+        ContactScatterBatch b[2];
+        for (int m = 0; m < 2; ++m) {
+          b[m].size = length;
+          for (int a = 0; a < 3; ++a) {
+            b[m].n[a] = n[a].data();
+            b[m].f[a] = f[a].data();
+            for (int q = 0; q < 3; ++q) out[m][3 * q + a].assign(kMax + kPad, -7.0);
+            b[m].force[a] = out[m][a].data();
+            b[m].torque_i[a] = out[m][3 + a].data();
+            b[m].torque_j[a] = out[m][6 + a].data();
+          }
+          b[m].ai = ai.data();
+          b[m].aj = aj.data();
+          if (wet) {
+            b[m].bridge = slot.data();
+            b[m].bridge_force = bforce.data();
+          }
+        }
+        contact_scatter_scalar(b[0]);
+        ASSERT_TRUE(contact_scatter_vector(b[1], false));
+        for (int q = 0; q < 9; ++q)
+          for (int k = 0; k < length; ++k) {
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(out[1][q][k]), std::bit_cast<std::uint64_t>(out[0][q][k]))
+                << (wet ? "wet" : "dry") << ", batch of " << length << ", contact " << k << ", output " << q << ": "
+                << out[1][q][k] << " against " << out[0][q][k];
+            ++total;
+          }
+        for (int q = 0; q < 9; ++q) EXPECT_EQ(out[0][q][length], -7.0) << "the scalar loop wrote past the batch";
+      }
+    std::printf("contact scatter batch on %s: %ld sums compared\n", simd_target().c_str(), total);
   });
 }
 

@@ -14,6 +14,7 @@
 #include <omp.h>
 #endif
 
+#include "pendular/contact_scatter.hpp"
 #include "pendular/error.hpp"
 
 namespace pendular {
@@ -53,13 +54,18 @@ constexpr int kChunk = 64;
 // both lists are the bridge model's batch. A contact without a bridge points at slot
 // kNone of the bridge forces, which holds a zero: the scatter adds it without a jump.
 constexpr int kNone = 2 * kChunk;
+// Per-contact arrays that the scatter's kernel reads and writes a whole register at a time.
+constexpr int kPadded = kChunk + contact_scatter_padding;
 struct PairChunk {
   int nc = 0, no = 0, nb = 0;  // contacts, bridges without a contact, bridges
+  bool walls = false;          // whether the contacts include walls' (j < 0)
   // Per contact.
-  int i[kChunk], j[kChunk], bridge[kChunk];  // bridge: slot in the bridge batch, kNone: none
-  double ai[kChunk], aj[kChunk], n[3][kChunk], overlap[kChunk], v_rel[3][kChunk], fn[kChunk], f[3][kChunk];
+  int i[kChunk], j[kChunk], bridge[kPadded];  // bridge: slot in the bridge batch, kNone: none
+  double ai[kPadded], aj[kPadded], n[3][kPadded], overlap[kChunk], v_rel[3][kChunk], fn[kChunk], f[3][kPadded];
   const double* constants[kChunk];
   double* history[kChunk];
+  // The scatter's per-contact sums (ContactScatterBatch).
+  double force[3][kPadded], torque_i[3][kPadded], torque_j[3][kPadded];
   // Per bridge without a contact.
   int oi[kChunk], oj[kChunk], obridge[kChunk];
   double on[3][kChunk], ogap[kChunk];
@@ -377,6 +383,10 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   Touch* wall_touching = wall_touching_.data();
   const double dt = dt_;
   const SimdMode simd = simd_;
+  // The contact forces and torques of a chunk of particle contacts in vector registers
+  // where that pays; elsewhere the scalar loop that also takes walls and records.
+  const bool vector_scatter =
+      simd == SimdMode::always || (simd == SimdMode::automatic && contact_scatter_vector_pays());
 
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
   std::vector<StepCounts> thread_counts(threads_);
@@ -415,6 +425,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
                         const double* constants, double* hist, bool fresh) {
       const double aj = 0.0, wj[3] = {0.0, 0.0, 0.0};
       const int c = ch.nc++;
+      ch.walls = true;
       ch.i[c] = i;
       ch.j[c] = -1 - w;
       ch.ai[c] = ai;
@@ -446,7 +457,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
 
     // The chunk's laws, one call each, then the forces and torques into the buffers
     // in pair order (so a fixed thread count gives identical sums).
-    auto flush_chunk = [&, x, y, z, rad, bridge, dt, simd, smooth_walls]() {
+    auto flush_chunk = [&, x, y, z, rad, bridge, dt, simd, smooth_walls, vector_scatter]() {
       if (ch.nc > 0) {
         ContactBatch b;
         b.size = ch.nc;
@@ -483,56 +494,92 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         }
         rec->push_back(it);
       };
-      for (int c = 0; c < ch.nc; ++c) {
-        const int i = ch.i[c], j = ch.j[c];
-        const double nrm[3] = {ch.n[0][c], ch.n[1][c], ch.n[2][c]};
-        const int bb = ch.bridge[c];
-        double fc[3] = {ch.f[0][c], ch.f[1][c], ch.f[2][c]}, fw[3] = {0, 0, 0};
-        double* bi = buf + static_cast<size_t>(i) * kBuf;
-        const double arm_i[3] = {ch.ai[c] * nrm[0], ch.ai[c] * nrm[1], ch.ai[c] * nrm[2]};
-        cnt.contact_force_sum += std::fabs(ch.fn[c]);
-        if (j < 0) {
-          // A wall: smooth (the paper) keeps the normal component only.
-          const int w = -1 - j;
-          const int axis = walls_.walls[w].axis;
-          if (smooth_walls)
-            for (int a = 0; a < 3; ++a)
-              if (a != axis) fc[a] = 0.0;
-          double t[3];
-          cross(arm_i, fc, t);
-          for (int a = 0; a < 3; ++a) {
-            bi[a] += fc[a];
-            bi[3 + a] += t[a];
-            wall_f[3 * w + a] -= fc[a];
+      if (ch.walls || rec || !vector_scatter) {
+        for (int c = 0; c < ch.nc; ++c) {
+          const int i = ch.i[c], j = ch.j[c];
+          const double nrm[3] = {ch.n[0][c], ch.n[1][c], ch.n[2][c]};
+          const int bb = ch.bridge[c];
+          double fc[3] = {ch.f[0][c], ch.f[1][c], ch.f[2][c]}, fw[3] = {0, 0, 0};
+          double* bi = buf + static_cast<size_t>(i) * kBuf;
+          const double arm_i[3] = {ch.ai[c] * nrm[0], ch.ai[c] * nrm[1], ch.ai[c] * nrm[2]};
+          cnt.contact_force_sum += std::fabs(ch.fn[c]);
+          if (j < 0) {
+            // A wall: smooth (the paper) keeps the normal component only.
+            const int w = -1 - j;
+            const int axis = walls_.walls[w].axis;
+            if (smooth_walls)
+              for (int a = 0; a < 3; ++a)
+                if (a != axis) fc[a] = 0.0;
+            double t[3];
+            cross(arm_i, fc, t);
+            for (int a = 0; a < 3; ++a) {
+              bi[a] += fc[a];
+              bi[3 + a] += t[a];
+              wall_f[3 * w + a] -= fc[a];
+            }
+            ++cnt.wall_contacts;
+          } else {
+            double* bj = buf + static_cast<size_t>(j) * kBuf;
+            // Torques: the tangential part about each centre (the normal part has no arm).
+            const double arm_j[3] = {-ch.aj[c] * nrm[0], -ch.aj[c] * nrm[1], -ch.aj[c] * nrm[2]};
+            double ti[3], tj[3];
+            cross(arm_i, fc, ti);
+            const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
+            cross(arm_j, mfc, tj);
+            for (int a = 0; a < 3; ++a) {
+              bi[3 + a] += ti[a];
+              bj[3 + a] += tj[a];
+            }
+            ++cnt.contacts;
+            if (bridge) {
+              // Eq. (1): attractive, along the line of centres, at max(D, 0); kNone's zero
+              // for a contact without a bridge.
+              const double f = ch.bforce[bb];
+              for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
+              cnt.bridges += bb != kNone;
+            }
+            for (int a = 0; a < 3; ++a) {
+              const double f = fc[a] + fw[a];
+              bi[a] += f;
+              bj[a] -= f;
+            }
           }
-          ++cnt.wall_contacts;
-        } else {
-          double* bj = buf + static_cast<size_t>(j) * kBuf;
-          // Torques: the tangential part about each centre (the normal part has no arm).
-          const double arm_j[3] = {-ch.aj[c] * nrm[0], -ch.aj[c] * nrm[1], -ch.aj[c] * nrm[2]};
-          double ti[3], tj[3];
-          cross(arm_i, fc, ti);
-          const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
-          cross(arm_j, mfc, tj);
-          for (int a = 0; a < 3; ++a) {
-            bi[3 + a] += ti[a];
-            bj[3 + a] += tj[a];
-          }
-          ++cnt.contacts;
-          if (bridge) {
-            // Eq. (1): attractive, along the line of centres, at max(D, 0); kNone's zero
-            // for a contact without a bridge.
-            const double f = ch.bforce[bb];
-            for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
-            cnt.bridges += bb != kNone;
-          }
-          for (int a = 0; a < 3; ++a) {
-            const double f = fc[a] + fw[a];
-            bi[a] += f;
-            bj[a] -= f;
-          }
+          if (rec) record(i, j, -ch.overlap[c], nrm, ch.ai[c], fc, fw, true, bb != kNone);
         }
-        if (rec) record(i, j, -ch.overlap[c], nrm, ch.ai[c], fc, fw, true, bb != kNone);
+      } else {
+        // Particle contacts only: their forces and torques for the whole chunk in vector
+        // registers, then added to the buffers in contact order (the same sums).
+        ContactScatterBatch sb;
+        sb.size = ch.nc;
+        for (int a = 0; a < 3; ++a) {
+          sb.n[a] = ch.n[a];
+          sb.f[a] = ch.f[a];
+          sb.force[a] = ch.force[a];
+          sb.torque_i[a] = ch.torque_i[a];
+          sb.torque_j[a] = ch.torque_j[a];
+        }
+        sb.ai = ch.ai;
+        sb.aj = ch.aj;
+        if (bridge) {
+          sb.bridge = ch.bridge;
+          sb.bridge_force = ch.bforce;
+        }
+        contact_scatter_vector(sb, false);
+        for (int c = 0; c < ch.nc; ++c) {
+          double* bi = buf + static_cast<size_t>(ch.i[c]) * kBuf;
+          double* bj = buf + static_cast<size_t>(ch.j[c]) * kBuf;
+          for (int a = 0; a < 3; ++a) {
+            bi[3 + a] += ch.torque_i[a][c];
+            bj[3 + a] += ch.torque_j[a][c];
+          }
+          for (int a = 0; a < 3; ++a) {
+            bi[a] += ch.force[a][c];
+            bj[a] -= ch.force[a][c];
+          }
+          cnt.contact_force_sum += std::fabs(ch.fn[c]);
+        }
+        cnt.contacts += ch.nc;
+        if (bridge) cnt.bridges += ch.nb - ch.no;  // the contacts' bridges
       }
       // The bridges without a contact: Eq. (1), along the line of centres, no torque.
       for (int o = 0; o < ch.no; ++o) {
@@ -553,6 +600,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       }
       cnt.bridges += ch.no;
       ch.nc = ch.no = ch.nb = 0;
+      ch.walls = false;
     };
     // A model that fails (a bridge model's solver, a run-time plugin) must not throw
     // out of the parallel region (std::terminate): the thread keeps its first failure,
@@ -560,6 +608,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     auto flush = [&]() {
       if (thread_errors[part]) {
         ch.nc = ch.no = ch.nb = 0;
+        ch.walls = false;
         return;
       }
       try {
@@ -567,6 +616,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       } catch (...) {
         thread_errors[part] = std::current_exception();
         ch.nc = ch.no = ch.nb = 0;
+        ch.walls = false;
       }
     };
 

@@ -1,0 +1,42 @@
+#pragma once
+// What a chunk of particle contacts adds to its particles' force and torque sums, in
+// structure-of-arrays form: for each contact, the force i gains and j loses (the
+// contact force plus the bridge's, Eq. (1), along the normal) and the torque about each
+// centre (DESIGN.md: the arms r_i + D/2 and r_j + D/2 along the normal). The engine
+// then adds them to the buffers a contact at a time, in contact order. The scalar loop
+// is the reference; the vector path (Google Highway, dispatched at run time) does the
+// same operations in the same order, without contraction into fused multiply-adds, so
+// it gives the same bits.
+#include "pendular/simd.hpp"
+
+namespace pendular {
+
+struct ContactScatterBatch {
+  int size = 0;
+  const double* n[3] = {nullptr, nullptr, nullptr};  // per contact: unit normal, i toward j
+  const double* f[3] = {nullptr, nullptr, nullptr};  // the contact law's force on i
+  const double* ai = nullptr;                        // arms: r_i + D/2, r_j + D/2
+  const double* aj = nullptr;
+  // Wet only (null: none): each contact's slot in bridge_force, whose slot kNone holds 0.
+  const int* bridge = nullptr;
+  const double* bridge_force = nullptr;  // signed magnitude along n
+  double* force[3] = {nullptr, nullptr, nullptr};     // out: what i gains and j loses
+  double* torque_i[3] = {nullptr, nullptr, nullptr};  // out: (ai n) x f
+  double* torque_j[3] = {nullptr, nullptr, nullptr};  // out: (-aj n) x (-f)
+};
+
+// Every array must hold contact_scatter_padding entries past `size` (the vector path
+// reads and writes whole registers; what it writes there is not meant to be kept), and
+// `bridge` there must hold valid slots.
+constexpr int contact_scatter_padding = 16;
+
+void contact_scatter_scalar(const ContactScatterBatch& b);
+// The vector path; returns false (having done nothing) where only_if_faster and it was
+// not measured faster on this instruction set.
+bool contact_scatter_vector(const ContactScatterBatch& b, bool only_if_faster);
+// By the scene's kernels.simd: off the scalar loop, auto the vector path where it pays,
+// always the vector path.
+void contact_scatter(const ContactScatterBatch& b, SimdMode mode);
+bool contact_scatter_vector_pays();
+
+}  // namespace pendular
