@@ -87,14 +87,6 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace pendular {
 
-namespace {
-inline void cross(const double a[3], const double b[3], double out[3]) {
-  out[0] = a[1] * b[2] - a[2] * b[1];
-  out[1] = a[2] * b[0] - a[0] * b[2];
-  out[2] = a[0] * b[1] - a[1] * b[0];
-}
-}  // namespace
-
 void contact_scatter_scalar(const ContactScatterBatch& b) {
   for (int k = 0; k < b.size; ++k) {
     const double nrm[3] = {b.n[0][k], b.n[1][k], b.n[2][k]};

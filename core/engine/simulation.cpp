@@ -20,12 +20,6 @@
 namespace pendular {
 namespace {
 
-inline void cross(const double a[3], const double b[3], double out[3]) {
-  out[0] = a[1] * b[2] - a[2] * b[1];
-  out[1] = a[2] * b[0] - a[0] * b[2];
-  out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 // Part t of n items split into `parts` contiguous, nearly equal ranges [b, e).
 inline void even_range(size_t n, int parts, int t, size_t& b, size_t& e) {
   b = n * static_cast<size_t>(t) / static_cast<size_t>(parts);

@@ -11,6 +11,14 @@
 
 namespace pendular {
 
+// a x b, in the order every scalar loop of the force pass and the vector kernels use
+// (their bits depend on it).
+inline void cross(const double a[3], const double b[3], double out[3]) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
 struct ContactScatterBatch {
   int size = 0;
   const double* n[3] = {nullptr, nullptr, nullptr};  // per contact: unit normal, i toward j

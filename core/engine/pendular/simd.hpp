@@ -12,7 +12,8 @@ namespace pendular {
 enum class SimdMode : unsigned char {
   off,        // "off": the scalar reference loops
   automatic,  // "auto": a kernel's vector path where it was measured faster than its scalar loop on
-              // the instruction set present (hertz-mindlin: SSE4, AVX2, AVX-512; tabulated: AVX2, AVX-512)
+              // the instruction set present (hertz-mindlin: SSE4, AVX2, AVX-512; tabulated and the
+              // engine's contact scatter: AVX2, AVX-512)
   always,     // "always": the vector paths on whatever instruction set is best here (tests, benchmarks)
 };
 SimdMode parse_simd_mode(const std::string& name);  // "off", "auto", "always"; else std::invalid_argument
