@@ -194,12 +194,16 @@ void Simulation::rebuild_neighbors() {
 
 void Simulation::balance_threads() {
   const auto& off = nlist_.offsets();
-  // Each thread's share of the force loop: equal sums of the rows' estimated costs, so
-  // that no thread waits long at the barrier. In units of one entry's distance test: a
-  // row's own cost (its wall tests) 4, a touching pair (the contact law, the scatter)
-  // 8 more. The weights are the state's, not timings, so that the split, and with it
+  const auto& nb = nlist_.neighbors();
+  // Each thread's share of the force loop: equal estimated costs, so that no thread
+  // waits long at the barrier. In units of one entry's distance test: a row's own cost
+  // (its wall tests) 4, a touching pair (the contact law, the scatter) 8 more, and each
+  // particle of the buffer range a part's pairs reach 4 (the range is zeroed, and the
+  // scatter's writes spread over it: measured on dense10k at two threads, a part whose
+  // range was 9,368 particles against 5,308 took 460 us against 410 for equal row
+  // costs). The weights are the state's, not timings, so that the split, and with it
   // the results, stay reproducible.
-  constexpr std::int64_t kRowCost = 4, kContactCost = 8;
+  constexpr std::int64_t kRowCost = 4, kContactCost = 8, kRangeCost = 4;
   const size_t np = p_.size();
   std::vector<std::int64_t> cost(np + 1, 0);
   for (size_t i = 0; i < np; ++i) {
@@ -207,12 +211,40 @@ void Simulation::balance_threads() {
     for (std::int64_t e = off[i]; e < off[i + 1]; ++e) c += kContactCost * (touching_[e] == Touch::touching);
     cost[i + 1] = cost[i] + c;
   }
-  force_split_.assign(static_cast<size_t>(threads_) + 1, np);
-  force_split_[0] = 0;
-  for (int t = 1; t < threads_; ++t) {
-    const std::int64_t target = cost[np] * t / threads_;
-    force_split_[t] = static_cast<size_t>(std::lower_bound(cost.begin(), cost.end(), target) - cost.begin());
+  // The parts of rows [b, e) greedily under a cost bound: the splits, or none where
+  // `threads_` parts do not cover the rows.
+  auto split_under = [&](std::int64_t bound, std::vector<size_t>& split) {
+    split.assign(static_cast<size_t>(threads_) + 1, np);
+    split[0] = 0;
+    size_t b = 0;
+    for (int t = 0; t < threads_ && b < np; ++t) {
+      size_t e = b, reach = b;
+      while (e < np) {
+        const size_t row_reach = off[e + 1] > off[e] ? static_cast<size_t>(nb[off[e + 1] - 1]) + 1 : 0;
+        const size_t r = std::max({reach, e + 1, row_reach});
+        const std::int64_t c = cost[e + 1] - cost[b] + kRangeCost * static_cast<std::int64_t>(r - b);
+        if (c > bound && e > b) break;  // a part holds one row at least
+        reach = r;
+        ++e;
+      }
+      split[t + 1] = e;
+      b = e;
+    }
+    return b == np;
+  };
+  // The least bound that `threads_` parts meet: bisection (the parts' costs grow with
+  // their rows).
+  std::int64_t lo = 0, hi = cost[np] + kRangeCost * static_cast<std::int64_t>(np);
+  std::vector<size_t> split;
+  while (lo < hi) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    if (split_under(mid, split))
+      hi = mid;
+    else
+      lo = mid + 1;
   }
+  split_under(hi, split);
+  force_split_ = split;
   update_part_reach();
 }
 
