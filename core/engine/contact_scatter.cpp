@@ -98,15 +98,10 @@ void contact_scatter_scalar(const ContactScatterBatch& b) {
       const double f = b.bridge_force[b.bridge[k]];
       for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
     }
-    // Torques: the tangential part about each centre (the normal part has no arm).
-    const double arm_i[3] = {b.ai[k] * nrm[0], b.ai[k] * nrm[1], b.ai[k] * nrm[2]};
-    const double arm_j[3] = {-b.aj[k] * nrm[0], -b.aj[k] * nrm[1], -b.aj[k] * nrm[2]};
-    const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
-    double ti[3], tj[3];
-    cross(arm_i, fc, ti);
-    cross(arm_j, mfc, tj);
+    double force[3], ti[3], tj[3];
+    contact_sums(nrm, fc, fw, b.ai[k], b.aj[k], force, ti, tj);
     for (int a = 0; a < 3; ++a) {
-      b.force[a][k] = fc[a] + fw[a];
+      b.force[a][k] = force[a];
       b.torque_i[a][k] = ti[a];
       b.torque_j[a][k] = tj[a];
     }

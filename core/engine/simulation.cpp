@@ -66,6 +66,11 @@ struct PairChunk {
   // Per bridge.
   const BridgePair* pairs[2 * kChunk];
   double bgap[2 * kChunk], bforce[2 * kChunk + 1];
+
+  void clear() {  // empty (after a flush, or a chunk dropped on an error)
+    nc = no = nb = 0;
+    walls = false;
+  }
 };
 
 // Neighbour entries per reach pass: whole rows (a longer row alone, in blocks). Measured
@@ -527,7 +532,6 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           const int bb = ch.bridge[c];
           double fc[3] = {ch.f[0][c], ch.f[1][c], ch.f[2][c]}, fw[3] = {0, 0, 0};
           double* bi = buf + static_cast<size_t>(i) * kBuf;
-          const double arm_i[3] = {ch.ai[c] * nrm[0], ch.ai[c] * nrm[1], ch.ai[c] * nrm[2]};
           cnt.contact_force_sum += std::fabs(ch.fn[c]);
           if (j < 0) {
             // A wall: smooth (the paper) keeps the normal component only.
@@ -536,6 +540,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             if (smooth_walls)
               for (int a = 0; a < 3; ++a)
                 if (a != axis) fc[a] = 0.0;
+            const double arm_i[3] = {ch.ai[c] * nrm[0], ch.ai[c] * nrm[1], ch.ai[c] * nrm[2]};
             double t[3];
             cross(arm_i, fc, t);
             for (int a = 0; a < 3; ++a) {
@@ -546,16 +551,6 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             ++cnt.wall_contacts;
           } else {
             double* bj = buf + static_cast<size_t>(j) * kBuf;
-            // Torques: the tangential part about each centre (the normal part has no arm).
-            const double arm_j[3] = {-ch.aj[c] * nrm[0], -ch.aj[c] * nrm[1], -ch.aj[c] * nrm[2]};
-            double ti[3], tj[3];
-            cross(arm_i, fc, ti);
-            const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
-            cross(arm_j, mfc, tj);
-            for (int a = 0; a < 3; ++a) {
-              bi[3 + a] += ti[a];
-              bj[3 + a] += tj[a];
-            }
             ++cnt.contacts;
             if (bridge) {
               // Eq. (1): attractive, along the line of centres, at max(D, 0); kNone's zero
@@ -564,10 +559,15 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
               for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
               cnt.bridges += bb != kNone;
             }
+            double force[3], ti[3], tj[3];
+            contact_sums(nrm, fc, fw, ch.ai[c], ch.aj[c], force, ti, tj);
             for (int a = 0; a < 3; ++a) {
-              const double f = fc[a] + fw[a];
-              bi[a] += f;
-              bj[a] -= f;
+              bi[3 + a] += ti[a];
+              bj[3 + a] += tj[a];
+            }
+            for (int a = 0; a < 3; ++a) {
+              bi[a] += force[a];
+              bj[a] -= force[a];
             }
           }
           if (rec) record(i, j, -ch.overlap[c], nrm, ch.ai[c], fc, fw, true, bb != kNone);
@@ -625,24 +625,21 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         }
       }
       cnt.bridges += ch.no;
-      ch.nc = ch.no = ch.nb = 0;
-      ch.walls = false;
+      ch.clear();
     };
     // A model that fails (a bridge model's solver, a run-time plugin) must not throw
     // out of the parallel region (std::terminate): the thread keeps its first failure,
     // drops the chunk, and the step ends with that error, in thread order.
     auto flush = [&]() {
       if (thread_errors[part]) {
-        ch.nc = ch.no = ch.nb = 0;
-        ch.walls = false;
+        ch.clear();
         return;
       }
       try {
         flush_chunk();
       } catch (...) {
         thread_errors[part] = std::current_exception();
-        ch.nc = ch.no = ch.nb = 0;
-        ch.walls = false;
+        ch.clear();
       }
     };
 
@@ -773,9 +770,9 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       // index), and the chunks of pairs do not depend on where rows or batches begin
       // (entries out of reach, which a list rebuilt elsewhere has others of).
       flush();
-      // First whether a particle touches any wall, without a jump per wall: ~4 in 5
-      // particles of a dense sample touch none. The gap is computed as below (the
-      // distance toward the wall as a signed difference, exactly).
+      // The six gaps first, and whether a particle touches any wall, without a jump per
+      // wall: ~4 in 5 particles of a dense sample touch none. The distance from the
+      // centre to a plane, toward the wall, is a signed difference: exact.
       double wall_at[6], wall_sign[6];
       int wall_axis[6];
       for (int w = 0; w < 6; ++w) {
@@ -785,18 +782,18 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       }
       for (size_t ii = walls_.enabled ? force_split_[part] : part_end; ii < part_end; ++ii) {
         const int i = static_cast<int>(ii);
-        const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-        const double pos_i[3] = {xi, yi, zi};
-        if (smooth_walls) {  // frictional walls also clear the flags of walls not touched
-          bool any = false;
-          for (int w = 0; w < 6; ++w) any |= !(wall_sign[w] * (wall_at[w] - pos_i[wall_axis[w]]) - ri >= 0.0);
-          if (!any) continue;
+        const double ri = rad[i];
+        const double pos_i[3] = {x[i], y[i], z[i]};
+        double gaps[6];
+        bool any = false;
+        for (int w = 0; w < 6; ++w) {
+          gaps[w] = wall_sign[w] * (wall_at[w] - pos_i[wall_axis[w]]) - ri;
+          any |= !(gaps[w] >= 0.0);
         }
+        if (!any && smooth_walls) continue;  // frictional walls also clear the flags of walls not touched
         for (int w = 0; w < 6; ++w) {
           const Wall& wall = walls_.walls[w];
-          // Signed distance from the centre to the plane, toward the wall.
-          const double dist = wall.side > 0 ? wall.position - pos_i[wall.axis] : pos_i[wall.axis] - wall.position;
-          const double gap = dist - ri;
+          const double gap = gaps[w];
           const size_t wi = static_cast<size_t>(i) * 6 + w;
           if (gap >= 0.0) {
             if (!smooth_walls && update_history) wall_touching[wi] = Touch::apart;

@@ -19,6 +19,20 @@ inline void cross(const double a[3], const double b[3], double out[3]) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+// One particle contact's sums, the scalar reference (contact_scatter_scalar and the
+// engine's fused loop): `force` = fc + fw, what i gains and j loses; `ti` = (ai n) x fc
+// and `tj` = (-aj n) x (-fc), the torques about each centre (the normal part of a
+// force has no arm).
+inline void contact_sums(const double nrm[3], const double fc[3], const double fw[3], double ai, double aj,
+                         double force[3], double ti[3], double tj[3]) {
+  const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
+  const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
+  const double mfc[3] = {-fc[0], -fc[1], -fc[2]};
+  cross(arm_i, fc, ti);
+  cross(arm_j, mfc, tj);
+  for (int a = 0; a < 3; ++a) force[a] = fc[a] + fw[a];
+}
+
 struct ContactScatterBatch {
   int size = 0;
   const double* n[3] = {nullptr, nullptr, nullptr};  // per contact: unit normal, i toward j
