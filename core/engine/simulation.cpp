@@ -51,24 +51,24 @@ constexpr int kNone = 2 * kChunk;
 // Per-contact arrays that the scatter's kernel reads and writes a whole register at a time.
 constexpr int kPadded = kChunk + contact_scatter_padding;
 struct PairChunk {
-  int nc = 0, no = 0, nb = 0;  // contacts, bridges without a contact, bridges
+  int nc = 0, no = 0, ncb = 0;  // contacts, bridges without a contact, contacts with a bridge
   bool walls = false;          // whether the contacts include walls' (j < 0)
   // Per contact.
-  int i[kChunk], j[kChunk], bridge[kPadded];  // bridge: slot in the bridge batch, kNone: none
+  int i[kChunk], j[kChunk], bridge[kPadded];  // bridge: slot in the bridge batch (its own index), kNone: none
   double ai[kPadded], aj[kPadded], n[3][kPadded], overlap[kChunk], v_rel[3][kChunk], fn[kChunk], f[3][kPadded];
   const double* constants[kChunk];
   double* history[kChunk];
   // The scatter's per-contact sums (ContactScatterBatch).
   double force[3][kPadded], torque_i[3][kPadded], torque_j[3][kPadded];
   // Per bridge without a contact.
-  int oi[kChunk], oj[kChunk], obridge[kChunk];
+  int oi[kChunk], oj[kChunk];
   double on[3][kChunk], ogap[kChunk];
-  // Per bridge.
+  // Per bridge: contact c's at c, bridge without a contact o's at kChunk + o.
   const BridgePair* pairs[2 * kChunk];
   double bgap[2 * kChunk], bforce[2 * kChunk + 1];
 
   void clear() {  // empty (after a flush, or a chunk dropped on an error)
-    nc = no = nb = 0;
+    nc = no = ncb = 0;
     walls = false;
   }
 };
@@ -505,8 +505,15 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         b.simd = simd;
         law.compute_batch(b);
       }
-      if (ch.nb > 0 && !bridge->vector_force_batch(ch.pairs, ch.bgap, ch.bforce, ch.nb, simd))
-        bridge->force_batch(ch.pairs, ch.bgap, ch.bforce, ch.nb);
+      if (bridge) {
+        // The contacts' bridges (a chunk of walls has none), then the others'.
+        auto bridge_forces = [&](int first, int count) {
+          if (count > 0 && !bridge->vector_force_batch(ch.pairs + first, ch.bgap + first, ch.bforce + first, count, simd))
+            bridge->force_batch(ch.pairs + first, ch.bgap + first, ch.bforce + first, count);
+        };
+        bridge_forces(0, ch.walls ? 0 : ch.nc);
+        bridge_forces(kChunk, ch.no);
+      }
       // An interaction's record (diagnostic evaluations only).
       auto record = [&](int i, int j, double gap, const double nrm[3], double ai, const double fc[3],
                         const double fw[3], bool contact, bool has_bridge) {
@@ -605,13 +612,13 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           cnt.contact_force_sum += std::fabs(ch.fn[c]);
         }
         cnt.contacts += ch.nc;
-        if (bridge) cnt.bridges += ch.nb - ch.no;  // the contacts' bridges
+        cnt.bridges += ch.ncb;  // the contacts' bridges
       }
       // The bridges without a contact: Eq. (1), along the line of centres, no torque.
       for (int o = 0; o < ch.no; ++o) {
         const int i = ch.oi[o], j = ch.oj[o];
         const double nrm[3] = {ch.on[0][o], ch.on[1][o], ch.on[2][o]};
-        const double f = ch.bforce[ch.obridge[o]];
+        const double f = ch.bforce[kChunk + o];
         const double fw[3] = {f * nrm[0], f * nrm[1], f * nrm[2]};
         double* bi = buf + static_cast<size_t>(i) * kBuf;
         double* bj = buf + static_cast<size_t>(j) * kBuf;
@@ -643,6 +650,45 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
       }
     };
 
+    // Pair entry e (i, j at gap `gap`, unit normal from i to j) into contact slot c;
+    // the caller decides whether the contact claims the slot (`contact`: the flag to
+    // keep). Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
+    auto stage_contact = [&, vx, vy, vz, wx, wy, wz, rad, pair_constants, history, touching, cs, h, update_history](
+                             int c, std::int64_t e, int i, int j, double gap, const double nrm[3], bool contact)
+                             __attribute__((always_inline)) {
+      const bool fresh = touching[e] == Touch::apart;
+      if (update_history) touching[e] = Touch(contact);
+      const double ai = rad[i] + 0.5 * gap, aj = rad[j] + 0.5 * gap;
+      ch.i[c] = i;
+      ch.j[c] = j;
+      ch.ai[c] = ai;
+      ch.aj[c] = aj;
+      for (int a = 0; a < 3; ++a) ch.n[a][c] = nrm[a];
+      ch.overlap[c] = -gap;
+      // Velocity of i relative to j at the point of action, rotation included.
+      const double vi[3] = {vx[i], vy[i], vz[i]}, spin_i[3] = {wx[i], wy[i], wz[i]};
+      const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
+      const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
+      const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
+      double ci[3], cj[3];
+      cross(spin_i, arm_i, ci);
+      cross(wj, arm_j, cj);
+      ch.v_rel[0][c] = vi[0] + ci[0] - vj[0] - cj[0];
+      ch.v_rel[1][c] = vi[1] + ci[1] - vj[1] - cj[1];
+      ch.v_rel[2][c] = vi[2] + ci[2] - vj[2] - cj[2];
+      ch.constants[c] = pair_constants + e * cs;
+      double* hist = history + e * h;
+      if (update_history) {
+        if (contact && fresh)
+          for (int r = 0; r < h; ++r) hist[r] = 0.0;
+        ch.history[c] = hist;
+      } else {
+        double* work = &scratch[static_cast<size_t>(c) * h];
+        for (int r = 0; r < h; ++r) work[r] = fresh ? 0.0 : hist[r];
+        ch.history[c] = work;
+      }
+    };
+
     for (part = tid; part < threads_; part += team) {
       buf = buffers_[part].data();
       std::fill(buf + force_split_[part] * kBuf, buf + part_reach_[part] * kBuf, 0.0);
@@ -668,14 +714,67 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           int si[kRowBlock];
           double sdx[kRowBlock], sdy[kRowBlock], sdz[kRowBlock], sd2[kRowBlock], ssum[kRowBlock];
           int ns = 0;
+          if (!bridge) {
+            // Dry: in reach is in contact, up to rounding (decided below, from the gap).
+            for (int q = 0; q < m; ++q) {
+              const std::int64_t e = e0 + q;
+              const int i = entry_row[e], j = neighbors[e];
+              const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+              const double d2 = dx * dx + dy * dy + dz * dz;
+              const double sum_r = rad[i] + rad[j];
+              const bool in_reach = d2 < sum_r * sum_r;
+              sel[ns] = e;
+              si[ns] = i;
+              sdx[ns] = dx;
+              sdy[ns] = dy;
+              sdz[ns] = dz;
+              sd2[ns] = d2;
+              ssum[ns] = sum_r;
+              ns += in_reach;
+              // Out of reach: no contact now (a pair in reach is set below).
+              if (update_history)  // as a bitwise and: a select here compiles to a jump per entry
+                touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(in_reach));
+            }
+            for (int q = 0; q < ns; ++q) {
+              const std::int64_t e = sel[q];
+              const int j = neighbors[e];
+              const double dist = std::sqrt(sd2[q]);
+              const double gap = dist - ssum[q];
+              const double inv = 1.0 / dist;
+              const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
+              const bool contact = gap < 0.0;  // not: in reach by rounding only
+              // The next contact slot is filled whether or not the pair touches, and
+              // only a contact claims it: no jump on the outcome.
+              const int c = ch.nc;
+              stage_contact(c, e, si[q], j, gap, nrm, contact);
+              ch.bridge[c] = kNone;
+              ch.nc = c + contact;
+              if (ch.nc == kChunk) flush();
+            }
+            continue;
+          }
+          // Wet: the reach test also sorts the pairs in reach into contacts (cq) and
+          // bridges without a contact (oq), so that each kind has a pass of its own
+          // and a bridge without a contact costs its geometry and its bridge slot only
+          // (no relative velocity, history or contact slot). A contact is gap < 0 as
+          // the passes compute the gap, sqrt(d2) - (r_i + r_j); the test on d2 against
+          // (r_i + r_j)^2 decides it unless the two are within 2^-40 of each other,
+          // where rounding might: there (never in practice, so the branch is predicted)
+          // the gap itself decides.
+          int cq[kRowBlock], oq[kRowBlock];
+          int ncq = 0, noq = 0;
           for (int q = 0; q < m; ++q) {
             const std::int64_t e = e0 + q;
             const int i = entry_row[e], j = neighbors[e];
             const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
             const double d2 = dx * dx + dy * dy + dz * dz;
             const double sum_r = rad[i] + rad[j];
-            const double reach = sum_r + (bridge ? bridge_rupture[e] : 0.0);
+            const double reach = sum_r + bridge_rupture[e];
             const bool in_reach = d2 < reach * reach;
+            const double s2 = sum_r * sum_r;
+            bool touch = d2 < s2;
+            if (__builtin_expect(std::fabs(d2 - s2) <= 0x1p-40 * s2, 0)) touch = std::sqrt(d2) - sum_r < 0.0;
+            const bool contact = touch && in_reach;
             sel[ns] = e;
             si[ns] = i;
             sdx[ns] = dx;
@@ -683,83 +782,78 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
             sdz[ns] = dz;
             sd2[ns] = d2;
             ssum[ns] = sum_r;
+            cq[ncq] = ns;
+            oq[noq] = ns;
+            ncq += contact;
+            noq += in_reach && !contact;
             ns += in_reach;
-            // Out of reach: no contact now (a pair in reach is set below).
-            if (update_history)  // as a bitwise and: a select here compiles to a jump per entry
-              touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(in_reach));
+            // Not a contact now: apart (a contact's flag is set by its pass, which
+            // reads the old one first).
+            if (update_history)
+              touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(contact));
           }
-          for (int q = 0; q < ns; ++q) {
-            const std::int64_t e = sel[q];
-            const int i = si[q], j = neighbors[e];
-            const double ri = rad[i];
-            const double vi[3] = {vx[i], vy[i], vz[i]}, spin_i[3] = {wx[i], wy[i], wz[i]};
-            const double dist = std::sqrt(sd2[q]);
-            const double gap = dist - ssum[q];
-            const double inv = 1.0 / dist;
-            const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
-            const bool contact = gap < 0.0;
-            const bool has_bridge = bridge && gap <= bridge_rupture[e];
-            const bool fresh = touching[e] == Touch::apart;
-            if (update_history) touching[e] = Touch(contact);
-            if (bridge) {
+          // The passes fill the chunk in the order of the pairs: the chunk is flushed
+          // at the pair that fills either of its lists (as one pass over the pairs
+          // would), so the chunks depend on the pairs in reach only, not on where a
+          // block begins (a resumed run's list has other entries out of reach).
+          for (int kc = 0, ko = 0;;) {
+            const int room = kChunk - ch.nc;
+            // The contact that fills the chunk, if it is in this block.
+            int limit = kc + room <= ncq ? cq[kc + room - 1] : kRowBlock;
+            // The bridges without a contact before it, unless their list fills first.
+            int no = ch.no;
+            while (ko < noq && oq[ko] < limit) {
+              const int q = oq[ko++];
+              const std::int64_t e = sel[q];
+              const double dist = std::sqrt(sd2[q]);
+              const double gap = dist - ssum[q];
+              const double inv = 1.0 / dist;
+              const bool has_bridge = gap <= bridge_rupture[e];  // not: in reach by rounding only
               // The bridge's pair record (with its per-pair series) is read when the
               // chunk is flushed, up to a chunk later: fetch its first two lines (the
               // rupture distance and up to 15 series terms) now.
               const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
               __builtin_prefetch(record);
               __builtin_prefetch(record + 64);
+              ch.oi[no] = si[q];
+              ch.oj[no] = neighbors[e];
+              ch.on[0][no] = sdx[q] * inv;
+              ch.on[1][no] = sdy[q] * inv;
+              ch.on[2][no] = sdz[q] * inv;
+              ch.ogap[no] = gap;
+              ch.pairs[kChunk + no] = bridge_pairs + e;
+              ch.bgap[kChunk + no] = gap;
+              no += has_bridge;
+              if (no == kChunk) {
+                limit = q;
+                break;
+              }
             }
-            // Neither pass jumps on the outcome: the next contact slot is filled
-            // whether or not the pair touches, and only a contact claims it; likewise
-            // the next bridge slot, and the next slot of the bridges without a contact.
-            // Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
-            const double ai = ri + 0.5 * gap, aj = rad[j] + 0.5 * gap;
-            const int c = ch.nc;
-            ch.nc += contact;
-            ch.i[c] = i;
-            ch.j[c] = j;
-            ch.ai[c] = ai;
-            ch.aj[c] = aj;
-            for (int a = 0; a < 3; ++a) ch.n[a][c] = nrm[a];
-            ch.overlap[c] = -gap;
-            // Velocity of i relative to j at the point of action, rotation included.
-            const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
-            const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
-            const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
-            double ci[3], cj[3];
-            cross(spin_i, arm_i, ci);
-            cross(wj, arm_j, cj);
-            ch.v_rel[0][c] = vi[0] + ci[0] - vj[0] - cj[0];
-            ch.v_rel[1][c] = vi[1] + ci[1] - vj[1] - cj[1];
-            ch.v_rel[2][c] = vi[2] + ci[2] - vj[2] - cj[2];
-            ch.constants[c] = pair_constants + e * cs;
-            double* hist = history + e * h;
-            if (update_history) {
-              if (contact && fresh)
-                for (int r = 0; r < h; ++r) hist[r] = 0.0;
-              ch.history[c] = hist;
-            } else {
-              double* work = &scratch[static_cast<size_t>(c) * h];
-              for (int r = 0; r < h; ++r) work[r] = fresh ? 0.0 : hist[r];
-              ch.history[c] = work;
+            ch.no = no;
+            // The contacts up to the limit; each has its bridge slot at its own index.
+            int nc = ch.nc, ncb = ch.ncb;
+            while (kc < ncq && cq[kc] <= limit) {
+              const int q = cq[kc++];
+              const std::int64_t e = sel[q];
+              const double dist = std::sqrt(sd2[q]);
+              const double gap = dist - ssum[q];
+              const double inv = 1.0 / dist;
+              const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
+              const bool has_bridge = gap <= bridge_rupture[e];
+              const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
+              __builtin_prefetch(record);
+              __builtin_prefetch(record + 64);
+              stage_contact(nc, e, si[q], neighbors[e], gap, nrm, true);
+              ch.bridge[nc] = has_bridge ? nc : kNone;
+              ch.pairs[nc] = bridge_pairs + e;
+              ch.bgap[nc] = gap;
+              ncb += has_bridge;
+              ++nc;
             }
-            if (bridge) {
-              const int b = ch.nb, o = ch.no;
-              ch.nb += has_bridge;
-              ch.bridge[c] = has_bridge ? b : kNone;
-              ch.pairs[b] = bridge_pairs + e;
-              ch.bgap[b] = gap;
-              ch.no += has_bridge && !contact;
-              ch.oi[o] = i;
-              ch.oj[o] = j;
-              for (int a = 0; a < 3; ++a) ch.on[a][o] = nrm[a];
-              ch.ogap[o] = gap;
-              ch.obridge[o] = b;
-            } else {
-              ch.bridge[c] = kNone;
-            }
-            if (ch.nc == kChunk || ch.no == kChunk) flush();
-            // Neither: in reach by rounding only.
+            ch.nc = nc;
+            ch.ncb = ncb;
+            if (nc < kChunk && no < kChunk) break;  // the block is done, the chunk not full
+            flush();
           }
         }
       }
