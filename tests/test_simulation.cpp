@@ -189,6 +189,47 @@ TEST(Simulation, InteractionRecordsCarryForcesAndPoints) {
   EXPECT_TRUE(sim->interactions().empty());
 }
 
+// The pair loop sorts pairs into contacts and bridges only by their squared distance
+// and lets the gap decide where rounding might (issue 11): pairs exactly touching and
+// one ulp either side, and one whose squared distance says touching while its gap
+// says not, are what the gap says, wet and dry.
+TEST(Simulation, PairsAtTouchingAreContactsExactlyWhenTheGapIsNegative) {
+  for (const std::string bridge : {"none", "toroidal"}) {
+    SceneSpec s;
+    s.bridge = bridge;
+    s.options.time_step = dt_for(s.material);
+    Particles p;
+    const double touching = 2 * R;
+    const double apart[3] = {touching, std::nextafter(touching, 1.0), std::nextafter(touching, 0.0)};
+    for (int k = 0; k < 3; ++k) {
+      p.add(0, 10 * R * k, 0, R, RHO);
+      p.add(apart[k], 10 * R * k, 0, R, RHO);
+    }
+    // And a pair whose squared distance is below (2R)^2 while its distance rounds to
+    // 2R (gap 0: not a contact), found by trying offsets across the line of centres.
+    double dy = 0.0;
+    for (int k = 1; k < 100000 && dy == 0.0; ++k) {
+      const double t = k * 1e-13, d2 = apart[2] * apart[2] + t * t + 0.0 * 0.0;
+      if (d2 < touching * touching && std::sqrt(d2) - touching >= 0.0) dy = t;
+    }
+    ASSERT_GT(dy, 0.0);
+    p.add(0, 30 * R, 0, R, RHO);
+    p.add(apart[2], 30 * R + dy, 0, R, RHO);
+    auto sim = make_simulation(p, s);
+    sim->request_interactions();
+    sim->evaluate_forces();
+    int contacts = 0, bridges = 0;
+    for (const auto& r : sim->interactions()) {
+      EXPECT_EQ(r.contact, r.gap < 0) << bridge << " gap " << r.gap;
+      contacts += r.contact;
+      bridges += r.bridge;
+    }
+    EXPECT_EQ(contacts, 1) << bridge;
+    EXPECT_EQ(bridges, bridge == "none" ? 0 : 4) << bridge;
+    EXPECT_EQ(sim->interactions().size(), bridge == "none" ? 1u : 4u) << bridge;
+  }
+}
+
 TEST(Simulation, BlowUpStopsTheRunNamingStepAndParticle) {
   SceneSpec s;
   s.options.time_step = dt_for(s.material);
