@@ -416,6 +416,9 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   const SimdMode simd = simd_;
   // The contact forces and torques of a chunk of particle contacts in vector registers
   // where that pays; elsewhere the scalar loop that also takes walls and records.
+  // The bridge records' second line, where the model reads past the first (a
+  // tabulated series of more than seven terms, the toroidal model's solve).
+  const bool prefetch_second_line = bridge && bridge->record_bytes_per_evaluation() > 64;
   const bool vector_scatter =
       simd == SimdMode::always || (simd == SimdMode::automatic && contact_scatter_vector_pays());
 
@@ -810,11 +813,11 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
               const double inv = 1.0 / dist;
               const bool has_bridge = gap <= bridge_rupture[e];  // not: in reach by rounding only
               // The bridge's pair record (with its per-pair series) is read when the
-              // chunk is flushed, up to a chunk later: fetch its first two lines (the
-              // rupture distance and up to 15 series terms) now.
+              // chunk is flushed, up to a chunk later: fetch the lines the model reads
+              // (the rupture distance and 7 series terms share the first) now.
               const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
               __builtin_prefetch(record);
-              __builtin_prefetch(record + 64);
+              if (prefetch_second_line) __builtin_prefetch(record + 64);
               ch.oi[no] = si[q];
               ch.oj[no] = neighbors[e];
               ch.on[0][no] = sdx[q] * inv;
@@ -842,7 +845,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
               const bool has_bridge = gap <= bridge_rupture[e];
               const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
               __builtin_prefetch(record);
-              __builtin_prefetch(record + 64);
+              if (prefetch_second_line) __builtin_prefetch(record + 64);
               stage_contact(nc, e, si[q], neighbors[e], gap, nrm, true);
               ch.bridge[nc] = has_bridge ? nc : kNone;
               ch.pairs[nc] = bridge_pairs + e;

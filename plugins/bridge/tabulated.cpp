@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <sstream>
 
@@ -416,6 +417,11 @@ void series_batch(const BridgePair* const* pairs, const double* gaps, double* ou
   }
 }
 }  // namespace
+
+int TabulatedBridge::record_bytes_per_evaluation() const {
+  if (series_terms_ == 0) return BridgeModel::record_bytes_per_evaluation();
+  return static_cast<int>(offsetof(BridgePair, series) + series_terms_ * sizeof(double));
+}
 
 void TabulatedBridge::force_batch(const BridgePair* const* pairs, const double* gaps, double* out, int count) const {
   // Every pair this model made after prepare() carries series_terms_ terms (pair()

@@ -76,6 +76,8 @@ class TabulatedBridge : public BridgeModel {
   // Terms of the per-pair series in use (0: the stencil serves) and the error the
   // stencil alone had on the same probes.
   int series_terms() const { return series_terms_; }
+  // The series reads the rupture distance and its terms (the stencil all of the record).
+  int record_bytes_per_evaluation() const override;
   double stencil_force_error() const { return stencil_force_error_; }
 
  private:

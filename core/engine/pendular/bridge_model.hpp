@@ -99,6 +99,10 @@ class BridgeModel : public Plugin {
     return false;
   }
 
+  // How many leading bytes of a pair's record (BridgePair) force_batch() reads per
+  // evaluation: the engine fetches that many ahead of the batch. The default: all of it.
+  virtual int record_bytes_per_evaluation() const { return static_cast<int>(sizeof(BridgePair)); }
+
   // A line for the log about what prepare() did (table sizes, measured errors).
   virtual std::string preparation_report() const { return ""; }
 
