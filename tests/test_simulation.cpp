@@ -160,6 +160,39 @@ TEST(Simulation, WallForceBalancesAParticlePressedOnIt) {
   EXPECT_NEAR(sim->particles().velocity.z[0], 0.0, 1e-6);
 }
 
+// Smooth walls visit only the particles near a wall (issue 11), a list made with the
+// neighbour list and again when a wall has moved: a wall closing on a resting sphere
+// from ten skins away, and a sphere flying at a fixed wall, touch exactly when the gap
+// turns negative.
+TEST(Simulation, WallsTouchFromManySkinsAwayExactlyWhenTheGapTurnsNegative) {
+  for (const bool wall_moves : {true, false}) {
+    SceneSpec s;
+    s.walls = true;
+    s.options.time_step = dt_for(s.material, 0.1);
+    Particles p;
+    p.add(0, 0, 0, R, RHO);
+    auto sim = make_simulation(p, s);
+    const double skin = sim->neighbor_list().skin();
+    ASSERT_GT(skin, 0.0);
+    const double speed = 10 * skin / (300 * s.options.time_step);  // ten skins in 300 steps
+    Wall& top = sim->walls().upper(2);
+    top.position = R + 10 * skin;
+    if (wall_moves)
+      top.velocity = -speed;
+    else
+      sim->particles().velocity.z[0] = speed;
+    int touching_steps = 0;
+    for (int k = 0; k < 400 && touching_steps < 20; ++k) {
+      sim->step();
+      const double gap = top.position - sim->particles().position.z[0] - R;
+      const bool pushed = top.force[2] != 0.0;
+      ASSERT_EQ(pushed, gap < 0.0) << (wall_moves ? "wall" : "sphere") << " moving, step " << k << ", gap " << gap;
+      touching_steps += pushed;
+    }
+    EXPECT_EQ(touching_steps, 20) << (wall_moves ? "wall" : "sphere") << " moving";
+  }
+}
+
 TEST(Simulation, InteractionRecordsCarryForcesAndPoints) {
   SceneSpec s;
   s.bridge = "toroidal";

@@ -195,6 +195,23 @@ void Simulation::rebuild_neighbors() {
   touching_ = std::move(touch);
   compute_wall_constants();
   update_part_reach();
+  build_near_wall_list();
+}
+
+void Simulation::build_near_wall_list() {
+  const double skin = nlist_.skin();
+  near_wall_.clear();
+  for (size_t i = 0; i < p_.size(); ++i) {
+    const double pos[3] = {p_.position.x[i], p_.position.y[i], p_.position.z[i]};
+    bool near = false;
+    // Within 1.5 skins: between neighbour rebuilds a particle stays within half a skin
+    // of where the list was built, so within one skin of where this list is made, and
+    // a wall within a quarter skin.
+    for (const Wall& w : walls_.walls)
+      near |= !((w.side > 0 ? 1.0 : -1.0) * (w.position - pos[w.axis]) - p_.radius[i] >= 1.5 * skin);
+    if (near) near_wall_.push_back(static_cast<int>(i));
+  }
+  for (int w = 0; w < 6; ++w) near_wall_at_[w] = walls_.walls[w].position;
 }
 
 void Simulation::balance_threads() {
@@ -416,6 +433,18 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   const SimdMode simd = simd_;
   // The contact forces and torques of a chunk of particle contacts in vector registers
   // where that pays; elsewhere the scalar loop that also takes walls and records.
+  // Smooth walls in a step (the positions within half the skin of the neighbour
+  // list's): only the particles near a wall can touch one. The list is made again
+  // where a wall has moved a quarter of the skin since it was made.
+  const bool use_near_wall = smooth_walls && walls_.enabled && kick != nullptr;
+  if (use_near_wall) {
+    bool moved = false;
+    for (int w = 0; w < 6; ++w)
+      moved |= !(std::fabs(walls_.walls[w].position - near_wall_at_[w]) < 0.25 * nlist_.skin());
+    if (moved) build_near_wall_list();
+  }
+  const int* near_wall = near_wall_.data();
+  const size_t near_count = near_wall_.size();
   // The bridge records' second line, where the model reads past the first (a
   // tabulated series of more than seven terms, the toroidal model's solve).
   const bool prefetch_second_line = bridge && bridge->record_bytes_per_evaluation() > 64;
@@ -877,8 +906,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
         wall_sign[w] = walls_.walls[w].side > 0 ? 1.0 : -1.0;
         wall_axis[w] = walls_.walls[w].axis;
       }
-      for (size_t ii = walls_.enabled ? force_split_[part] : part_end; ii < part_end; ++ii) {
-        const int i = static_cast<int>(ii);
+      auto walls_of = [&](int i) {
         const double ri = rad[i];
         const double pos_i[3] = {x[i], y[i], z[i]};
         double gaps[6];
@@ -887,7 +915,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           gaps[w] = wall_sign[w] * (wall_at[w] - pos_i[wall_axis[w]]) - ri;
           any |= !(gaps[w] >= 0.0);
         }
-        if (!any && smooth_walls) continue;  // frictional walls also clear the flags of walls not touched
+        if (!any && smooth_walls) return;  // frictional walls also clear the flags of walls not touched
         for (int w = 0; w < 6; ++w) {
           const Wall& wall = walls_.walls[w];
           const double gap = gaps[w];
@@ -909,6 +937,14 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
           add_wall(i, w, gap, nrm, ri + 0.5 * gap, vw, wall_constants + static_cast<size_t>(i) * cs, hist, fresh);
           if (ch.nc == kChunk) flush();
         }
+      };
+      if (walls_.enabled && use_near_wall) {
+        // The particles near a wall (the same ones touch, in the same order).
+        const int* first = std::lower_bound(near_wall, near_wall + near_count, static_cast<int>(force_split_[part]));
+        const int* last = std::lower_bound(first, near_wall + near_count, static_cast<int>(part_end));
+        for (const int* it = first; it != last; ++it) walls_of(*it);
+      } else if (walls_.enabled) {
+        for (size_t ii = force_split_[part]; ii < part_end; ++ii) walls_of(static_cast<int>(ii));
       }
       flush();
       thread_counts[part] = cnt;

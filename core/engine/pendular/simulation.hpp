@@ -244,6 +244,13 @@ class Simulation {
   std::vector<double> wall_constants_;  // constants_size_ per particle (one set for all six walls)
   std::vector<double> wall_history_;
   std::vector<Touch> wall_touching_;
+  // The particles that may touch a wall before the next rebuild, in index order: those
+  // within the skin of a wall when the list was made (a particle moves at most half the
+  // skin between neighbour rebuilds), made again with the neighbour list and when a
+  // wall has moved a quarter of the skin since. Smooth walls only visit these.
+  std::vector<int> near_wall_;
+  double near_wall_at_[6] = {0, 0, 0, 0, 0, 0};  // the walls' positions when it was made
+  void build_near_wall_list();
   double gravity_[3] = {0.0, 0.0, 0.0};
   // Per-thread accumulation buffers: force xyz, torque xyz for each particle.
   std::vector<std::vector<double>> buffers_;
