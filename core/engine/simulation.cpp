@@ -194,7 +194,7 @@ void Simulation::rebuild_neighbors() {
   history_ = std::move(hist);
   touching_ = std::move(touch);
   compute_wall_constants();
-  update_part_reach();
+  update_part_ghosts();
   build_near_wall_list();
 }
 
@@ -219,13 +219,15 @@ void Simulation::balance_threads() {
   const auto& nb = nlist_.neighbors();
   // Each thread's share of the force loop: equal estimated costs, so that no thread
   // waits long at the barrier. In units of one entry's distance test: a row's own cost
-  // (its wall tests) 4, a touching pair (the contact law, the scatter) 8 more, and each
-  // particle of the buffer range a part's pairs reach 4 (the range is zeroed, and the
-  // scatter's writes spread over it: measured on dense10k at two threads, a part whose
-  // range was 9,368 particles against 5,308 took 460 us against 410 for equal row
-  // costs). The weights are the state's, not timings, so that the split, and with it
-  // the results, stay reproducible.
-  constexpr std::int64_t kRowCost = 4, kContactCost = 8, kRangeCost = 4;
+  // (its wall tests, its kicks) 4, a touching pair (the contact law, the scatter) 8
+  // more, and each particle of the range a part's pairs reach 2 (the scatter's writes
+  // spread over it, and the particles beyond the part's rows are read from the other
+  // core's cache). Measured on dense10k at two threads: 4 when the whole range was
+  // zeroed and summed (a part whose range was 9,368 particles against 5,308 took 460 us
+  // against 410 for equal row costs); with the ghosts only (update_part_ghosts), 2 gives
+  // 1.71e7 particle-steps/s, 4 1.67e7, 1 1.69e7, 0 1.6e7. The weights are the state's,
+  // not timings, so that the split, and with it the results, stay reproducible.
+  constexpr std::int64_t kRowCost = 4, kContactCost = 8, kRangeCost = 2;
   const size_t np = p_.size();
   std::vector<std::int64_t> cost(np + 1, 0);
   for (size_t i = 0; i < np; ++i) {
@@ -267,7 +269,7 @@ void Simulation::balance_threads() {
   }
   split_under(hi, split);
   force_split_ = split;
-  update_part_reach();
+  update_part_ghosts();
 }
 
 bool Simulation::adopt_force_split(const std::vector<size_t>& split) {
@@ -275,13 +277,13 @@ bool Simulation::adopt_force_split(const std::vector<size_t>& split) {
   for (size_t t = 1; fits && t < split.size(); ++t) fits = split[t - 1] <= split[t];
   if (!fits) return false;
   force_split_ = split;
-  update_part_reach();
+  update_part_ghosts();
   return true;
 }
 
-void Simulation::update_part_reach() {
-  // The particles each part's pairs reach: its own rows and their highest neighbour.
-  // Only that range of its buffer is zeroed and summed (the rest stays zero).
+void Simulation::update_part_ghosts() {
+  // The particles each part's pairs reach beyond its rows (part_ghosts_): only those
+  // and its rows of its buffer are zeroed and summed (the rest stays zero).
   if (force_split_.size() != static_cast<size_t>(threads_) + 1 || force_split_.back() != p_.size()) {
     // No split yet (the first build) or one of another particle count: an even one.
     force_split_.resize(static_cast<size_t>(threads_) + 1);
@@ -289,12 +291,15 @@ void Simulation::update_part_reach() {
   }
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
-  part_reach_.assign(static_cast<size_t>(threads_), 0);
-  for (int t = 0; t < threads_; ++t) {
-    size_t hi = force_split_[t + 1];
-    for (size_t i = force_split_[t]; i < force_split_[t + 1]; ++i)
-      if (off[i + 1] > off[i]) hi = std::max(hi, static_cast<size_t>(nb[off[i + 1] - 1]) + 1);
-    part_reach_[t] = hi;
+  part_ghosts_.assign(static_cast<size_t>(threads_), {});
+  std::vector<unsigned char> seen;
+  for (int t = 0; t + 1 < threads_; ++t) {  // the last part's pairs stay within its rows (j > i)
+    const size_t end = force_split_[t + 1];
+    seen.assign(p_.size(), 0);
+    for (std::int64_t e = off[force_split_[t]]; e < off[end]; ++e)
+      if (static_cast<size_t>(nb[e]) >= end) seen[nb[e]] = 1;
+    for (size_t j = end; j < p_.size(); ++j)
+      if (seen[j]) part_ghosts_[t].push_back(static_cast<int>(j));
   }
 }
 
@@ -395,7 +400,6 @@ void Simulation::set_bridges_active(bool active) {
 }
 
 void Simulation::compute_forces(bool update_history, const Integrator* kick) {
-  const size_t n = p_.size();
   const int h = history_size_;
   const int cs = constants_size_;
   const bool wet = wet_ && bridges_active_;
@@ -723,7 +727,8 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
 
     for (part = tid; part < threads_; part += team) {
       buf = buffers_[part].data();
-      std::fill(buf + force_split_[part] * kBuf, buf + part_reach_[part] * kBuf, 0.0);
+      std::fill(buf + force_split_[part] * kBuf, buf + force_split_[part + 1] * kBuf, 0.0);
+      for (const int g : part_ghosts_[part]) std::fill_n(buf + static_cast<size_t>(g) * kBuf, kBuf, 0.0);
       cnt = StepCounts{};
       wall_f = {};
       rec = records ? &thread_records[part] : nullptr;
@@ -958,15 +963,29 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     bool failed = false;
     for (const auto& e : thread_errors) failed = failed || e;
     for (part = tid; part < threads_; part += team) {
-      size_t lo = 0, hi = 0;
-      even_range(n, threads_, part, lo, hi);
+      // The part's own rows: their sums are in this core's cache, and so are the
+      // positions and velocities its pairs read most (kicked here).
+      const size_t lo = force_split_[part], hi = force_split_[part + 1];
+      // Where each earlier part's ghosts enter these rows (the later parts' pairs never
+      // reach a lower index).
+      std::vector<const int*> ghost(static_cast<size_t>(part)), ghost_end(static_cast<size_t>(part));
+      for (int t = 0; t < part; ++t) {
+        const auto& g = part_ghosts_[t];
+        ghost[t] = std::lower_bound(g.data(), g.data() + g.size(), static_cast<int>(lo));
+        ghost_end[t] = g.data() + g.size();
+      }
       for (size_t ii = lo; ii < hi; ++ii) {
+        // In part order, the parts whose pairs reached ii (a part adds nothing else:
+        // leaving out its zeros changes no sum).
         double s[kBuf] = {0, 0, 0, 0, 0, 0};
-        for (int t = 0; t < threads_; ++t) {
-          if (ii < force_split_[t] || ii >= part_reach_[t]) continue;  // a range part t's pairs never touch
+        for (int t = 0; t < part; ++t) {
+          if (ghost[t] == ghost_end[t] || static_cast<size_t>(*ghost[t]) != ii) continue;
+          ++ghost[t];
           const double* b = buffers_[t].data() + ii * kBuf;
           for (int c = 0; c < kBuf; ++c) s[c] += b[c];
         }
+        const double* own = buffers_[part].data() + ii * kBuf;
+        for (int c = 0; c < kBuf; ++c) s[c] += own[c];
         const double m = p_.mass[ii];
         p_.force.x[ii] = s[0] + m * gravity_[0];
         p_.force.y[ii] = s[1] + m * gravity_[1];
@@ -1068,15 +1087,13 @@ void Simulation::step() {
   } else if (integrator.particle_local()) {
     // One parallel pass for the first half step and the skin test of each thread's
     // particles; the second half kick is part of the force pass.
-    const size_t n = p_.size();
     std::vector<std::exception_ptr> errors(threads_);
     int moved = 0;
 #pragma omp parallel num_threads(threads_) reduction(| : moved)
     {
       const int tid = thread_index(), team = team_size();
       for (int part = tid; part < threads_; part += team) {
-        size_t lo = 0, hi = 0;
-        even_range(n, threads_, part, lo, hi);
+        const size_t lo = force_split_[part], hi = force_split_[part + 1];  // as the force pass's kick
         try {
           integrator.first_half(p_, dt_, lo, hi);
           if (!resort_due) moved |= nlist_.moved_beyond_skin(p_, lo, hi) ? 1 : 0;

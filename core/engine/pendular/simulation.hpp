@@ -185,8 +185,8 @@ class Simulation {
   // Balances the force loop's split among the threads for the current list and
   // contacts (the engine's own estimate of each row's cost, not timings).
   void balance_threads();
-  // The end of the particle range each part's pairs reach, after every rebuild.
-  void update_part_reach();
+  // The particles beyond each part's rows that its pairs reach, after every rebuild.
+  void update_part_ghosts();
   // update_history: advance the tangential springs (a real step) or work on copies.
   // kick: a particle_local() integrator whose second half step each thread applies to
   // its own particles right after their forces are summed (null: none).
@@ -215,8 +215,10 @@ class Simulation {
   // balanced by neighbour entries (set at every rebuild): a static split keeps the
   // summation order, and so the results, fixed for a fixed thread count.
   std::vector<size_t> force_split_;
-  // ... and the end of the particle range its pairs reach (its rows' highest neighbour).
-  std::vector<size_t> part_reach_;
+  // ... and the particles beyond its rows that its pairs reach (ghosts), ascending: of
+  // its buffer only its rows and these are zeroed and summed, so that another core
+  // reads (and this one then takes back) only the cache lines that carry a force.
+  std::vector<std::vector<int>> part_ghosts_;
   double min_radius_ = 0.0;
   bool wet_ = false;
   bool bridges_active_ = true;
