@@ -399,7 +399,7 @@ void Simulation::set_bridges_active(bool active) {
   bridges_active_ = active;
 }
 
-void Simulation::compute_forces(bool update_history, const Integrator* kick) {
+bool Simulation::compute_forces(bool update_history, const Integrator* kick, bool first_half) {
   const int h = history_size_;
   const int cs = constants_size_;
   const bool wet = wet_ && bridges_active_;
@@ -461,6 +461,9 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
   const bool sums = kick && keep_sums_;
   std::vector<ParticleSums> part_sums(sums ? threads_ : 0);
   std::vector<std::array<double, 18>> thread_wall(threads_);  // 6 walls x 3 force components
+  std::vector<std::exception_ptr> first_errors(first_half ? threads_ : 0);
+  std::vector<unsigned char> part_moved(first_half ? threads_ : 0, 0);
+  bool stopped = false;
 
   // The work is split into threads_ parts, each with its own buffer, counts and
   // records, summed in part order: a team smaller than asked for (OpenMP may give
@@ -468,298 +471,370 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
 #pragma omp parallel num_threads(threads_)
   {
     const int tid = thread_index(), team = team_size();
-    int part = tid;
-    double* buf = nullptr;
-    StepCounts cnt;
-    std::array<double, 18> wall_f{};
-    std::vector<Interaction>* rec = nullptr;
-    auto chunk_ptr = std::make_unique<PairChunk>();
-    PairChunk& ch = *chunk_ptr;
-    ch.bforce[kNone] = 0.0;
-    // Contacts whose history is not advanced (diagnostic evaluations, smooth walls)
-    // work on copies here.
-    std::vector<double> scratch(static_cast<size_t>(kChunk) * std::max(h, 1), 0.0);
+    // The first half of the step (a particle_local integrator: the caller's step)
+    // over each part's rows, and the skin test; a particle beyond half the skin stops
+    // the pass before the pairs (all threads alike), for the caller to rebuild the
+    // list. One parallel region per step, not two: each costs the sleeping threads'
+    // wake-up.
+    if (first_half) {
+      for (int q = tid; q < threads_; q += team) {
+        try {
+          kick->first_half(p_, dt, force_split_[q], force_split_[q + 1]);
+          part_moved[q] = nlist_.moved_beyond_skin(p_, force_split_[q], force_split_[q + 1]) ? 1 : 0;
+        } catch (...) {
+          first_errors[q] = std::current_exception();
+        }
+      }
+#pragma omp barrier
+    }
+    bool stop = false;
+    for (int q = 0; first_half && q < threads_; ++q) stop = stop || part_moved[q] || first_errors[q];
+    if (tid == 0) stopped = stop;
+    if (!stop) {
+      int part = tid;
+      double* buf = nullptr;
+      StepCounts cnt;
+      std::array<double, 18> wall_f{};
+      std::vector<Interaction>* rec = nullptr;
+      auto chunk_ptr = std::make_unique<PairChunk>();
+      PairChunk& ch = *chunk_ptr;
+      ch.bforce[kNone] = 0.0;
+      // Contacts whose history is not advanced (diagnostic evaluations, smooth walls)
+      // work on copies here.
+      std::vector<double> scratch(static_cast<size_t>(kChunk) * std::max(h, 1), 0.0);
 
-    // A particle's contact with wall w into the chunk (the particle pairs' are staged
-    // below): the geometry as for a particle pair, with the wall as j at the contact
-    // point (arm 0), moving at `vw`, not rotating. `hist` is the stored history (null:
-    // none kept), `fresh` whether the contact just formed.
-    // The lambdas take the pair loop's read-only inputs by value: captured by
-    // reference, a variable has its address taken, OpenMP then shares it through a
-    // pointer, and the pair loop reloads it after every store of a pointer or an int
-    // (which might alias it), twice per pair.
-    auto add_wall = [&, vx, vy, vz, wx, wy, wz, h, update_history](int i, int w, double gap, const double nrm[3], double ai, const double vw[3],
-                        const double* constants, double* hist, bool fresh) {
-      const double aj = 0.0, wj[3] = {0.0, 0.0, 0.0};
-      const int c = ch.nc++;
-      ch.walls = true;
-      ch.i[c] = i;
-      ch.j[c] = -1 - w;
-      ch.ai[c] = ai;
-      ch.aj[c] = aj;
-      for (int a = 0; a < 3; ++a) ch.n[a][c] = nrm[a];
-      ch.bridge[c] = kNone;
-      ch.overlap[c] = -gap;
-      // Velocity of i relative to the wall at the point of action, rotation included.
-      const double wi[3] = {wx[i], wy[i], wz[i]};
-      const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
-      const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
-      double ci[3], cj[3];
-      cross(wi, arm_i, ci);
-      cross(wj, arm_j, cj);
-      ch.v_rel[0][c] = vx[i] + ci[0] - vw[0] - cj[0];
-      ch.v_rel[1][c] = vy[i] + ci[1] - vw[1] - cj[1];
-      ch.v_rel[2][c] = vz[i] + ci[2] - vw[2] - cj[2];
-      ch.constants[c] = constants;
-      double* work = &scratch[static_cast<size_t>(c) * h];
-      if (hist && update_history) {
-        if (fresh)
-          for (int q = 0; q < h; ++q) hist[q] = 0.0;
-        work = hist;
-      } else {
-        for (int q = 0; q < h; ++q) work[q] = (hist && !fresh) ? hist[q] : 0.0;
-      }
-      ch.history[c] = work;
-    };
-
-    // The chunk's laws, one call each, then the forces and torques into the buffers
-    // in pair order (so a fixed thread count gives identical sums).
-    auto flush_chunk = [&, x, y, z, rad, bridge, dt, simd, smooth_walls, vector_scatter]() {
-      if (ch.nc > 0) {
-        ContactBatch b;
-        b.size = ch.nc;
-        b.dt = dt;
-        b.overlap = ch.overlap;
-        for (int c = 0; c < 3; ++c) {
-          b.n[c] = ch.n[c];
-          b.v_rel[c] = ch.v_rel[c];
-          b.f[c] = ch.f[c];
-        }
-        b.constants = ch.constants;
-        b.history = ch.history;
-        b.fn = ch.fn;
-        b.simd = simd;
-        law.compute_batch(b);
-      }
-      if (bridge) {
-        // The contacts' bridges (a chunk of walls has none), then the others'.
-        auto bridge_forces = [&](int first, int count) {
-          if (count > 0 && !bridge->vector_force_batch(ch.pairs + first, ch.bgap + first, ch.bforce + first, count, simd))
-            bridge->force_batch(ch.pairs + first, ch.bgap + first, ch.bforce + first, count);
-        };
-        bridge_forces(0, ch.walls ? 0 : ch.nc);
-        bridge_forces(kChunk, ch.no);
-      }
-      // An interaction's record (diagnostic evaluations only).
-      auto record = [&](int i, int j, double gap, const double nrm[3], double ai, const double fc[3],
-                        const double fw[3], bool contact, bool has_bridge) {
-        Interaction it;
-        it.i = i;
-        it.j = j;
-        it.gap = gap;
-        it.contact = contact;
-        it.bridge = has_bridge;
-        const double pos_i[3] = {x[i], y[i], z[i]};
-        for (int a = 0; a < 3; ++a) {
-          it.normal[a] = nrm[a];
-          it.point[a] = pos_i[a] + ai * nrm[a];
-          it.contact_force[a] = fc[a];
-          it.capillary_force[a] = fw[a];
-        }
-        rec->push_back(it);
-      };
-      if (ch.walls || rec || !vector_scatter) {
-        for (int c = 0; c < ch.nc; ++c) {
-          const int i = ch.i[c], j = ch.j[c];
-          const double nrm[3] = {ch.n[0][c], ch.n[1][c], ch.n[2][c]};
-          const int bb = ch.bridge[c];
-          double fc[3] = {ch.f[0][c], ch.f[1][c], ch.f[2][c]}, fw[3] = {0, 0, 0};
-          double* bi = buf + static_cast<size_t>(i) * kBuf;
-          cnt.contact_force_sum += std::fabs(ch.fn[c]);
-          if (j < 0) {
-            // A wall: smooth (the paper) keeps the normal component only.
-            const int w = -1 - j;
-            const int axis = walls_.walls[w].axis;
-            if (smooth_walls)
-              for (int a = 0; a < 3; ++a)
-                if (a != axis) fc[a] = 0.0;
-            const double arm_i[3] = {ch.ai[c] * nrm[0], ch.ai[c] * nrm[1], ch.ai[c] * nrm[2]};
-            double t[3];
-            cross(arm_i, fc, t);
-            for (int a = 0; a < 3; ++a) {
-              bi[a] += fc[a];
-              bi[3 + a] += t[a];
-              wall_f[3 * w + a] -= fc[a];
-            }
-            ++cnt.wall_contacts;
-          } else {
-            double* bj = buf + static_cast<size_t>(j) * kBuf;
-            ++cnt.contacts;
-            if (bridge) {
-              // Eq. (1): attractive, along the line of centres, at max(D, 0); kNone's zero
-              // for a contact without a bridge.
-              const double f = ch.bforce[bb];
-              for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
-              cnt.bridges += bb != kNone;
-            }
-            double force[3], ti[3], tj[3];
-            contact_sums(nrm, fc, fw, ch.ai[c], ch.aj[c], force, ti, tj);
-            for (int a = 0; a < 3; ++a) {
-              bi[3 + a] += ti[a];
-              bj[3 + a] += tj[a];
-            }
-            for (int a = 0; a < 3; ++a) {
-              bi[a] += force[a];
-              bj[a] -= force[a];
-            }
-          }
-          if (rec) record(i, j, -ch.overlap[c], nrm, ch.ai[c], fc, fw, true, bb != kNone);
-        }
-      } else {
-        // Particle contacts only: their forces and torques for the whole chunk in vector
-        // registers, then added to the buffers in contact order (the same sums).
-        ContactScatterBatch sb;
-        sb.size = ch.nc;
-        for (int a = 0; a < 3; ++a) {
-          sb.n[a] = ch.n[a];
-          sb.f[a] = ch.f[a];
-          sb.force[a] = ch.force[a];
-          sb.torque_i[a] = ch.torque_i[a];
-          sb.torque_j[a] = ch.torque_j[a];
-        }
-        sb.ai = ch.ai;
-        sb.aj = ch.aj;
-        if (bridge) {
-          sb.bridge = ch.bridge;
-          sb.bridge_force = ch.bforce;
-        }
-        contact_scatter_vector(sb, false);
-        for (int c = 0; c < ch.nc; ++c) {
-          double* bi = buf + static_cast<size_t>(ch.i[c]) * kBuf;
-          double* bj = buf + static_cast<size_t>(ch.j[c]) * kBuf;
-          for (int a = 0; a < 3; ++a) {
-            bi[3 + a] += ch.torque_i[a][c];
-            bj[3 + a] += ch.torque_j[a][c];
-          }
-          for (int a = 0; a < 3; ++a) {
-            bi[a] += ch.force[a][c];
-            bj[a] -= ch.force[a][c];
-          }
-          cnt.contact_force_sum += std::fabs(ch.fn[c]);
-        }
-        cnt.contacts += ch.nc;
-        cnt.bridges += ch.ncb;  // the contacts' bridges
-      }
-      // The bridges without a contact: Eq. (1), along the line of centres, no torque.
-      for (int o = 0; o < ch.no; ++o) {
-        const int i = ch.oi[o], j = ch.oj[o];
-        const double nrm[3] = {ch.on[0][o], ch.on[1][o], ch.on[2][o]};
-        const double f = ch.bforce[kChunk + o];
-        const double fw[3] = {f * nrm[0], f * nrm[1], f * nrm[2]};
-        double* bi = buf + static_cast<size_t>(i) * kBuf;
-        double* bj = buf + static_cast<size_t>(j) * kBuf;
-        for (int a = 0; a < 3; ++a) {
-          bi[a] += fw[a];
-          bj[a] -= fw[a];
-        }
-        if (rec) {
-          const double zero[3] = {0, 0, 0};
-          record(i, j, ch.ogap[o], nrm, rad[i] + 0.5 * ch.ogap[o], zero, fw, false, true);
-        }
-      }
-      cnt.bridges += ch.no;
-      ch.clear();
-    };
-    // A model that fails (a bridge model's solver, a run-time plugin) must not throw
-    // out of the parallel region (std::terminate): the thread keeps its first failure,
-    // drops the chunk, and the step ends with that error, in thread order.
-    auto flush = [&]() {
-      if (thread_errors[part]) {
-        ch.clear();
-        return;
-      }
-      try {
-        flush_chunk();
-      } catch (...) {
-        thread_errors[part] = std::current_exception();
-        ch.clear();
-      }
-    };
-
-    // Pair entry e (i, j at gap `gap`, unit normal from i to j) into contact slot c;
-    // the caller decides whether the contact claims the slot (`contact`: the flag to
-    // keep). Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
-    auto stage_contact = [&, vx, vy, vz, wx, wy, wz, rad, pair_constants, history, touching, cs, h, update_history](
-                             int c, std::int64_t e, int i, int j, double gap, const double nrm[3], bool contact)
-                             __attribute__((always_inline)) {
-      const bool fresh = touching[e] == Touch::apart;
-      if (update_history) touching[e] = Touch(contact);
-      const double ai = rad[i] + 0.5 * gap, aj = rad[j] + 0.5 * gap;
-      ch.i[c] = i;
-      ch.j[c] = j;
-      ch.ai[c] = ai;
-      ch.aj[c] = aj;
-      for (int a = 0; a < 3; ++a) ch.n[a][c] = nrm[a];
-      ch.overlap[c] = -gap;
-      // Velocity of i relative to j at the point of action, rotation included.
-      const double vi[3] = {vx[i], vy[i], vz[i]}, spin_i[3] = {wx[i], wy[i], wz[i]};
-      const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
-      const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
-      const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
-      double ci[3], cj[3];
-      cross(spin_i, arm_i, ci);
-      cross(wj, arm_j, cj);
-      ch.v_rel[0][c] = vi[0] + ci[0] - vj[0] - cj[0];
-      ch.v_rel[1][c] = vi[1] + ci[1] - vj[1] - cj[1];
-      ch.v_rel[2][c] = vi[2] + ci[2] - vj[2] - cj[2];
-      ch.constants[c] = pair_constants + e * cs;
-      double* hist = history + e * h;
-      if (update_history) {
-        if (contact && fresh)
-          for (int r = 0; r < h; ++r) hist[r] = 0.0;
-        ch.history[c] = hist;
-      } else {
+      // A particle's contact with wall w into the chunk (the particle pairs' are staged
+      // below): the geometry as for a particle pair, with the wall as j at the contact
+      // point (arm 0), moving at `vw`, not rotating. `hist` is the stored history (null:
+      // none kept), `fresh` whether the contact just formed.
+      // The lambdas take the pair loop's read-only inputs by value: captured by
+      // reference, a variable has its address taken, OpenMP then shares it through a
+      // pointer, and the pair loop reloads it after every store of a pointer or an int
+      // (which might alias it), twice per pair.
+      auto add_wall = [&, vx, vy, vz, wx, wy, wz, h, update_history](int i, int w, double gap, const double nrm[3], double ai, const double vw[3],
+                          const double* constants, double* hist, bool fresh) {
+        const double aj = 0.0, wj[3] = {0.0, 0.0, 0.0};
+        const int c = ch.nc++;
+        ch.walls = true;
+        ch.i[c] = i;
+        ch.j[c] = -1 - w;
+        ch.ai[c] = ai;
+        ch.aj[c] = aj;
+        for (int a = 0; a < 3; ++a) ch.n[a][c] = nrm[a];
+        ch.bridge[c] = kNone;
+        ch.overlap[c] = -gap;
+        // Velocity of i relative to the wall at the point of action, rotation included.
+        const double wi[3] = {wx[i], wy[i], wz[i]};
+        const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
+        const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
+        double ci[3], cj[3];
+        cross(wi, arm_i, ci);
+        cross(wj, arm_j, cj);
+        ch.v_rel[0][c] = vx[i] + ci[0] - vw[0] - cj[0];
+        ch.v_rel[1][c] = vy[i] + ci[1] - vw[1] - cj[1];
+        ch.v_rel[2][c] = vz[i] + ci[2] - vw[2] - cj[2];
+        ch.constants[c] = constants;
         double* work = &scratch[static_cast<size_t>(c) * h];
-        for (int r = 0; r < h; ++r) work[r] = fresh ? 0.0 : hist[r];
+        if (hist && update_history) {
+          if (fresh)
+            for (int q = 0; q < h; ++q) hist[q] = 0.0;
+          work = hist;
+        } else {
+          for (int q = 0; q < h; ++q) work[q] = (hist && !fresh) ? hist[q] : 0.0;
+        }
         ch.history[c] = work;
-      }
-    };
+      };
 
-    for (part = tid; part < threads_; part += team) {
-      buf = buffers_[part].data();
-      std::fill(buf + force_split_[part] * kBuf, buf + force_split_[part + 1] * kBuf, 0.0);
-      for (const int g : part_ghosts_[part]) std::fill_n(buf + static_cast<size_t>(g) * kBuf, kBuf, 0.0);
-      cnt = StepCounts{};
-      wall_f = {};
-      rec = records ? &thread_records[part] : nullptr;
-      // The part's rows in batches of whole rows, at most kRowBlock entries (a longer
-      // row alone, a block at a time): first the reach test over a block's entries,
-      // then the pairs in reach. Neither pass jumps on a pair's outcome (an entry in
-      // reach, a contact, a bridge is kept by advancing a count), so out-of-order
-      // execution overlaps pairs instead of restarting at every mispredicted branch:
-      // ~55 % of a dense sample's entries are in reach, a coin toss for the predictor.
-      // And the passes run over several rows at once: a loop's exit is mispredicted
-      // once per batch, not twice per row (rows hold 4 entries on average).
-      const size_t part_end = force_split_[part + 1];
-      for (size_t i0 = force_split_[part], i1 = i0; i0 < part_end; i0 = i1) {
-        const std::int64_t batch_begin = offsets[i0];
-        i1 = i0 + 1;
-        while (i1 < part_end && offsets[i1 + 1] - batch_begin <= kRowBlock) ++i1;
-        for (std::int64_t e0 = batch_begin, e_end = offsets[i1]; e0 < e_end; e0 += kRowBlock) {
-          const int m = static_cast<int>(std::min<std::int64_t>(kRowBlock, e_end - e0));
-          std::int64_t sel[kRowBlock];
-          int si[kRowBlock];
-          double sdx[kRowBlock], sdy[kRowBlock], sdz[kRowBlock], sd2[kRowBlock], ssum[kRowBlock];
-          int ns = 0;
-          if (!bridge) {
-            // Dry: in reach is in contact, up to rounding (decided below, from the gap).
+      // The chunk's laws, one call each, then the forces and torques into the buffers
+      // in pair order (so a fixed thread count gives identical sums).
+      auto flush_chunk = [&, x, y, z, rad, bridge, dt, simd, smooth_walls, vector_scatter]() {
+        if (ch.nc > 0) {
+          ContactBatch b;
+          b.size = ch.nc;
+          b.dt = dt;
+          b.overlap = ch.overlap;
+          for (int c = 0; c < 3; ++c) {
+            b.n[c] = ch.n[c];
+            b.v_rel[c] = ch.v_rel[c];
+            b.f[c] = ch.f[c];
+          }
+          b.constants = ch.constants;
+          b.history = ch.history;
+          b.fn = ch.fn;
+          b.simd = simd;
+          law.compute_batch(b);
+        }
+        if (bridge) {
+          // The contacts' bridges (a chunk of walls has none), then the others'.
+          auto bridge_forces = [&](int first, int count) {
+            if (count > 0 && !bridge->vector_force_batch(ch.pairs + first, ch.bgap + first, ch.bforce + first, count, simd))
+              bridge->force_batch(ch.pairs + first, ch.bgap + first, ch.bforce + first, count);
+          };
+          bridge_forces(0, ch.walls ? 0 : ch.nc);
+          bridge_forces(kChunk, ch.no);
+        }
+        // An interaction's record (diagnostic evaluations only).
+        auto record = [&](int i, int j, double gap, const double nrm[3], double ai, const double fc[3],
+                          const double fw[3], bool contact, bool has_bridge) {
+          Interaction it;
+          it.i = i;
+          it.j = j;
+          it.gap = gap;
+          it.contact = contact;
+          it.bridge = has_bridge;
+          const double pos_i[3] = {x[i], y[i], z[i]};
+          for (int a = 0; a < 3; ++a) {
+            it.normal[a] = nrm[a];
+            it.point[a] = pos_i[a] + ai * nrm[a];
+            it.contact_force[a] = fc[a];
+            it.capillary_force[a] = fw[a];
+          }
+          rec->push_back(it);
+        };
+        if (ch.walls || rec || !vector_scatter) {
+          for (int c = 0; c < ch.nc; ++c) {
+            const int i = ch.i[c], j = ch.j[c];
+            const double nrm[3] = {ch.n[0][c], ch.n[1][c], ch.n[2][c]};
+            const int bb = ch.bridge[c];
+            double fc[3] = {ch.f[0][c], ch.f[1][c], ch.f[2][c]}, fw[3] = {0, 0, 0};
+            double* bi = buf + static_cast<size_t>(i) * kBuf;
+            cnt.contact_force_sum += std::fabs(ch.fn[c]);
+            if (j < 0) {
+              // A wall: smooth (the paper) keeps the normal component only.
+              const int w = -1 - j;
+              const int axis = walls_.walls[w].axis;
+              if (smooth_walls)
+                for (int a = 0; a < 3; ++a)
+                  if (a != axis) fc[a] = 0.0;
+              const double arm_i[3] = {ch.ai[c] * nrm[0], ch.ai[c] * nrm[1], ch.ai[c] * nrm[2]};
+              double t[3];
+              cross(arm_i, fc, t);
+              for (int a = 0; a < 3; ++a) {
+                bi[a] += fc[a];
+                bi[3 + a] += t[a];
+                wall_f[3 * w + a] -= fc[a];
+              }
+              ++cnt.wall_contacts;
+            } else {
+              double* bj = buf + static_cast<size_t>(j) * kBuf;
+              ++cnt.contacts;
+              if (bridge) {
+                // Eq. (1): attractive, along the line of centres, at max(D, 0); kNone's zero
+                // for a contact without a bridge.
+                const double f = ch.bforce[bb];
+                for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
+                cnt.bridges += bb != kNone;
+              }
+              double force[3], ti[3], tj[3];
+              contact_sums(nrm, fc, fw, ch.ai[c], ch.aj[c], force, ti, tj);
+              for (int a = 0; a < 3; ++a) {
+                bi[3 + a] += ti[a];
+                bj[3 + a] += tj[a];
+              }
+              for (int a = 0; a < 3; ++a) {
+                bi[a] += force[a];
+                bj[a] -= force[a];
+              }
+            }
+            if (rec) record(i, j, -ch.overlap[c], nrm, ch.ai[c], fc, fw, true, bb != kNone);
+          }
+        } else {
+          // Particle contacts only: their forces and torques for the whole chunk in vector
+          // registers, then added to the buffers in contact order (the same sums).
+          ContactScatterBatch sb;
+          sb.size = ch.nc;
+          for (int a = 0; a < 3; ++a) {
+            sb.n[a] = ch.n[a];
+            sb.f[a] = ch.f[a];
+            sb.force[a] = ch.force[a];
+            sb.torque_i[a] = ch.torque_i[a];
+            sb.torque_j[a] = ch.torque_j[a];
+          }
+          sb.ai = ch.ai;
+          sb.aj = ch.aj;
+          if (bridge) {
+            sb.bridge = ch.bridge;
+            sb.bridge_force = ch.bforce;
+          }
+          contact_scatter_vector(sb, false);
+          for (int c = 0; c < ch.nc; ++c) {
+            double* bi = buf + static_cast<size_t>(ch.i[c]) * kBuf;
+            double* bj = buf + static_cast<size_t>(ch.j[c]) * kBuf;
+            for (int a = 0; a < 3; ++a) {
+              bi[3 + a] += ch.torque_i[a][c];
+              bj[3 + a] += ch.torque_j[a][c];
+            }
+            for (int a = 0; a < 3; ++a) {
+              bi[a] += ch.force[a][c];
+              bj[a] -= ch.force[a][c];
+            }
+            cnt.contact_force_sum += std::fabs(ch.fn[c]);
+          }
+          cnt.contacts += ch.nc;
+          cnt.bridges += ch.ncb;  // the contacts' bridges
+        }
+        // The bridges without a contact: Eq. (1), along the line of centres, no torque.
+        for (int o = 0; o < ch.no; ++o) {
+          const int i = ch.oi[o], j = ch.oj[o];
+          const double nrm[3] = {ch.on[0][o], ch.on[1][o], ch.on[2][o]};
+          const double f = ch.bforce[kChunk + o];
+          const double fw[3] = {f * nrm[0], f * nrm[1], f * nrm[2]};
+          double* bi = buf + static_cast<size_t>(i) * kBuf;
+          double* bj = buf + static_cast<size_t>(j) * kBuf;
+          for (int a = 0; a < 3; ++a) {
+            bi[a] += fw[a];
+            bj[a] -= fw[a];
+          }
+          if (rec) {
+            const double zero[3] = {0, 0, 0};
+            record(i, j, ch.ogap[o], nrm, rad[i] + 0.5 * ch.ogap[o], zero, fw, false, true);
+          }
+        }
+        cnt.bridges += ch.no;
+        ch.clear();
+      };
+      // A model that fails (a bridge model's solver, a run-time plugin) must not throw
+      // out of the parallel region (std::terminate): the thread keeps its first failure,
+      // drops the chunk, and the step ends with that error, in thread order.
+      auto flush = [&]() {
+        if (thread_errors[part]) {
+          ch.clear();
+          return;
+        }
+        try {
+          flush_chunk();
+        } catch (...) {
+          thread_errors[part] = std::current_exception();
+          ch.clear();
+        }
+      };
+
+      // Pair entry e (i, j at gap `gap`, unit normal from i to j) into contact slot c;
+      // the caller decides whether the contact claims the slot (`contact`: the flag to
+      // keep). Contact point / gap mid-point: r_i + D/2 from centre i along n (DESIGN.md).
+      auto stage_contact = [&, vx, vy, vz, wx, wy, wz, rad, pair_constants, history, touching, cs, h, update_history](
+                               int c, std::int64_t e, int i, int j, double gap, const double nrm[3], bool contact)
+                               __attribute__((always_inline)) {
+        const bool fresh = touching[e] == Touch::apart;
+        if (update_history) touching[e] = Touch(contact);
+        const double ai = rad[i] + 0.5 * gap, aj = rad[j] + 0.5 * gap;
+        ch.i[c] = i;
+        ch.j[c] = j;
+        ch.ai[c] = ai;
+        ch.aj[c] = aj;
+        for (int a = 0; a < 3; ++a) ch.n[a][c] = nrm[a];
+        ch.overlap[c] = -gap;
+        // Velocity of i relative to j at the point of action, rotation included.
+        const double vi[3] = {vx[i], vy[i], vz[i]}, spin_i[3] = {wx[i], wy[i], wz[i]};
+        const double vj[3] = {vx[j], vy[j], vz[j]}, wj[3] = {wx[j], wy[j], wz[j]};
+        const double arm_i[3] = {ai * nrm[0], ai * nrm[1], ai * nrm[2]};
+        const double arm_j[3] = {-aj * nrm[0], -aj * nrm[1], -aj * nrm[2]};
+        double ci[3], cj[3];
+        cross(spin_i, arm_i, ci);
+        cross(wj, arm_j, cj);
+        ch.v_rel[0][c] = vi[0] + ci[0] - vj[0] - cj[0];
+        ch.v_rel[1][c] = vi[1] + ci[1] - vj[1] - cj[1];
+        ch.v_rel[2][c] = vi[2] + ci[2] - vj[2] - cj[2];
+        ch.constants[c] = pair_constants + e * cs;
+        double* hist = history + e * h;
+        if (update_history) {
+          if (contact && fresh)
+            for (int r = 0; r < h; ++r) hist[r] = 0.0;
+          ch.history[c] = hist;
+        } else {
+          double* work = &scratch[static_cast<size_t>(c) * h];
+          for (int r = 0; r < h; ++r) work[r] = fresh ? 0.0 : hist[r];
+          ch.history[c] = work;
+        }
+      };
+
+      for (part = tid; part < threads_; part += team) {
+        buf = buffers_[part].data();
+        std::fill(buf + force_split_[part] * kBuf, buf + force_split_[part + 1] * kBuf, 0.0);
+        for (const int g : part_ghosts_[part]) std::fill_n(buf + static_cast<size_t>(g) * kBuf, kBuf, 0.0);
+        cnt = StepCounts{};
+        wall_f = {};
+        rec = records ? &thread_records[part] : nullptr;
+        // The part's rows in batches of whole rows, at most kRowBlock entries (a longer
+        // row alone, a block at a time): first the reach test over a block's entries,
+        // then the pairs in reach. Neither pass jumps on a pair's outcome (an entry in
+        // reach, a contact, a bridge is kept by advancing a count), so out-of-order
+        // execution overlaps pairs instead of restarting at every mispredicted branch:
+        // ~55 % of a dense sample's entries are in reach, a coin toss for the predictor.
+        // And the passes run over several rows at once: a loop's exit is mispredicted
+        // once per batch, not twice per row (rows hold 4 entries on average).
+        const size_t part_end = force_split_[part + 1];
+        for (size_t i0 = force_split_[part], i1 = i0; i0 < part_end; i0 = i1) {
+          const std::int64_t batch_begin = offsets[i0];
+          i1 = i0 + 1;
+          while (i1 < part_end && offsets[i1 + 1] - batch_begin <= kRowBlock) ++i1;
+          for (std::int64_t e0 = batch_begin, e_end = offsets[i1]; e0 < e_end; e0 += kRowBlock) {
+            const int m = static_cast<int>(std::min<std::int64_t>(kRowBlock, e_end - e0));
+            std::int64_t sel[kRowBlock];
+            int si[kRowBlock];
+            double sdx[kRowBlock], sdy[kRowBlock], sdz[kRowBlock], sd2[kRowBlock], ssum[kRowBlock];
+            int ns = 0;
+            if (!bridge) {
+              // Dry: in reach is in contact, up to rounding (decided below, from the gap).
+              for (int q = 0; q < m; ++q) {
+                const std::int64_t e = e0 + q;
+                const int i = entry_row[e], j = neighbors[e];
+                const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+                const double d2 = dx * dx + dy * dy + dz * dz;
+                const double sum_r = rad[i] + rad[j];
+                const bool in_reach = d2 < sum_r * sum_r;
+                sel[ns] = e;
+                si[ns] = i;
+                sdx[ns] = dx;
+                sdy[ns] = dy;
+                sdz[ns] = dz;
+                sd2[ns] = d2;
+                ssum[ns] = sum_r;
+                ns += in_reach;
+                // Out of reach: no contact now (a pair in reach is set below).
+                if (update_history)  // as a bitwise and: a select here compiles to a jump per entry
+                  touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(in_reach));
+              }
+              for (int q = 0; q < ns; ++q) {
+                const std::int64_t e = sel[q];
+                const int j = neighbors[e];
+                const double dist = std::sqrt(sd2[q]);
+                const double gap = dist - ssum[q];
+                const double inv = 1.0 / dist;
+                const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
+                const bool contact = gap < 0.0;  // not: in reach by rounding only
+                // The next contact slot is filled whether or not the pair touches, and
+                // only a contact claims it: no jump on the outcome.
+                const int c = ch.nc;
+                stage_contact(c, e, si[q], j, gap, nrm, contact);
+                ch.bridge[c] = kNone;
+                ch.nc = c + contact;
+                if (ch.nc == kChunk) flush();
+              }
+              continue;
+            }
+            // Wet: the reach test also sorts the pairs in reach into contacts (cq) and
+            // bridges without a contact (oq), so that each kind has a pass of its own
+            // and a bridge without a contact costs its geometry and its bridge slot only
+            // (no relative velocity, history or contact slot). A contact is gap < 0 as
+            // the passes compute the gap, sqrt(d2) - (r_i + r_j); the test on d2 against
+            // (r_i + r_j)^2 decides it unless the two are within 2^-40 of each other,
+            // where rounding might: there (never in practice, so the branch is predicted)
+            // the gap itself decides.
+            int cq[kRowBlock], oq[kRowBlock];
+            int ncq = 0, noq = 0;
             for (int q = 0; q < m; ++q) {
               const std::int64_t e = e0 + q;
               const int i = entry_row[e], j = neighbors[e];
               const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
               const double d2 = dx * dx + dy * dy + dz * dz;
               const double sum_r = rad[i] + rad[j];
-              const bool in_reach = d2 < sum_r * sum_r;
+              const double reach = sum_r + bridge_rupture[e];
+              const bool in_reach = d2 < reach * reach;
+              const double s2 = sum_r * sum_r;
+              bool touch = d2 < s2;
+              if (__builtin_expect(std::fabs(d2 - s2) <= 0x1p-40 * s2, 0)) touch = std::sqrt(d2) - sum_r < 0.0;
+              const bool contact = touch && in_reach;
               sel[ns] = e;
               si[ns] = i;
               sdx[ns] = dx;
@@ -767,244 +842,196 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
               sdz[ns] = dz;
               sd2[ns] = d2;
               ssum[ns] = sum_r;
+              cq[ncq] = ns;
+              oq[noq] = ns;
+              ncq += contact;
+              noq += in_reach && !contact;
               ns += in_reach;
-              // Out of reach: no contact now (a pair in reach is set below).
-              if (update_history)  // as a bitwise and: a select here compiles to a jump per entry
-                touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(in_reach));
+              // Not a contact now: apart (a contact's flag is set by its pass, which
+              // reads the old one first).
+              if (update_history)
+                touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(contact));
             }
-            for (int q = 0; q < ns; ++q) {
-              const std::int64_t e = sel[q];
-              const int j = neighbors[e];
-              const double dist = std::sqrt(sd2[q]);
-              const double gap = dist - ssum[q];
-              const double inv = 1.0 / dist;
-              const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
-              const bool contact = gap < 0.0;  // not: in reach by rounding only
-              // The next contact slot is filled whether or not the pair touches, and
-              // only a contact claims it: no jump on the outcome.
-              const int c = ch.nc;
-              stage_contact(c, e, si[q], j, gap, nrm, contact);
-              ch.bridge[c] = kNone;
-              ch.nc = c + contact;
-              if (ch.nc == kChunk) flush();
-            }
-            continue;
-          }
-          // Wet: the reach test also sorts the pairs in reach into contacts (cq) and
-          // bridges without a contact (oq), so that each kind has a pass of its own
-          // and a bridge without a contact costs its geometry and its bridge slot only
-          // (no relative velocity, history or contact slot). A contact is gap < 0 as
-          // the passes compute the gap, sqrt(d2) - (r_i + r_j); the test on d2 against
-          // (r_i + r_j)^2 decides it unless the two are within 2^-40 of each other,
-          // where rounding might: there (never in practice, so the branch is predicted)
-          // the gap itself decides.
-          int cq[kRowBlock], oq[kRowBlock];
-          int ncq = 0, noq = 0;
-          for (int q = 0; q < m; ++q) {
-            const std::int64_t e = e0 + q;
-            const int i = entry_row[e], j = neighbors[e];
-            const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-            const double d2 = dx * dx + dy * dy + dz * dz;
-            const double sum_r = rad[i] + rad[j];
-            const double reach = sum_r + bridge_rupture[e];
-            const bool in_reach = d2 < reach * reach;
-            const double s2 = sum_r * sum_r;
-            bool touch = d2 < s2;
-            if (__builtin_expect(std::fabs(d2 - s2) <= 0x1p-40 * s2, 0)) touch = std::sqrt(d2) - sum_r < 0.0;
-            const bool contact = touch && in_reach;
-            sel[ns] = e;
-            si[ns] = i;
-            sdx[ns] = dx;
-            sdy[ns] = dy;
-            sdz[ns] = dz;
-            sd2[ns] = d2;
-            ssum[ns] = sum_r;
-            cq[ncq] = ns;
-            oq[noq] = ns;
-            ncq += contact;
-            noq += in_reach && !contact;
-            ns += in_reach;
-            // Not a contact now: apart (a contact's flag is set by its pass, which
-            // reads the old one first).
-            if (update_history)
-              touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(contact));
-          }
-          // The passes fill the chunk in the order of the pairs: the chunk is flushed
-          // at the pair that fills either of its lists (as one pass over the pairs
-          // would), so the chunks depend on the pairs in reach only, not on where a
-          // block begins (a resumed run's list has other entries out of reach).
-          for (int kc = 0, ko = 0;;) {
-            const int room = kChunk - ch.nc;
-            // The contact that fills the chunk, if it is in this block.
-            int limit = kc + room <= ncq ? cq[kc + room - 1] : kRowBlock;
-            // The bridges without a contact before it, unless their list fills first.
-            int no = ch.no;
-            while (ko < noq && oq[ko] < limit) {
-              const int q = oq[ko++];
-              const std::int64_t e = sel[q];
-              const double dist = std::sqrt(sd2[q]);
-              const double gap = dist - ssum[q];
-              const double inv = 1.0 / dist;
-              const bool has_bridge = gap <= bridge_rupture[e];  // not: in reach by rounding only
-              // The bridge's pair record (with its per-pair series) is read when the
-              // chunk is flushed, up to a chunk later: fetch the lines the model reads
-              // (the rupture distance and 7 series terms share the first) now.
-              const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
-              __builtin_prefetch(record);
-              if (prefetch_second_line) __builtin_prefetch(record + 64);
-              ch.oi[no] = si[q];
-              ch.oj[no] = neighbors[e];
-              ch.on[0][no] = sdx[q] * inv;
-              ch.on[1][no] = sdy[q] * inv;
-              ch.on[2][no] = sdz[q] * inv;
-              ch.ogap[no] = gap;
-              ch.pairs[kChunk + no] = bridge_pairs + e;
-              ch.bgap[kChunk + no] = gap;
-              no += has_bridge;
-              if (no == kChunk) {
-                limit = q;
-                break;
+            // The passes fill the chunk in the order of the pairs: the chunk is flushed
+            // at the pair that fills either of its lists (as one pass over the pairs
+            // would), so the chunks depend on the pairs in reach only, not on where a
+            // block begins (a resumed run's list has other entries out of reach).
+            for (int kc = 0, ko = 0;;) {
+              const int room = kChunk - ch.nc;
+              // The contact that fills the chunk, if it is in this block.
+              int limit = kc + room <= ncq ? cq[kc + room - 1] : kRowBlock;
+              // The bridges without a contact before it, unless their list fills first.
+              int no = ch.no;
+              while (ko < noq && oq[ko] < limit) {
+                const int q = oq[ko++];
+                const std::int64_t e = sel[q];
+                const double dist = std::sqrt(sd2[q]);
+                const double gap = dist - ssum[q];
+                const double inv = 1.0 / dist;
+                const bool has_bridge = gap <= bridge_rupture[e];  // not: in reach by rounding only
+                // The bridge's pair record (with its per-pair series) is read when the
+                // chunk is flushed, up to a chunk later: fetch the lines the model reads
+                // (the rupture distance and 7 series terms share the first) now.
+                const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
+                __builtin_prefetch(record);
+                if (prefetch_second_line) __builtin_prefetch(record + 64);
+                ch.oi[no] = si[q];
+                ch.oj[no] = neighbors[e];
+                ch.on[0][no] = sdx[q] * inv;
+                ch.on[1][no] = sdy[q] * inv;
+                ch.on[2][no] = sdz[q] * inv;
+                ch.ogap[no] = gap;
+                ch.pairs[kChunk + no] = bridge_pairs + e;
+                ch.bgap[kChunk + no] = gap;
+                no += has_bridge;
+                if (no == kChunk) {
+                  limit = q;
+                  break;
+                }
               }
+              ch.no = no;
+              // The contacts up to the limit; each has its bridge slot at its own index.
+              int nc = ch.nc, ncb = ch.ncb;
+              while (kc < ncq && cq[kc] <= limit) {
+                const int q = cq[kc++];
+                const std::int64_t e = sel[q];
+                const double dist = std::sqrt(sd2[q]);
+                const double gap = dist - ssum[q];
+                const double inv = 1.0 / dist;
+                const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
+                const bool has_bridge = gap <= bridge_rupture[e];
+                const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
+                __builtin_prefetch(record);
+                if (prefetch_second_line) __builtin_prefetch(record + 64);
+                stage_contact(nc, e, si[q], neighbors[e], gap, nrm, true);
+                ch.bridge[nc] = has_bridge ? nc : kNone;
+                ch.pairs[nc] = bridge_pairs + e;
+                ch.bgap[nc] = gap;
+                ncb += has_bridge;
+                ++nc;
+              }
+              ch.nc = nc;
+              ch.ncb = ncb;
+              if (nc < kChunk && no < kChunk) break;  // the block is done, the chunk not full
+              flush();
             }
-            ch.no = no;
-            // The contacts up to the limit; each has its bridge slot at its own index.
-            int nc = ch.nc, ncb = ch.ncb;
-            while (kc < ncq && cq[kc] <= limit) {
-              const int q = cq[kc++];
-              const std::int64_t e = sel[q];
-              const double dist = std::sqrt(sd2[q]);
-              const double gap = dist - ssum[q];
-              const double inv = 1.0 / dist;
-              const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
-              const bool has_bridge = gap <= bridge_rupture[e];
-              const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
-              __builtin_prefetch(record);
-              if (prefetch_second_line) __builtin_prefetch(record + 64);
-              stage_contact(nc, e, si[q], neighbors[e], gap, nrm, true);
-              ch.bridge[nc] = has_bridge ? nc : kNone;
-              ch.pairs[nc] = bridge_pairs + e;
-              ch.bgap[nc] = gap;
-              ncb += has_bridge;
-              ++nc;
+          }
+        }
+        // Planar walls, through the same geometry: the wall is the pair's j, moving
+        // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.
+        // After all the part's pairs: each particle's buffer sums its pairs, then its
+        // walls, as when each row was followed by its walls (no later row reaches a lower
+        // index), and the chunks of pairs do not depend on where rows or batches begin
+        // (entries out of reach, which a list rebuilt elsewhere has others of).
+        flush();
+        // The six gaps first, and whether a particle touches any wall, without a jump per
+        // wall: ~4 in 5 particles of a dense sample touch none. The distance from the
+        // centre to a plane, toward the wall, is a signed difference: exact.
+        double wall_at[6], wall_sign[6];
+        int wall_axis[6];
+        for (int w = 0; w < 6; ++w) {
+          wall_at[w] = walls_.walls[w].position;
+          wall_sign[w] = walls_.walls[w].side > 0 ? 1.0 : -1.0;
+          wall_axis[w] = walls_.walls[w].axis;
+        }
+        auto walls_of = [&](int i) {
+          const double ri = rad[i];
+          const double pos_i[3] = {x[i], y[i], z[i]};
+          double gaps[6];
+          bool any = false;
+          for (int w = 0; w < 6; ++w) {
+            gaps[w] = wall_sign[w] * (wall_at[w] - pos_i[wall_axis[w]]) - ri;
+            any |= !(gaps[w] >= 0.0);
+          }
+          if (!any && smooth_walls) return;  // frictional walls also clear the flags of walls not touched
+          for (int w = 0; w < 6; ++w) {
+            const Wall& wall = walls_.walls[w];
+            const double gap = gaps[w];
+            const size_t wi = static_cast<size_t>(i) * 6 + w;
+            if (gap >= 0.0) {
+              if (!smooth_walls && update_history) wall_touching[wi] = Touch::apart;
+              continue;
             }
-            ch.nc = nc;
-            ch.ncb = ncb;
-            if (nc < kChunk && no < kChunk) break;  // the block is done, the chunk not full
-            flush();
+            double nrm[3] = {0, 0, 0}, vw[3] = {0, 0, 0};
+            nrm[wall.axis] = wall.side > 0 ? 1.0 : -1.0;
+            vw[wall.axis] = wall.velocity;
+            double* hist = nullptr;
+            bool fresh = true;
+            if (!smooth_walls) {
+              hist = wall_history + wi * h;
+              fresh = wall_touching[wi] == Touch::apart;
+              if (update_history) wall_touching[wi] = Touch::touching;
+            }
+            add_wall(i, w, gap, nrm, ri + 0.5 * gap, vw, wall_constants + static_cast<size_t>(i) * cs, hist, fresh);
+            if (ch.nc == kChunk) flush();
           }
+        };
+        if (walls_.enabled && use_near_wall) {
+          // The particles near a wall (the same ones touch, in the same order).
+          const int* first = std::lower_bound(near_wall, near_wall + near_count, static_cast<int>(force_split_[part]));
+          const int* last = std::lower_bound(first, near_wall + near_count, static_cast<int>(part_end));
+          for (const int* it = first; it != last; ++it) walls_of(*it);
+        } else if (walls_.enabled) {
+          for (size_t ii = force_split_[part]; ii < part_end; ++ii) walls_of(static_cast<int>(ii));
         }
+        flush();
+        thread_counts[part] = cnt;
+        thread_wall[part] = wall_f;
       }
-      // Planar walls, through the same geometry: the wall is the pair's j, moving
-      // along its axis, not rotating; smooth (the paper) unless wall_friction > 0.
-      // After all the part's pairs: each particle's buffer sums its pairs, then its
-      // walls, as when each row was followed by its walls (no later row reaches a lower
-      // index), and the chunks of pairs do not depend on where rows or batches begin
-      // (entries out of reach, which a list rebuilt elsewhere has others of).
-      flush();
-      // The six gaps first, and whether a particle touches any wall, without a jump per
-      // wall: ~4 in 5 particles of a dense sample touch none. The distance from the
-      // centre to a plane, toward the wall, is a signed difference: exact.
-      double wall_at[6], wall_sign[6];
-      int wall_axis[6];
-      for (int w = 0; w < 6; ++w) {
-        wall_at[w] = walls_.walls[w].position;
-        wall_sign[w] = walls_.walls[w].side > 0 ? 1.0 : -1.0;
-        wall_axis[w] = walls_.walls[w].axis;
-      }
-      auto walls_of = [&](int i) {
-        const double ri = rad[i];
-        const double pos_i[3] = {x[i], y[i], z[i]};
-        double gaps[6];
-        bool any = false;
-        for (int w = 0; w < 6; ++w) {
-          gaps[w] = wall_sign[w] * (wall_at[w] - pos_i[wall_axis[w]]) - ri;
-          any |= !(gaps[w] >= 0.0);
-        }
-        if (!any && smooth_walls) return;  // frictional walls also clear the flags of walls not touched
-        for (int w = 0; w < 6; ++w) {
-          const Wall& wall = walls_.walls[w];
-          const double gap = gaps[w];
-          const size_t wi = static_cast<size_t>(i) * 6 + w;
-          if (gap >= 0.0) {
-            if (!smooth_walls && update_history) wall_touching[wi] = Touch::apart;
-            continue;
-          }
-          double nrm[3] = {0, 0, 0}, vw[3] = {0, 0, 0};
-          nrm[wall.axis] = wall.side > 0 ? 1.0 : -1.0;
-          vw[wall.axis] = wall.velocity;
-          double* hist = nullptr;
-          bool fresh = true;
-          if (!smooth_walls) {
-            hist = wall_history + wi * h;
-            fresh = wall_touching[wi] == Touch::apart;
-            if (update_history) wall_touching[wi] = Touch::touching;
-          }
-          add_wall(i, w, gap, nrm, ri + 0.5 * gap, vw, wall_constants + static_cast<size_t>(i) * cs, hist, fresh);
-          if (ch.nc == kChunk) flush();
-        }
-      };
-      if (walls_.enabled && use_near_wall) {
-        // The particles near a wall (the same ones touch, in the same order).
-        const int* first = std::lower_bound(near_wall, near_wall + near_count, static_cast<int>(force_split_[part]));
-        const int* last = std::lower_bound(first, near_wall + near_count, static_cast<int>(part_end));
-        for (const int* it = first; it != last; ++it) walls_of(*it);
-      } else if (walls_.enabled) {
-        for (size_t ii = force_split_[part]; ii < part_end; ++ii) walls_of(static_cast<int>(ii));
-      }
-      flush();
-      thread_counts[part] = cnt;
-      thread_wall[part] = wall_f;
-    }
 
-    // Deterministic reduction: each particle sums the part buffers in part order; then
-    // (a particle_local integrator) the second half kick of the same particles, while
-    // their forces are in cache.
-#pragma omp barrier
-    bool failed = false;
-    for (const auto& e : thread_errors) failed = failed || e;
-    for (part = tid; part < threads_; part += team) {
-      // The part's own rows: their sums are in this core's cache, and so are the
-      // positions and velocities its pairs read most (kicked here).
-      const size_t lo = force_split_[part], hi = force_split_[part + 1];
-      // Where each earlier part's ghosts enter these rows (the later parts' pairs never
-      // reach a lower index).
-      std::vector<const int*> ghost(static_cast<size_t>(part)), ghost_end(static_cast<size_t>(part));
-      for (int t = 0; t < part; ++t) {
-        const auto& g = part_ghosts_[t];
-        ghost[t] = std::lower_bound(g.data(), g.data() + g.size(), static_cast<int>(lo));
-        ghost_end[t] = g.data() + g.size();
-      }
-      for (size_t ii = lo; ii < hi; ++ii) {
-        // In part order, the parts whose pairs reached ii (a part adds nothing else:
-        // leaving out its zeros changes no sum).
-        double s[kBuf] = {0, 0, 0, 0, 0, 0};
+      // Deterministic reduction: each particle sums the part buffers in part order; then
+      // (a particle_local integrator) the second half kick of the same particles, while
+      // their forces are in cache.
+  #pragma omp barrier
+      bool failed = false;
+      for (const auto& e : thread_errors) failed = failed || e;
+      for (part = tid; part < threads_; part += team) {
+        // The part's own rows: their sums are in this core's cache, and so are the
+        // positions and velocities its pairs read most (kicked here).
+        const size_t lo = force_split_[part], hi = force_split_[part + 1];
+        // Where each earlier part's ghosts enter these rows (the later parts' pairs never
+        // reach a lower index).
+        std::vector<const int*> ghost(static_cast<size_t>(part)), ghost_end(static_cast<size_t>(part));
         for (int t = 0; t < part; ++t) {
-          if (ghost[t] == ghost_end[t] || static_cast<size_t>(*ghost[t]) != ii) continue;
-          ++ghost[t];
-          const double* b = buffers_[t].data() + ii * kBuf;
-          for (int c = 0; c < kBuf; ++c) s[c] += b[c];
+          const auto& g = part_ghosts_[t];
+          ghost[t] = std::lower_bound(g.data(), g.data() + g.size(), static_cast<int>(lo));
+          ghost_end[t] = g.data() + g.size();
         }
-        const double* own = buffers_[part].data() + ii * kBuf;
-        for (int c = 0; c < kBuf; ++c) s[c] += own[c];
-        const double m = p_.mass[ii];
-        p_.force.x[ii] = s[0] + m * gravity_[0];
-        p_.force.y[ii] = s[1] + m * gravity_[1];
-        p_.force.z[ii] = s[2] + m * gravity_[2];
-        p_.torque.x[ii] = s[3];
-        p_.torque.y[ii] = s[4];
-        p_.torque.z[ii] = s[5];
-      }
-      if (kick && !failed) {
-        try {
-          kick->second_half(p_, dt, lo, hi);
-          if (sums) part_sums[part] = sum_particles(lo, hi);  // the step's final velocities, in cache
-        } catch (...) {
-          kick_errors[part] = std::current_exception();
+        for (size_t ii = lo; ii < hi; ++ii) {
+          // In part order, the parts whose pairs reached ii (a part adds nothing else:
+          // leaving out its zeros changes no sum).
+          double s[kBuf] = {0, 0, 0, 0, 0, 0};
+          for (int t = 0; t < part; ++t) {
+            if (ghost[t] == ghost_end[t] || static_cast<size_t>(*ghost[t]) != ii) continue;
+            ++ghost[t];
+            const double* b = buffers_[t].data() + ii * kBuf;
+            for (int c = 0; c < kBuf; ++c) s[c] += b[c];
+          }
+          const double* own = buffers_[part].data() + ii * kBuf;
+          for (int c = 0; c < kBuf; ++c) s[c] += own[c];
+          const double m = p_.mass[ii];
+          p_.force.x[ii] = s[0] + m * gravity_[0];
+          p_.force.y[ii] = s[1] + m * gravity_[1];
+          p_.force.z[ii] = s[2] + m * gravity_[2];
+          p_.torque.x[ii] = s[3];
+          p_.torque.y[ii] = s[4];
+          p_.torque.z[ii] = s[5];
+        }
+        if (kick && !failed) {
+          try {
+            kick->second_half(p_, dt, lo, hi);
+            if (sums) part_sums[part] = sum_particles(lo, hi);  // the step's final velocities, in cache
+          } catch (...) {
+            kick_errors[part] = std::current_exception();
+          }
         }
       }
     }
   }
 
+  for (const auto& e : first_errors)
+    if (e) std::rethrow_exception(e);
+  if (stopped) return false;
   for (const auto& e : thread_errors)
     if (e) std::rethrow_exception(e);
   for (const auto& e : kick_errors)
@@ -1034,6 +1061,7 @@ void Simulation::compute_forces(bool update_history, const Integrator* kick) {
     want_interactions_ = false;
   }
   forces_valid_ = true;
+  return true;
 }
 
 void Simulation::evaluate_forces() {
@@ -1084,19 +1112,25 @@ void Simulation::step() {
     walls_.advance(dt_);
     update_neighbors(resort_due, nlist_.needs_rebuild(p_));
     compute_forces(true);  // the step's end: history advanced once, records if asked
+  } else if (integrator.particle_local() && !resort_due) {
+    // The first half step, the skin test and the forces with the second half kick in
+    // one parallel pass; where a particle moved beyond half the skin, the pass stops
+    // before the pairs and the forces follow the rebuild.
+    walls_.advance(dt_);
+    if (!compute_forces(true, &integrator, true)) {
+      update_neighbors(false, true);
+      compute_forces(true, &integrator);
+    }
   } else if (integrator.particle_local()) {
-    // One parallel pass for the first half step and the skin test of each thread's
-    // particles; the second half kick is part of the force pass.
+    // A re-sort is due: the first half step in one parallel pass, the re-sort, then
+    // the forces with the second half kick.
     std::vector<std::exception_ptr> errors(threads_);
-    int moved = 0;
-#pragma omp parallel num_threads(threads_) reduction(| : moved)
+#pragma omp parallel num_threads(threads_)
     {
       const int tid = thread_index(), team = team_size();
       for (int part = tid; part < threads_; part += team) {
-        const size_t lo = force_split_[part], hi = force_split_[part + 1];  // as the force pass's kick
         try {
-          integrator.first_half(p_, dt_, lo, hi);
-          if (!resort_due) moved |= nlist_.moved_beyond_skin(p_, lo, hi) ? 1 : 0;
+          integrator.first_half(p_, dt_, force_split_[part], force_split_[part + 1]);  // as the force pass's kick
         } catch (...) {
           errors[part] = std::current_exception();
         }
@@ -1105,7 +1139,7 @@ void Simulation::step() {
     for (const auto& e : errors)
       if (e) std::rethrow_exception(e);
     walls_.advance(dt_);
-    update_neighbors(resort_due, moved != 0);
+    update_neighbors(true, false);
     compute_forces(true, &integrator);
   } else {
     integrator.first_half(p_, dt_);

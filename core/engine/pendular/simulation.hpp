@@ -190,7 +190,10 @@ class Simulation {
   // update_history: advance the tangential springs (a real step) or work on copies.
   // kick: a particle_local() integrator whose second half step each thread applies to
   // its own particles right after their forces are summed (null: none).
-  void compute_forces(bool update_history, const Integrator* kick = nullptr);
+  // first_half: also the first half step of `kick` and the skin test before the pairs;
+  // returns false, having computed no forces, where a particle moved beyond half the
+  // skin (the caller rebuilds the list and calls again without it).
+  bool compute_forces(bool update_history, const Integrator* kick = nullptr, bool first_half = false);
   void compute_pair_constants(size_t entry, int i, int j);
   // Entry e's bridge pair and its rupture distance (the two arrays kept together).
   void compute_bridge_pair(size_t e, int i, int j);
