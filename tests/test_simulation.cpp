@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <random>
 
 #include "pendular/error.hpp"
@@ -109,7 +111,15 @@ TEST(Simulation, RunsAreIdenticalForAFixedThreadCount) {
   s.options.threads = 1;
   auto c = make_simulation(cloud(125, 2.02 * R, 7, 0.3), s);
   c->run(2000);
-  for (size_t i = 0; i < 125; ++i) EXPECT_NEAR(a->particles().position.x[i], c->particles().position.x[i], 1e-6 * R);
+  // By id: the engine orders its particles as it likes (at two threads each part's
+  // ghosts first), one thread and two need not agree on it.
+  std::map<std::int64_t, size_t> in_c;
+  for (size_t k = 0; k < 125; ++k) in_c[c->particles().id[k]] = k;
+  for (size_t i = 0; i < 125; ++i) {
+    const auto it = in_c.find(a->particles().id[i]);
+    ASSERT_NE(it, in_c.end());
+    EXPECT_NEAR(a->particles().position.x[i], c->particles().position.x[it->second], 1e-6 * R);
+  }
 }
 
 TEST(Simulation, WetSpheresComeToRestAtTheHertzCapillaryEquilibrium) {

@@ -136,6 +136,7 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
   }
   rebuild_neighbors();
   balance_threads();
+  if (resort_interval_ > 0) gather_ghosts();  // as every re-sort does (no re-sort: the order stays the scene's)
 }
 
 void Simulation::compute_wall_constants() {
@@ -305,11 +306,39 @@ void Simulation::update_part_ghosts() {
 
 void Simulation::resort_particles() {
   ++resorts_;
+  apply_particle_order(spatial_order(p_));
+}
+
+bool Simulation::gather_ghosts() {
+  // Each part's rows with the ghosts of earlier parts first (in their order), then the
+  // rest: the particles another core reads each step then share a few cache lines at
+  // the front of the rows (on dense10k at two threads ~110 lines per array in place of
+  // several hundred), and their moves to and from that core cost as many. The split
+  // stays: every pair keeps the part of its lower index, so the parts keep their pairs
+  // and their ghosts.
+  if (threads_ < 2) return false;
   const size_t n = p_.size();
-  const std::vector<size_t> order = spatial_order(p_);
+  std::vector<unsigned char> ghost(n, 0);
+  for (const auto& g : part_ghosts_)
+    for (const int j : g) ghost[j] = 1;
+  std::vector<size_t> order;
+  order.reserve(n);
+  for (int t = 0; t < threads_; ++t) {
+    for (size_t i = force_split_[t]; i < force_split_[t + 1]; ++i)
+      if (ghost[i]) order.push_back(i);
+    for (size_t i = force_split_[t]; i < force_split_[t + 1]; ++i)
+      if (!ghost[i]) order.push_back(i);
+  }
+  if (!apply_particle_order(order)) return false;
+  rebuild_neighbors();
+  return true;
+}
+
+bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
+  const size_t n = p_.size();
   bool same = true;
   for (size_t k = 0; k < n && same; ++k) same = order[k] == k;
-  if (same) return;
+  if (same) return false;
   std::vector<int> new_index(n);
   for (size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<int>(k);
   p_.permute(order);
@@ -360,6 +389,7 @@ void Simulation::resort_particles() {
   touching_.swap(touch);
   bridge_pairs_.swap(bp);
   bridge_rupture_.swap(br);
+  return true;
 }
 
 void Simulation::set_material(const Material& m) {
@@ -1162,6 +1192,7 @@ void Simulation::update_neighbors(bool resort, bool moved) {
     resort_particles();
     rebuild_neighbors();
     balance_threads();
+    gather_ghosts();
   } else if (moved) {
     rebuild_neighbors();
   }

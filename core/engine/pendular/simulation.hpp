@@ -179,6 +179,14 @@ class Simulation {
   // Re-orders the particles along the space-filling curve, with every per-particle and
   // per-pair state, and renumbers the neighbour list to match (rebuild_neighbors next).
   void resort_particles();
+  // The particles in `order` (order[k]: the old index of the new k-th), with every
+  // per-particle and per-pair state; false where it is the present one. The neighbour
+  // list is renumbered, not rebuilt.
+  bool apply_particle_order(const std::vector<size_t>& order);
+  // At two threads and more, after a split: each part's rows with the earlier parts'
+  // ghosts first (fewer cache lines cross between cores each step); rebuilds the
+  // list. False where the order was already so.
+  bool gather_ghosts();
   // The neighbour list for the step's new positions: re-sorted and rebuilt when a
   // re-sort is due, rebuilt when a particle moved beyond half the skin.
   void update_neighbors(bool resort, bool moved);
