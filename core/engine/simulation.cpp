@@ -1012,7 +1012,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       // Deterministic reduction: each particle sums the part buffers in part order; then
       // (a particle_local integrator) the second half kick of the same particles, while
       // their forces are in cache.
-  #pragma omp barrier
+#pragma omp barrier
       bool failed = false;
       for (const auto& e : thread_errors) failed = failed || e;
       for (part = tid; part < threads_; part += team) {
