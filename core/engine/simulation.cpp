@@ -221,14 +221,16 @@ void Simulation::balance_threads() {
   // Each thread's share of the force loop: equal estimated costs, so that no thread
   // waits long at the barrier. In units of one entry's distance test: a row's own cost
   // (its wall tests, its kicks) 4, a touching pair (the contact law, the scatter) 8
-  // more, and each particle of the range a part's pairs reach 2 (the scatter's writes
+  // more, and each particle of the range a part's pairs reach 1 (the scatter's writes
   // spread over it, and the particles beyond the part's rows are read from the other
   // core's cache). Measured on dense10k at two threads: 4 when the whole range was
   // zeroed and summed (a part whose range was 9,368 particles against 5,308 took 460 us
-  // against 410 for equal row costs); with the ghosts only (update_part_ghosts), 2 gives
-  // 1.71e7 particle-steps/s, 4 1.67e7, 1 1.69e7, 0 1.6e7. The weights are the state's,
-  // not timings, so that the split, and with it the results, stay reproducible.
-  constexpr std::int64_t kRowCost = 4, kContactCost = 8, kRangeCost = 2;
+  // against 410 for equal row costs); with the ghosts only (update_part_ghosts), 2
+  // (1.71e7 particle-steps/s against 1.67e7 for 4, 1.6e7 for 0); with the ghosts
+  // gathered at the front of the rows (gather_ghosts), 1: per step the two threads'
+  // pairs take 382 and 387 us (0: 397 / 370, 2: 363 / 401). The weights are the
+  // state's, not timings, so that the split, and with it the results, stay reproducible.
+  constexpr std::int64_t kRowCost = 4, kContactCost = 8, kRangeCost = 1;
   const size_t np = p_.size();
   std::vector<std::int64_t> cost(np + 1, 0);
   for (size_t i = 0; i < np; ++i) {
