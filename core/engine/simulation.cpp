@@ -63,7 +63,8 @@ struct PairChunk {
   // Per bridge without a contact.
   int oi[kChunk], oj[kChunk];
   double on[3][kChunk], ogap[kChunk];
-  // Per bridge: contact c's at c, bridge without a contact o's at kChunk + o.
+  // Per bridge: contact c's force at c, bridge without a contact o's (with its pair
+  // record and gap) at kChunk + o.
   const BridgePair* pairs[2 * kChunk];
   double bgap[2 * kChunk], bforce[2 * kChunk + 1];
 
@@ -157,6 +158,14 @@ void Simulation::compute_pair_constants(size_t e, int i, int j) {
 void Simulation::compute_bridge_pair(size_t e, int i, int j) {
   bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[j]);
   bridge_rupture_[e] = bridge_pairs_[e].rupture_distance;
+  // In contact (D < 0) a bridge model evaluates the bridge at D = 0 (BridgeModel::
+  // evaluate): the force is the pair's, the same at every step of the contact, made
+  // here once, through the step's own batch call (so with its bits).
+  const BridgePair* pp = &bridge_pairs_[e];
+  const double zero = 0.0;
+  double f = 0.0;
+  if (!models_.bridge->vector_force_batch(&pp, &zero, &f, 1, simd_)) models_.bridge->force_batch(&pp, &zero, &f, 1);
+  bridge_contact_force_[e] = f;
 }
 
 void Simulation::rebuild_neighbors() {
@@ -168,10 +177,11 @@ void Simulation::rebuild_neighbors() {
   std::vector<double> hist(n * h, 0.0);
   std::vector<Touch> touch(n, Touch::apart);
   std::vector<BridgePair> bp(wet_ ? n : 0);
-  std::vector<double> br(wet_ ? n : 0, 0.0);
+  std::vector<double> br(wet_ ? n : 0, 0.0), bf(wet_ ? n : 0, 0.0);
   std::swap(cc, contact_constants_);
   std::swap(bp, bridge_pairs_);
   std::swap(br, bridge_rupture_);
+  std::swap(bf, bridge_contact_force_);
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
   entry_row_.resize(n);
@@ -184,6 +194,7 @@ void Simulation::rebuild_neighbors() {
         if (wet_) {
           bridge_pairs_[e] = bp[o];
           bridge_rupture_[e] = br[o];
+          bridge_contact_force_[e] = bf[o];
         }
         for (int k = 0; k < h; ++k) hist[e * h + k] = history_[o * h + k];
         touch[e] = touching_[o];
@@ -368,7 +379,7 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   std::vector<double> cc(m * cs), hist(m * h);
   std::vector<Touch> touch(m);
   std::vector<BridgePair> bp(bridge_pairs_.empty() ? 0 : m);
-  std::vector<double> br(bridge_rupture_.empty() ? 0 : m);
+  std::vector<double> br(bridge_rupture_.empty() ? 0 : m), bf(bridge_contact_force_.empty() ? 0 : m);
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
   for (size_t i = 0; i < n; ++i) {
@@ -384,6 +395,7 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
       touch[ue] = touching_[o];
       if (!bp.empty()) bp[ue] = bridge_pairs_[o];
       if (!br.empty()) br[ue] = bridge_rupture_[o];
+      if (!bf.empty()) bf[ue] = bridge_contact_force_[o];
     }
   }
   contact_constants_.swap(cc);
@@ -391,6 +403,7 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   touching_.swap(touch);
   bridge_pairs_.swap(bp);
   bridge_rupture_.swap(br);
+  bridge_contact_force_.swap(bf);
   return true;
 }
 
@@ -461,6 +474,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
   const int* entry_row = entry_row_.data();
   const BridgePair* bridge_pairs = bridge_pairs_.data();
   const double* bridge_rupture = bridge_rupture_.data();
+  const double* bridge_contact_force = bridge_contact_force_.data();
   double* history = history_.data();
   Touch* touching = touching_.data();
   double* wall_history = wall_history_.data();
@@ -597,13 +611,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           law.compute_batch(b);
         }
         if (bridge) {
-          // The contacts' bridges (a chunk of walls has none), then the others'.
-          auto bridge_forces = [&](int first, int count) {
-            if (count > 0 && !bridge->vector_force_batch(ch.pairs + first, ch.bgap + first, ch.bforce + first, count, simd))
-              bridge->force_batch(ch.pairs + first, ch.bgap + first, ch.bforce + first, count);
-          };
-          bridge_forces(0, ch.walls ? 0 : ch.nc);
-          bridge_forces(kChunk, ch.no);
+          // The bridges without a contact (the contacts' are the pairs' forces at D = 0).
+          if (ch.no > 0 && !bridge->vector_force_batch(ch.pairs + kChunk, ch.bgap + kChunk, ch.bforce + kChunk, ch.no, simd))
+            bridge->force_batch(ch.pairs + kChunk, ch.bgap + kChunk, ch.bforce + kChunk, ch.no);
         }
         // An interaction's record (diagnostic evaluations only).
         auto record = [&](int i, int j, double gap, const double nrm[3], double ai, const double fc[3],
@@ -932,13 +942,11 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 const double inv = 1.0 / dist;
                 const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
                 const bool has_bridge = gap <= bridge_rupture[e];
-                const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
-                __builtin_prefetch(record);
-                if (prefetch_second_line) __builtin_prefetch(record + 64);
                 stage_contact(nc, e, si[q], neighbors[e], gap, nrm, true);
+                // In contact the bridge's force is the pair's force at D = 0: no
+                // evaluation, no record to fetch.
                 ch.bridge[nc] = has_bridge ? nc : kNone;
-                ch.pairs[nc] = bridge_pairs + e;
-                ch.bgap[nc] = gap;
+                ch.bforce[nc] = bridge_contact_force[e];
                 ncb += has_bridge;
                 ++nc;
               }

@@ -252,6 +252,8 @@ class Simulation {
   // Each entry's rupture distance apart from its BridgePair: the pair loop tests every
   // entry's reach, and a BridgePair (with its per-pair series) is several cache lines.
   std::vector<double> bridge_rupture_;
+  // Each entry's bridge force in contact: the force at D = 0 (made with the pair).
+  std::vector<double> bridge_contact_force_;
   // Frictional walls only: tangential history per particle and wall.
   double wall_friction_ = 0.0;
   std::vector<double> wall_constants_;  // constants_size_ per particle (one set for all six walls)
