@@ -74,7 +74,9 @@ class BridgeModel : public Plugin {
   // bridge for them.
   virtual BridgePair pair(double r1, double r2) const = 0;
 
-  // The bridge at gap D (D < 0 is evaluated at D = 0). Beyond the rupture distance
+  // The bridge at gap D (D < 0 is evaluated at D = 0: the engine relies on it, and
+  // evaluates a pair's force in contact once, when the pair is made, not at every
+  // step of the contact). Beyond the rupture distance
   // the state has exists = false and force 0. Throws BridgeError when the model has
   // no answer for these inputs.
   virtual BridgeState evaluate(const BridgePair& pair, double gap) const = 0;
