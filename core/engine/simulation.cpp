@@ -26,6 +26,13 @@ inline void even_range(size_t n, int parts, int t, size_t& b, size_t& e) {
   e = n * static_cast<size_t>(t + 1) / static_cast<size_t>(parts);
 }
 
+// out[k]: the bridge force of pair k at gap k, in vector registers where the model has
+// a kernel and `simd` allows it, else by its scalar batch.
+inline void bridge_forces(const BridgeModel& model, const BridgePair* const* pairs, const double* gaps, double* out,
+                          int count, SimdMode simd) {
+  if (count > 0 && !model.vector_force_batch(pairs, gaps, out, count, simd)) model.force_batch(pairs, gaps, out, count);
+}
+
 #ifdef _OPENMP
 inline int thread_index() { return omp_get_thread_num(); }
 inline int team_size() { return omp_get_num_threads(); }
@@ -44,9 +51,10 @@ constexpr int kChunk = 64;
 // in two lists: the contacts (particle pairs and particle-wall pairs, j < 0: wall
 // -1 - j), each with its normal, arms and relative velocity, the contact law's batch;
 // and the bridges without a contact, which need only their normal (a bridge's force
-// lies along the line of centres: no torque, no relative velocity). The bridges of
-// both lists are the bridge model's batch. A contact without a bridge points at slot
-// kNone of the bridge forces, which holds a zero: the scatter adds it without a jump.
+// lies along the line of centres: no torque, no relative velocity). The bridges without
+// a contact are the bridge model's batch; a contact's bridge force is its pair's, made
+// once. A contact without a bridge points at slot kNone of the bridge forces, which
+// holds a zero: the scatter adds it without a jump.
 constexpr int kNone = 2 * kChunk;
 // Per-contact arrays that the scatter's kernel reads and writes a whole register at a time.
 constexpr int kPadded = kChunk + contact_scatter_padding;
@@ -60,13 +68,12 @@ struct PairChunk {
   double* history[kChunk];
   // The scatter's per-contact sums (ContactScatterBatch).
   double force[3][kPadded], torque_i[3][kPadded], torque_j[3][kPadded];
-  // Per bridge without a contact.
+  // Per bridge without a contact (its pair record for the bridge batch).
   int oi[kChunk], oj[kChunk];
   double on[3][kChunk], ogap[kChunk];
-  // Per bridge: contact c's force at c, bridge without a contact o's (with its pair
-  // record and gap) at kChunk + o.
-  const BridgePair* pairs[2 * kChunk];
-  double bgap[2 * kChunk], bforce[2 * kChunk + 1];
+  const BridgePair* pairs[kChunk];
+  // Bridge forces: contact c's at c, bridge without a contact o's at kChunk + o.
+  double bforce[2 * kChunk + 1];
 
   void clear() {  // empty (after a flush, or a chunk dropped on an error)
     nc = no = ncb = 0;
@@ -163,9 +170,7 @@ void Simulation::compute_bridge_pair(size_t e, int i, int j) {
   // here once, through the step's own batch call (so with its bits).
   const BridgePair* pp = &bridge_pairs_[e];
   const double zero = 0.0;
-  double f = 0.0;
-  if (!models_.bridge->vector_force_batch(&pp, &zero, &f, 1, simd_)) models_.bridge->force_batch(&pp, &zero, &f, 1);
-  bridge_contact_force_[e] = f;
+  bridge_forces(*models_.bridge, &pp, &zero, &bridge_contact_force_[e], 1, simd_);
 }
 
 void Simulation::rebuild_neighbors() {
@@ -612,8 +617,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         }
         if (bridge) {
           // The bridges without a contact (the contacts' are the pairs' forces at D = 0).
-          if (ch.no > 0 && !bridge->vector_force_batch(ch.pairs + kChunk, ch.bgap + kChunk, ch.bforce + kChunk, ch.no, simd))
-            bridge->force_batch(ch.pairs + kChunk, ch.bgap + kChunk, ch.bforce + kChunk, ch.no);
+          bridge_forces(*bridge, ch.pairs, ch.ogap, ch.bforce + kChunk, ch.no, simd);
         }
         // An interaction's record (diagnostic evaluations only).
         auto record = [&](int i, int j, double gap, const double nrm[3], double ai, const double fc[3],
@@ -816,6 +820,25 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             int si[kRowBlock];
             double sdx[kRowBlock], sdy[kRowBlock], sdz[kRowBlock], sd2[kRowBlock], ssum[kRowBlock];
             int ns = 0;
+            // Entry e (row i) into the selection's next slot (kept where ns advances).
+            auto select = [&](std::int64_t e, int i, double dx, double dy, double dz, double d2, double sum_r) {
+              sel[ns] = e;
+              si[ns] = i;
+              sdx[ns] = dx;
+              sdy[ns] = dy;
+              sdz[ns] = dz;
+              sd2[ns] = d2;
+              ssum[ns] = sum_r;
+            };
+            // The selected pair q's gap, and its unit normal from i to j.
+            auto geometry = [&](int q, double nrm[3]) {
+              const double dist = std::sqrt(sd2[q]);
+              const double inv = 1.0 / dist;
+              nrm[0] = sdx[q] * inv;
+              nrm[1] = sdy[q] * inv;
+              nrm[2] = sdz[q] * inv;
+              return dist - ssum[q];
+            };
             if (!bridge) {
               // Dry: in reach is in contact, up to rounding (decided below, from the gap).
               for (int q = 0; q < m; ++q) {
@@ -825,13 +848,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 const double d2 = dx * dx + dy * dy + dz * dz;
                 const double sum_r = rad[i] + rad[j];
                 const bool in_reach = d2 < sum_r * sum_r;
-                sel[ns] = e;
-                si[ns] = i;
-                sdx[ns] = dx;
-                sdy[ns] = dy;
-                sdz[ns] = dz;
-                sd2[ns] = d2;
-                ssum[ns] = sum_r;
+                select(e, i, dx, dy, dz, d2, sum_r);
                 ns += in_reach;
                 // Out of reach: no contact now (a pair in reach is set below).
                 if (update_history)  // as a bitwise and: a select here compiles to a jump per entry
@@ -840,10 +857,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               for (int q = 0; q < ns; ++q) {
                 const std::int64_t e = sel[q];
                 const int j = neighbors[e];
-                const double dist = std::sqrt(sd2[q]);
-                const double gap = dist - ssum[q];
-                const double inv = 1.0 / dist;
-                const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
+                double nrm[3];
+                const double gap = geometry(q, nrm);
                 const bool contact = gap < 0.0;  // not: in reach by rounding only
                 // The next contact slot is filled whether or not the pair touches, and
                 // only a contact claims it: no jump on the outcome.
@@ -877,13 +892,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               bool touch = d2 < s2;
               if (__builtin_expect(std::fabs(d2 - s2) <= 0x1p-40 * s2, 0)) touch = std::sqrt(d2) - sum_r < 0.0;
               const bool contact = touch && in_reach;
-              sel[ns] = e;
-              si[ns] = i;
-              sdx[ns] = dx;
-              sdy[ns] = dy;
-              sdz[ns] = dz;
-              sd2[ns] = d2;
-              ssum[ns] = sum_r;
+              select(e, i, dx, dy, dz, d2, sum_r);
               cq[ncq] = ns;
               oq[noq] = ns;
               ncq += contact;
@@ -907,9 +916,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               while (ko < noq && oq[ko] < limit) {
                 const int q = oq[ko++];
                 const std::int64_t e = sel[q];
-                const double dist = std::sqrt(sd2[q]);
-                const double gap = dist - ssum[q];
-                const double inv = 1.0 / dist;
+                double nrm[3];
+                const double gap = geometry(q, nrm);
                 const bool has_bridge = gap <= bridge_rupture[e];  // not: in reach by rounding only
                 // The bridge's pair record (with its per-pair series) is read when the
                 // chunk is flushed, up to a chunk later: fetch the lines the model reads
@@ -919,12 +927,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 if (prefetch_second_line) __builtin_prefetch(record + 64);
                 ch.oi[no] = si[q];
                 ch.oj[no] = neighbors[e];
-                ch.on[0][no] = sdx[q] * inv;
-                ch.on[1][no] = sdy[q] * inv;
-                ch.on[2][no] = sdz[q] * inv;
+                for (int a = 0; a < 3; ++a) ch.on[a][no] = nrm[a];
                 ch.ogap[no] = gap;
-                ch.pairs[kChunk + no] = bridge_pairs + e;
-                ch.bgap[kChunk + no] = gap;
+                ch.pairs[no] = bridge_pairs + e;
                 no += has_bridge;
                 if (no == kChunk) {
                   limit = q;
@@ -937,10 +942,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               while (kc < ncq && cq[kc] <= limit) {
                 const int q = cq[kc++];
                 const std::int64_t e = sel[q];
-                const double dist = std::sqrt(sd2[q]);
-                const double gap = dist - ssum[q];
-                const double inv = 1.0 / dist;
-                const double nrm[3] = {sdx[q] * inv, sdy[q] * inv, sdz[q] * inv};
+                double nrm[3];
+                const double gap = geometry(q, nrm);
                 const bool has_bridge = gap <= bridge_rupture[e];
                 stage_contact(nc, e, si[q], neighbors[e], gap, nrm, true);
                 // In contact the bridge's force is the pair's force at D = 0: no
