@@ -70,6 +70,7 @@ target_link_libraries(pendular
 # The vector kernels give the scalar loops' bits: no contraction into fused multiply-adds
 # where an instruction set has them.
 set_source_files_properties(engine/contact_scatter.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(engine/simulation.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 set_target_properties(pendular PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 if(MPI_C_FOUND)
   target_link_libraries(pendular PRIVATE MPI::MPI_C)

@@ -178,11 +178,20 @@ void Simulation::rebuild_neighbors() {
   const size_t n = nlist_.entries();
   const int h = history_size_;
   const int cs = constants_size_;
-  std::vector<double> cc(n * cs);
-  std::vector<double> hist(n * h, 0.0);
-  std::vector<Touch> touch(n, Touch::apart);
-  std::vector<BridgePair> bp(wet_ ? n : 0);
-  std::vector<double> br(wet_ ? n : 0, 0.0), bf(wet_ ? n : 0, 0.0);
+  // The new arrays in the spare storage (every entry is written below), the old ones
+  // then kept there.
+  std::vector<double>& cc = spare_.constants;
+  std::vector<double>& hist = spare_.history;
+  std::vector<Touch>& touch = spare_.touching;
+  std::vector<BridgePair>& bp = spare_.bridge_pairs;
+  std::vector<double>& br = spare_.rupture;
+  std::vector<double>& bf = spare_.contact_force;
+  cc.resize(n * cs);
+  hist.resize(n * h);
+  touch.resize(n);
+  bp.resize(wet_ ? n : 0);
+  br.resize(wet_ ? n : 0);
+  bf.resize(wet_ ? n : 0);
   std::swap(cc, contact_constants_);
   std::swap(bp, bridge_pairs_);
   std::swap(br, bridge_rupture_);
@@ -204,12 +213,32 @@ void Simulation::rebuild_neighbors() {
         for (int k = 0; k < h; ++k) hist[e * h + k] = history_[o * h + k];
         touch[e] = touching_[o];
       } else {
+        for (int k = 0; k < h; ++k) hist[e * h + k] = 0.0;
+        touch[e] = Touch::apart;
+        if (wet_) {  // (made by compute_pair_constants while bridges act)
+          bridge_pairs_[e] = BridgePair{};
+          bridge_rupture_[e] = 0.0;
+          bridge_contact_force_[e] = 0.0;
+        }
         compute_pair_constants(e, static_cast<int>(i), nb[e]);
       }
     }
   }
-  history_ = std::move(hist);
-  touching_ = std::move(touch);
+  std::swap(hist, history_);
+  std::swap(touch, touching_);
+  // The spare storage made as large as the live arrays, with room to grow, and written
+  // once (its pages mapped), so that the next rebuilds and re-sorts allocate nothing.
+  auto room = [](auto& spare, size_t live) {
+    if (spare.capacity() >= live) return;
+    spare.reserve(live + live / 4);
+    spare.resize(live);
+  };
+  room(cc, contact_constants_.size());
+  room(hist, history_.size());
+  room(touch, touching_.size());
+  room(bp, bridge_pairs_.size());
+  room(br, bridge_rupture_.size());
+  room(bf, bridge_contact_force_.size());
   compute_wall_constants();
   update_part_ghosts();
   build_near_wall_list();
@@ -233,20 +262,17 @@ void Simulation::build_near_wall_list() {
 
 void Simulation::balance_threads() {
   const auto& off = nlist_.offsets();
-  const auto& nb = nlist_.neighbors();
   // Each thread's share of the force loop: equal estimated costs, so that no thread
   // waits long at the barrier. In units of one entry's distance test: a row's own cost
-  // (its wall tests, its kicks) 4, a touching pair (the contact law, the scatter) 8
-  // more, and each particle of the range a part's pairs reach 1 (the scatter's writes
-  // spread over it, and the particles beyond the part's rows are read from the other
-  // core's cache). Measured on dense10k at two threads: 4 when the whole range was
-  // zeroed and summed (a part whose range was 9,368 particles against 5,308 took 460 us
-  // against 410 for equal row costs); with the ghosts only (update_part_ghosts), 2
-  // (1.71e7 particle-steps/s against 1.67e7 for 4, 1.6e7 for 0); with the ghosts
-  // gathered at the front of the rows (gather_ghosts), 1: per step the two threads'
-  // pairs take 382 and 387 us (0: 397 / 370, 2: 363 / 401). The weights are the
-  // state's, not timings, so that the split, and with it the results, stay reproducible.
-  constexpr std::int64_t kRowCost = 4, kContactCost = 8, kRangeCost = 1;
+  // (its wall tests) 4, a touching pair (the contact law, the scatter) 8 more. Measured
+  // on dense10k at two threads, per step, the two threads' pairs: with a cost of 1 per
+  // particle a part's pairs reach (its rows and its ghosts), 382 and 387 us while the
+  // parts also summed and kicked their own rows; once the ghosts' sums and kicks moved
+  // to the core whose pairs read them most (particle_split_), the first part's pairs
+  // took 347 us against 369, and without that cost 355 against 357 (2.35e7
+  // particle-steps/s against 2.31e7). The weights are the state's, not timings, so
+  // that the split, and with it the results, stay reproducible.
+  constexpr std::int64_t kRowCost = 4, kContactCost = 8;
   const size_t np = p_.size();
   std::vector<std::int64_t> cost(np + 1, 0);
   for (size_t i = 0; i < np; ++i) {
@@ -261,13 +287,9 @@ void Simulation::balance_threads() {
     split[0] = 0;
     size_t b = 0;
     for (int t = 0; t < threads_ && b < np; ++t) {
-      size_t e = b, reach = b;
+      size_t e = b;
       while (e < np) {
-        const size_t row_reach = off[e + 1] > off[e] ? static_cast<size_t>(nb[off[e + 1] - 1]) + 1 : 0;
-        const size_t r = std::max({reach, e + 1, row_reach});
-        const std::int64_t c = cost[e + 1] - cost[b] + kRangeCost * static_cast<std::int64_t>(r - b);
-        if (c > bound && e > b) break;  // a part holds one row at least
-        reach = r;
+        if (cost[e + 1] - cost[b] > bound && e > b) break;  // a part holds one row at least
         ++e;
       }
       split[t + 1] = e;
@@ -277,7 +299,7 @@ void Simulation::balance_threads() {
   };
   // The least bound that `threads_` parts meet: bisection (the parts' costs grow with
   // their rows).
-  std::int64_t lo = 0, hi = cost[np] + kRangeCost * static_cast<std::int64_t>(np);
+  std::int64_t lo = 0, hi = cost[np];
   std::vector<size_t> split;
   while (lo < hi) {
     const std::int64_t mid = lo + (hi - lo) / 2;
@@ -319,6 +341,18 @@ void Simulation::update_part_ghosts() {
       if (static_cast<size_t>(nb[e]) >= end) seen[nb[e]] = 1;
     for (size_t j = end; j < p_.size(); ++j)
       if (seen[j]) part_ghosts_[t].push_back(static_cast<int>(j));
+  }
+  particle_split_ = force_split_;
+  for (int t = 1; t < threads_; ++t) {
+    const size_t b = force_split_[t], next = force_split_[t + 1];
+    const size_t even = p_.size() * static_cast<size_t>(t) / static_cast<size_t>(threads_);
+    // As many rows as part t - 1 has ghosts among part t's rows (gather_ghosts puts
+    // them first; the rebuilds between re-sorts change a few).
+    const std::vector<int>& g = part_ghosts_[t - 1];
+    const size_t ghosts = static_cast<size_t>(std::lower_bound(g.begin(), g.end(), static_cast<int>(next)) -
+                                              std::lower_bound(g.begin(), g.end(), static_cast<int>(b)));
+    if (even > b) particle_split_[t] = std::min(even, b + ghosts);
+    particle_split_[t] = std::max(particle_split_[t], particle_split_[t - 1]);
   }
 }
 
@@ -381,10 +415,20 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   const NeighborList::Renumbering r = nlist_.renumber(new_index);
   const size_t m = r.from.size();
   const size_t cs = static_cast<size_t>(constants_size_);
-  std::vector<double> cc(m * cs), hist(m * h);
-  std::vector<Touch> touch(m);
-  std::vector<BridgePair> bp(bridge_pairs_.empty() ? 0 : m);
-  std::vector<double> br(bridge_rupture_.empty() ? 0 : m), bf(bridge_contact_force_.empty() ? 0 : m);
+  // The new arrays in the spare storage (every entry is written), the old ones then
+  // kept there.
+  std::vector<double>& cc = spare_.constants;
+  std::vector<double>& hist = spare_.history;
+  std::vector<Touch>& touch = spare_.touching;
+  std::vector<BridgePair>& bp = spare_.bridge_pairs;
+  std::vector<double>& br = spare_.rupture;
+  std::vector<double>& bf = spare_.contact_force;
+  cc.resize(m * cs);
+  hist.resize(m * h);
+  touch.resize(m);
+  bp.resize(bridge_pairs_.empty() ? 0 : m);
+  br.resize(bridge_rupture_.empty() ? 0 : m);
+  bf.resize(bridge_contact_force_.empty() ? 0 : m);
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
   for (size_t i = 0; i < n; ++i) {
@@ -522,6 +566,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
 #pragma omp parallel num_threads(threads_)
   {
     const int tid = thread_index(), team = team_size();
+    // The region's own copy: the parameter is shared with the team through a pointer,
+    // and the reach passes reloaded it after every flag they store.
+    const bool keep_history = update_history;
     // The first half of the step (a particle_local integrator: the caller's step)
     // over each part's rows, and the skin test; a particle beyond half the skin stops
     // the pass before the pairs (all threads alike), for the caller to rebuild the
@@ -530,8 +577,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     if (first_half) {
       for (int q = tid; q < threads_; q += team) {
         try {
-          kick->first_half(p_, dt, force_split_[q], force_split_[q + 1]);
-          part_moved[q] = nlist_.moved_beyond_skin(p_, force_split_[q], force_split_[q + 1]) ? 1 : 0;
+          kick->first_half(p_, dt, particle_split_[q], particle_split_[q + 1]);
+          part_moved[q] = nlist_.moved_beyond_skin(p_, particle_split_[q], particle_split_[q + 1]) ? 1 : 0;
         } catch (...) {
           first_errors[q] = std::current_exception();
         }
@@ -851,7 +898,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 select(e, i, dx, dy, dz, d2, sum_r);
                 ns += in_reach;
                 // Out of reach: no contact now (a pair in reach is set below).
-                if (update_history)  // as a bitwise and: a select here compiles to a jump per entry
+                if (keep_history)  // as a bitwise and: a select here compiles to a jump per entry
                   touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(in_reach));
               }
               for (int q = 0; q < ns; ++q) {
@@ -900,7 +947,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               ns += in_reach;
               // Not a contact now: apart (a contact's flag is set by its pass, which
               // reads the old one first).
-              if (update_history)
+              if (keep_history)
                 touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(contact));
             }
             // The passes fill the chunk in the order of the pairs: the chunk is flushed
@@ -1028,44 +1075,51 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
 #pragma omp barrier
       bool failed = false;
       for (const auto& e : thread_errors) failed = failed || e;
-      for (part = tid; part < threads_; part += team) {
-        // The part's own rows: their sums are in this core's cache, and so are the
-        // positions and velocities its pairs read most (kicked here).
-        const size_t lo = force_split_[part], hi = force_split_[part + 1];
-        // Where each earlier part's ghosts enter these rows (the later parts' pairs never
-        // reach a lower index).
-        std::vector<const int*> ghost(static_cast<size_t>(part)), ghost_end(static_cast<size_t>(part));
-        for (int t = 0; t < part; ++t) {
-          const auto& g = part_ghosts_[t];
-          ghost[t] = std::lower_bound(g.data(), g.data() + g.size(), static_cast<int>(lo));
-          ghost_end[t] = g.data() + g.size();
-        }
-        for (size_t ii = lo; ii < hi; ++ii) {
-          // In part order, the parts whose pairs reached ii (a part adds nothing else:
-          // leaving out its zeros changes no sum).
-          double s[kBuf] = {0, 0, 0, 0, 0, 0};
+      std::vector<const int*> ghost(static_cast<size_t>(threads_)), ghost_end(static_cast<size_t>(threads_));
+      for (int q = tid; q < threads_; q += team) {
+        // The thread's particles (particle_split_): the force parts' rows among them,
+        // each summed as its part sums it.
+        const size_t plo = particle_split_[q], phi = particle_split_[q + 1];
+        for (part = 0; part < threads_; ++part) {
+          // The part's own rows: their sums are in this core's cache, and so are the
+          // positions and velocities its pairs read most (kicked here).
+          const size_t lo = std::max(force_split_[part], plo), hi = std::min(force_split_[part + 1], phi);
+          if (lo >= hi) continue;
+          // Where each earlier part's ghosts enter these rows (the later parts' pairs
+          // never reach a lower index).
           for (int t = 0; t < part; ++t) {
-            if (ghost[t] == ghost_end[t] || static_cast<size_t>(*ghost[t]) != ii) continue;
-            ++ghost[t];
-            const double* b = buffers_[t].data() + ii * kBuf;
-            for (int c = 0; c < kBuf; ++c) s[c] += b[c];
+            const auto& g = part_ghosts_[t];
+            ghost[t] = std::lower_bound(g.data(), g.data() + g.size(), static_cast<int>(lo));
+            ghost_end[t] = g.data() + g.size();
           }
-          const double* own = buffers_[part].data() + ii * kBuf;
-          for (int c = 0; c < kBuf; ++c) s[c] += own[c];
-          const double m = p_.mass[ii];
-          p_.force.x[ii] = s[0] + m * gravity_[0];
-          p_.force.y[ii] = s[1] + m * gravity_[1];
-          p_.force.z[ii] = s[2] + m * gravity_[2];
-          p_.torque.x[ii] = s[3];
-          p_.torque.y[ii] = s[4];
-          p_.torque.z[ii] = s[5];
+          for (size_t ii = lo; ii < hi; ++ii) {
+            // In part order, the parts whose pairs reached ii (a part adds nothing else:
+            // leaving out its zeros changes no sum).
+            double s[kBuf] = {0, 0, 0, 0, 0, 0};
+            for (int t = 0; t < part; ++t) {
+              if (ghost[t] == ghost_end[t] || static_cast<size_t>(*ghost[t]) != ii) continue;
+              ++ghost[t];
+              const double* b = buffers_[t].data() + ii * kBuf;
+              for (int c = 0; c < kBuf; ++c) s[c] += b[c];
+            }
+            const double* own = buffers_[part].data() + ii * kBuf;
+            for (int c = 0; c < kBuf; ++c) s[c] += own[c];
+            const double m = p_.mass[ii];
+            p_.force.x[ii] = s[0] + m * gravity_[0];
+            p_.force.y[ii] = s[1] + m * gravity_[1];
+            p_.force.z[ii] = s[2] + m * gravity_[2];
+            p_.torque.x[ii] = s[3];
+            p_.torque.y[ii] = s[4];
+            p_.torque.z[ii] = s[5];
+          }
         }
+        const size_t lo = plo, hi = phi;
         if (kick && !failed) {
           try {
             kick->second_half(p_, dt, lo, hi);
-            if (sums) part_sums[part] = sum_particles(lo, hi);  // the step's final velocities, in cache
+            if (sums) part_sums[q] = sum_particles(lo, hi);  // the step's final velocities, in cache
           } catch (...) {
-            kick_errors[part] = std::current_exception();
+            kick_errors[q] = std::current_exception();
           }
         }
       }
@@ -1173,7 +1227,7 @@ void Simulation::step() {
       const int tid = thread_index(), team = team_size();
       for (int part = tid; part < threads_; part += team) {
         try {
-          integrator.first_half(p_, dt_, force_split_[part], force_split_[part + 1]);  // as the force pass's kick
+          integrator.first_half(p_, dt_, particle_split_[part], particle_split_[part + 1]);  // as the force pass's kick
         } catch (...) {
           errors[part] = std::current_exception();
         }

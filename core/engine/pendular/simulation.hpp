@@ -230,6 +230,13 @@ class Simulation {
   // its buffer only its rows and these are zeroed and summed, so that another core
   // reads (and this one then takes back) only the cache lines that carry a force.
   std::vector<std::vector<int>> part_ghosts_;
+  // The per-particle phases' share of each thread (the first half step, the skin test,
+  // the force sums and the second half kick): the force split, with each boundary moved
+  // up into the run of the earlier part's ghosts at the front of the later part's rows,
+  // as far as equal particle counts ask (the rows another core's pairs reached cost a
+  // transfer whichever thread sums and kicks them). The sums per particle are the same
+  // whichever thread makes them.
+  std::vector<size_t> particle_split_;
   double min_radius_ = 0.0;
   bool wet_ = false;
   bool bridges_active_ = true;
@@ -254,6 +261,15 @@ class Simulation {
   std::vector<double> bridge_rupture_;
   // Each entry's bridge force in contact: the force at D = 0 (made with the pair).
   std::vector<double> bridge_contact_force_;
+  // The per-entry arrays' previous storage, kept from one neighbour rebuild or re-sort
+  // to the next, which make the new arrays in it and leave the old ones here: no
+  // allocation, no page faults, no zeroing of a wet scene's 192-byte bridge records
+  // (~9 MB for 10,000 particles) at each (measured: 3 % of a wet step).
+  struct EntryArrays {
+    std::vector<double> constants, history, rupture, contact_force;
+    std::vector<Touch> touching;
+    std::vector<BridgePair> bridge_pairs;
+  } spare_;
   // Frictional walls only: tangential history per particle and wall.
   double wall_friction_ = 0.0;
   std::vector<double> wall_constants_;  // constants_size_ per particle (one set for all six walls)
