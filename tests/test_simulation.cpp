@@ -122,6 +122,26 @@ TEST(Simulation, RunsAreIdenticalForAFixedThreadCount) {
   }
 }
 
+TEST(Simulation, AReSortAtTwoThreadsLeavesTheListABuildMakes) {
+  // At two threads a re-sort also gathers each part's ghosts at the front of its rows,
+  // and renumbers the list it just built instead of building it again: the list must
+  // be, entry for entry, the one a build at the same positions makes.
+  SceneSpec s;
+  s.options.time_step = dt_for(s.material, 0.2);
+  s.options.threads = 2;
+  s.options.resort_interval = 40;
+  auto sim = make_simulation(cloud(343, 2.02 * R, 7, 0.3), s);
+  sim->run(81);  // the re-sorts at steps 40 and 80, the last the step's last work
+  ASSERT_EQ(sim->resorts(), 2);
+  ASSERT_EQ(sim->threads(), 2);
+  NeighborList fresh;
+  fresh.configure(sim->neighbor_list().interaction_range(), sim->neighbor_list().skin());
+  fresh.build(sim->particles());
+  EXPECT_EQ(fresh.offsets(), sim->neighbor_list().offsets());
+  EXPECT_EQ(fresh.neighbors(), sim->neighbor_list().neighbors());
+  EXPECT_FALSE(sim->neighbor_list().needs_rebuild(sim->particles()));
+}
+
 TEST(Simulation, WetSpheresComeToRestAtTheHertzCapillaryEquilibrium) {
   SceneSpec s;
   s.bridge = "toroidal";

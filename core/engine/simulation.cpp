@@ -382,7 +382,16 @@ bool Simulation::gather_ghosts() {
       if (!ghost[i]) order.push_back(i);
   }
   if (!apply_particle_order(order)) return false;
-  rebuild_neighbors();
+  // No new build: the renumbered list is the one a build at these positions makes
+  // (the build just before saw the same positions; renumber() sorts the rows as a
+  // build merges them and moves the reference positions with their particles), and
+  // apply_particle_order carried every entry's state. What remains is what hangs on
+  // the particles' indices. (A second build cost a two-thread re-sort half its time.)
+  for (size_t i = 0; i < n; ++i)
+    for (std::int64_t e = nlist_.offsets()[i]; e < nlist_.offsets()[i + 1]; ++e) entry_row_[e] = static_cast<int>(i);
+  compute_wall_constants();
+  update_part_ghosts();
+  build_near_wall_list();
   return true;
 }
 
