@@ -142,6 +142,52 @@ TEST(Simulation, AReSortAtTwoThreadsLeavesTheListABuildMakes) {
   EXPECT_FALSE(sim->neighbor_list().needs_rebuild(sim->particles()));
 }
 
+TEST(Simulation, TwoThreadForceSumsAreTheirPairsThroughReSortsAndSplitChanges) {
+  // The threads' buffers are zeroed in pieces (the reduction zeroes the rows of its own
+  // buffer it reads; a step zeroes the rows another thread read the step before), so a
+  // row left from an earlier split, ghost list or particle order would add a stale sum.
+  // At every step each particle's force must be the sum of its pairs' forces as the
+  // step's interaction records give them, with re-sorts every third step and the split
+  // moved up and down between them (as a restored checkpoint's may be).
+  SceneSpec s;
+  s.options.time_step = dt_for(s.material, 0.2);
+  s.options.threads = 2;
+  s.options.resort_interval = 3;
+  s.options.skin = 0.005 * R;
+  const size_t n = 343;
+  auto sim = make_simulation(cloud(static_cast<int>(n), 1.98 * R, 11, 1.0), s);
+  ASSERT_EQ(sim->threads(), 2);
+  long contacts = 0;
+  for (int k = 0; k < 120; ++k) {
+    if (k % 4 == 2) {
+      ASSERT_TRUE(sim->adopt_force_split({0, k % 8 == 2 ? size_t{110} : size_t{230}, n}));
+    }
+    sim->request_interactions();
+    sim->step();
+    const Particles& p = sim->particles();
+    std::vector<double> f(3 * n, 0.0);
+    for (const Interaction& it : sim->interactions()) {
+      for (int a = 0; a < 3; ++a) {
+        const double fi = it.contact_force[a] + it.capillary_force[a];
+        f[3 * static_cast<size_t>(it.i) + a] += fi;
+        if (it.j >= 0) f[3 * static_cast<size_t>(it.j) + a] -= fi;
+      }
+      contacts += it.contact;
+    }
+    double fmax = 0.0;
+    for (double v : f) fmax = std::max(fmax, std::fabs(v));
+    ASSERT_GT(fmax, 0.0) << "step " << k;
+    for (size_t i = 0; i < n; ++i) {
+      ASSERT_NEAR(p.force.x[i], f[3 * i], 1e-12 * fmax) << "step " << k << " particle " << i;
+      ASSERT_NEAR(p.force.y[i], f[3 * i + 1], 1e-12 * fmax) << "step " << k << " particle " << i;
+      ASSERT_NEAR(p.force.z[i], f[3 * i + 2], 1e-12 * fmax) << "step " << k << " particle " << i;
+    }
+  }
+  EXPECT_GE(sim->resorts(), 39);
+  EXPECT_GT(sim->neighbor_list().builds(), 60);
+  EXPECT_GT(contacts, 120 * 60);
+}
+
 TEST(Simulation, WetSpheresComeToRestAtTheHertzCapillaryEquilibrium) {
   SceneSpec s;
   s.bridge = "toroidal";

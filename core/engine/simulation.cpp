@@ -342,6 +342,10 @@ void Simulation::update_part_ghosts() {
     for (size_t j = end; j < p_.size(); ++j)
       if (seen[j]) part_ghosts_[t].push_back(static_cast<int>(j));
   }
+  // The threads' buffers all zero: each step zeroes only the rows it knows another
+  // thread read last step (the reduction zeroes the rest of its own as it reads them),
+  // and the rows and the ghosts change here.
+  for (auto& b : buffers_) std::fill(b.begin(), b.end(), 0.0);
   particle_split_ = force_split_;
   for (int t = 1; t < threads_; ++t) {
     const size_t b = force_split_[t], next = force_split_[t + 1];
@@ -851,8 +855,12 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       };
 
       for (part = tid; part < threads_; part += team) {
+        // The buffer is zero but for the rows another thread summed last step (the
+        // reduction zeroes the rows of its own buffer as it reads them): the ghosts, and
+        // the leading rows the particle split gives the thread before. Zeroed here, by
+        // the core that writes them next.
         buf = buffers_[part].data();
-        std::fill(buf + force_split_[part] * kBuf, buf + force_split_[part + 1] * kBuf, 0.0);
+        std::fill(buf + force_split_[part] * kBuf, buf + particle_split_[part] * kBuf, 0.0);
         for (const int g : part_ghosts_[part]) std::fill_n(buf + static_cast<size_t>(g) * kBuf, kBuf, 0.0);
         cnt = StepCounts{};
         wall_f = {};
@@ -1108,11 +1116,15 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             for (int t = 0; t < part; ++t) {
               if (ghost[t] == ghost_end[t] || static_cast<size_t>(*ghost[t]) != ii) continue;
               ++ghost[t];
-              const double* b = buffers_[t].data() + ii * kBuf;
+              double* b = buffers_[t].data() + ii * kBuf;
               for (int c = 0; c < kBuf; ++c) s[c] += b[c];
+              if (t == q)
+                for (int c = 0; c < kBuf; ++c) b[c] = 0.0;  // its own buffer: zero for the next step
             }
-            const double* own = buffers_[part].data() + ii * kBuf;
+            double* own = buffers_[part].data() + ii * kBuf;
             for (int c = 0; c < kBuf; ++c) s[c] += own[c];
+            if (part == q)
+              for (int c = 0; c < kBuf; ++c) own[c] = 0.0;
             const double m = p_.mass[ii];
             p_.force.x[ii] = s[0] + m * gravity_[0];
             p_.force.y[ii] = s[1] + m * gravity_[1];
