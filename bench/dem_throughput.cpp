@@ -6,7 +6,11 @@
 // time is then the steadier figure (for several threads it sums over them).
 // state_fnv1a: a hash of the bits of every position, velocity and spin at the end, so
 // that two builds (or options) meant to give the same bits can be seen to.
-//   [BENCH_TARGET=AVX2] bench_dem_throughput SCENE.yaml [--steps N] [--warmup N] [--set path.key=value ...]
+// --phases: also, per thread, the mean wall time per step of the fused step's phases
+// (Simulation::time_phases): lines `phases thread=T first_half_us=.. wait_us=..
+// pairs_us=.. wait_us=.. sums_kick_us=.. steps=..` (the timed steps that ran the fused
+// pass: not the re-sort steps nor the ones a rebuild interrupted).
+//   [BENCH_TARGET=AVX2] bench_dem_throughput SCENE.yaml [--steps N] [--warmup N] [--phases] [--set path.key=value ...]
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -45,14 +49,17 @@ std::uint64_t state_fnv1a(const pendular::Particles& p) {
 int main(int argc, char** argv) {
   pendular::builtin_plugins_anchor();
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCENE.yaml [--steps N] [--warmup N] [--set path.key=value ...]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s SCENE.yaml [--steps N] [--warmup N] [--phases] [--set path.key=value ...]\n",
+                 argv[0]);
     return 2;
   }
   if (!bench_support::apply_bench_target()) return 2;
   long steps = 2000, warmup = 200;
   std::vector<std::string> sets;
+  bool phases = false;
   for (int a = 2; a < argc; ++a) {
-    if (!std::strcmp(argv[a], "--steps") && a + 1 < argc) steps = std::atol(argv[++a]);
+    if (!std::strcmp(argv[a], "--phases")) phases = true;
+    else if (!std::strcmp(argv[a], "--steps") && a + 1 < argc) steps = std::atol(argv[++a]);
     else if (!std::strcmp(argv[a], "--warmup") && a + 1 < argc) warmup = std::atol(argv[++a]);
     else if (!std::strcmp(argv[a], "--set") && a + 1 < argc) sets.emplace_back(argv[++a]);
     else {
@@ -67,6 +74,7 @@ int main(int argc, char** argv) {
     auto scene = pendular::build_scene(file);
     auto& sim = *scene.simulation;
     sim.run(warmup);
+    if (phases) sim.time_phases(true);
     const long builds0 = sim.neighbor_list().builds();
     const std::clock_t c0 = std::clock();
     const auto t0 = std::chrono::steady_clock::now();
@@ -81,6 +89,16 @@ int main(int argc, char** argv) {
                 sim.time_step(), sim.simd() == pendular::SimdMode::off ? "scalar" : pendular::simd_target().c_str());
     std::printf("cpu_seconds=%.4f cpu_particle_steps_per_s=%.6g\n", cpu, n * static_cast<double>(steps) / cpu);
     std::printf("state_fnv1a=%016llx\n", static_cast<unsigned long long>(state_fnv1a(sim.particles())));
+    if (phases) {
+      const auto& times = sim.phase_times();
+      for (size_t t = 0; t < times.size(); ++t) {
+        const auto& pt = times[t];
+        const double k = pt.steps > 0 ? 1.0 / static_cast<double>(pt.steps) : 0.0;
+        std::printf("phases thread=%zu first_half_us=%.1f wait_us=%.1f pairs_us=%.1f wait_us=%.1f sums_kick_us=%.1f "
+                    "steps=%ld\n",
+                    t, pt.first_half * k, pt.wait_first * k, pt.pairs * k, pt.wait_pairs * k, pt.sums * k, pt.steps);
+      }
+    }
     std::printf("particle_steps_per_s=%.6g\n", n * static_cast<double>(steps) / secs);
   } catch (const pendular::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

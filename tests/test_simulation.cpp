@@ -188,6 +188,33 @@ TEST(Simulation, TwoThreadForceSumsAreTheirPairsThroughReSortsAndSplitChanges) {
   EXPECT_GT(contacts, 120 * 60);
 }
 
+TEST(Simulation, PhaseTimesCountTheFusedStepsOfEachThread) {
+  SceneSpec s;
+  s.options.time_step = dt_for(s.material, 0.2);
+  s.options.threads = 2;
+  s.options.resort_interval = 0;
+  auto sim = make_simulation(cloud(125, 2.02 * R, 7, 0.3), s);
+  sim->run(5);
+  EXPECT_TRUE(sim->phase_times().empty());  // off by default
+  sim->time_phases(true);
+  const long builds = sim->neighbor_list().builds();
+  sim->run(40);
+  ASSERT_EQ(sim->phase_times().size(), 2u);
+  for (const auto& pt : sim->phase_times()) {
+    // Every step ran the fused pass but those a rebuild interrupted (each interrupted
+    // pass is one build).
+    EXPECT_EQ(pt.steps, 40 - (sim->neighbor_list().builds() - builds));
+    EXPECT_GT(pt.pairs, 0.0);
+    EXPECT_GE(pt.first_half, 0.0);
+    EXPECT_GE(pt.wait_first, 0.0);
+    EXPECT_GE(pt.wait_pairs, 0.0);
+    EXPECT_GT(pt.sums, 0.0);
+  }
+  sim->time_phases(false);
+  sim->run(5);
+  EXPECT_EQ(sim->phase_times()[0].steps, 0);  // cleared, and no longer counted
+}
+
 TEST(Simulation, WetSpheresComeToRestAtTheHertzCapillaryEquilibrium) {
   SceneSpec s;
   s.bridge = "toroidal";

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -34,6 +35,11 @@ inline void bridge_forces(const BridgeModel& model, const BridgePair* const* pai
 }
 
 #ifdef _OPENMP
+// Wall clock in microseconds (Simulation::time_phases).
+inline double wall_us() {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 inline int thread_index() { return omp_get_thread_num(); }
 inline int team_size() { return omp_get_num_threads(); }
 #else
@@ -582,6 +588,10 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     // The region's own copy: the parameter is shared with the team through a pointer,
     // and the reach passes reloaded it after every flag they store.
     const bool keep_history = update_history;
+    // Simulation::time_phases: the phases' ends on this thread's clock.
+    const bool timing = time_phases_ && first_half;
+    double t_start = timing ? wall_us() : 0.0, t_first = t_start, t_first_wait = t_start, t_pairs = t_start,
+           t_pairs_wait = t_start;
     // The first half of the step (a particle_local integrator: the caller's step)
     // over each part's rows, and the skin test; a particle beyond half the skin stops
     // the pass before the pairs (all threads alike), for the caller to rebuild the
@@ -596,7 +606,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           first_errors[q] = std::current_exception();
         }
       }
+      if (timing) t_first = wall_us();
 #pragma omp barrier
+      if (timing) t_first_wait = wall_us();
     }
     bool stop = false;
     for (int q = 0; first_half && q < threads_; ++q) stop = stop || part_moved[q] || first_errors[q];
@@ -1085,11 +1097,13 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         thread_counts[part] = cnt;
         thread_wall[part] = wall_f;
       }
+      if (timing) t_pairs = wall_us();
 
       // Deterministic reduction: each particle sums the part buffers in part order; then
       // (a particle_local integrator) the second half kick of the same particles, while
       // their forces are in cache.
 #pragma omp barrier
+      if (timing) t_pairs_wait = wall_us();
       bool failed = false;
       for (const auto& e : thread_errors) failed = failed || e;
       std::vector<const int*> ghost(static_cast<size_t>(threads_)), ghost_end(static_cast<size_t>(threads_));
@@ -1143,6 +1157,15 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             kick_errors[q] = std::current_exception();
           }
         }
+      }
+      if (timing && static_cast<size_t>(tid) < phase_times_.size()) {
+        ThreadPhaseTimes& pt = phase_times_[static_cast<size_t>(tid)];
+        pt.first_half += t_first - t_start;
+        pt.wait_first += t_first_wait - t_first;
+        pt.pairs += t_pairs - t_first_wait;
+        pt.wait_pairs += t_pairs_wait - t_pairs;
+        pt.sums += wall_us() - t_pairs_wait;
+        ++pt.steps;
       }
     }
   }

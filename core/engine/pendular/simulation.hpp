@@ -149,6 +149,20 @@ class Simulation {
     sums_ = ParticleSums{};
   }
   const ParticleSums& particle_sums() const { return sums_; }
+  // Wall-clock time per thread of the fused step's phases (the steps a particle_local
+  // integrator takes in one parallel pass), for benchmarks: off by default; when on, a
+  // clock read at each phase's end. first_half: the first half step and the skin test;
+  // pairs: the pair loop and the walls; sums: the force sums and the second half kick;
+  // wait_*: at the barrier after each. Microseconds, summed over `steps`.
+  struct ThreadPhaseTimes {
+    double first_half = 0.0, wait_first = 0.0, pairs = 0.0, wait_pairs = 0.0, sums = 0.0;
+    long steps = 0;
+  };
+  void time_phases(bool on) {
+    time_phases_ = on;
+    phase_times_.assign(static_cast<size_t>(threads_), ThreadPhaseTimes{});
+  }
+  const std::vector<ThreadPhaseTimes>& phase_times() const { return phase_times_; }
   // The sums of particles [lo, hi) as they are now (their `step` is -1).
   ParticleSums sum_particles(size_t lo, size_t hi) const;
 
@@ -289,6 +303,8 @@ class Simulation {
   StepCounts counts_;
   ParticleSums sums_;
   bool keep_sums_ = false;
+  bool time_phases_ = false;
+  std::vector<ThreadPhaseTimes> phase_times_;
 };
 
 }  // namespace pendular
