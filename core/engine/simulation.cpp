@@ -186,18 +186,13 @@ void Simulation::rebuild_neighbors() {
   const int cs = constants_size_;
   // The new arrays in the spare storage (every entry is written below), the old ones
   // then kept there.
-  std::vector<double>& cc = spare_.constants;
-  std::vector<double>& hist = spare_.history;
-  std::vector<Touch>& touch = spare_.touching;
-  std::vector<BridgePair>& bp = spare_.bridge_pairs;
-  std::vector<double>& br = spare_.rupture;
-  std::vector<double>& bf = spare_.contact_force;
-  cc.resize(n * cs);
-  hist.resize(n * h);
-  touch.resize(n);
-  bp.resize(wet_ ? n : 0);
-  br.resize(wet_ ? n : 0);
-  bf.resize(wet_ ? n : 0);
+  EntryArrays& spare = spare_entry_arrays(n);
+  std::vector<double>& cc = spare.constants;
+  std::vector<double>& hist = spare.history;
+  std::vector<Touch>& touch = spare.touching;
+  std::vector<BridgePair>& bp = spare.bridge_pairs;
+  std::vector<double>& br = spare.rupture;
+  std::vector<double>& bf = spare.contact_force;
   std::swap(cc, contact_constants_);
   std::swap(bp, bridge_pairs_);
   std::swap(br, bridge_rupture_);
@@ -221,7 +216,7 @@ void Simulation::rebuild_neighbors() {
       } else {
         for (int k = 0; k < h; ++k) hist[e * h + k] = 0.0;
         touch[e] = Touch::apart;
-        if (wet_) {  // (made by compute_pair_constants while bridges act)
+        if (wet_ && !bridges_active_) {  // (compute_pair_constants makes them while bridges act)
           bridge_pairs_[e] = BridgePair{};
           bridge_rupture_[e] = 0.0;
           bridge_contact_force_[e] = 0.0;
@@ -245,6 +240,21 @@ void Simulation::rebuild_neighbors() {
   room(bp, bridge_pairs_.size());
   room(br, bridge_rupture_.size());
   room(bf, bridge_contact_force_.size());
+  remake_index_state();
+}
+
+Simulation::EntryArrays& Simulation::spare_entry_arrays(size_t entries) {
+  const size_t bridges = wet_ ? entries : 0;
+  spare_.constants.resize(entries * static_cast<size_t>(constants_size_));
+  spare_.history.resize(entries * static_cast<size_t>(history_size_));
+  spare_.touching.resize(entries);
+  spare_.bridge_pairs.resize(bridges);
+  spare_.rupture.resize(bridges);
+  spare_.contact_force.resize(bridges);
+  return spare_;
+}
+
+void Simulation::remake_index_state() {
   compute_wall_constants();
   update_part_ghosts();
   build_near_wall_list();
@@ -397,11 +407,10 @@ bool Simulation::gather_ghosts() {
   // build merges them and moves the reference positions with their particles), and
   // apply_particle_order carried every entry's state. What remains is what hangs on
   // the particles' indices. (A second build cost a two-thread re-sort half its time.)
+  const auto& off = nlist_.offsets();
   for (size_t i = 0; i < n; ++i)
-    for (std::int64_t e = nlist_.offsets()[i]; e < nlist_.offsets()[i + 1]; ++e) entry_row_[e] = static_cast<int>(i);
-  compute_wall_constants();
-  update_part_ghosts();
-  build_near_wall_list();
+    for (std::int64_t e = off[i]; e < off[i + 1]; ++e) entry_row_[e] = static_cast<int>(i);
+  remake_index_state();
   return true;
 }
 
@@ -436,18 +445,13 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   const size_t cs = static_cast<size_t>(constants_size_);
   // The new arrays in the spare storage (every entry is written), the old ones then
   // kept there.
-  std::vector<double>& cc = spare_.constants;
-  std::vector<double>& hist = spare_.history;
-  std::vector<Touch>& touch = spare_.touching;
-  std::vector<BridgePair>& bp = spare_.bridge_pairs;
-  std::vector<double>& br = spare_.rupture;
-  std::vector<double>& bf = spare_.contact_force;
-  cc.resize(m * cs);
-  hist.resize(m * h);
-  touch.resize(m);
-  bp.resize(bridge_pairs_.empty() ? 0 : m);
-  br.resize(bridge_rupture_.empty() ? 0 : m);
-  bf.resize(bridge_contact_force_.empty() ? 0 : m);
+  EntryArrays& spare = spare_entry_arrays(m);
+  std::vector<double>& cc = spare.constants;
+  std::vector<double>& hist = spare.history;
+  std::vector<Touch>& touch = spare.touching;
+  std::vector<BridgePair>& bp = spare.bridge_pairs;
+  std::vector<double>& br = spare.rupture;
+  std::vector<double>& bf = spare.contact_force;
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
   for (size_t i = 0; i < n; ++i) {

@@ -284,6 +284,12 @@ class Simulation {
     std::vector<Touch> touching;
     std::vector<BridgePair> bridge_pairs;
   } spare_;
+  // The spare storage sized for `entries` neighbour entries (bridge arrays in a wet
+  // scene only), for a rebuild or a re-sort to make its arrays in.
+  EntryArrays& spare_entry_arrays(size_t entries);
+  // What hangs on the particles' indices beyond the per-entry state: the wall
+  // constants, the parts' ghosts (and the particle split), the near-wall list.
+  void remake_index_state();
   // Frictional walls only: tangential history per particle and wall.
   double wall_friction_ = 0.0;
   std::vector<double> wall_constants_;  // constants_size_ per particle (one set for all six walls)
