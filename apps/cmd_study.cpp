@@ -10,7 +10,7 @@ Command add_study_command(CLI::App& app) {
   cmd->add_option("study", o->study, "study YAML file")->required();
   cmd->add_option("--out", o->out_dir, "the study's folder: cases/, configs/, logs/, study.csv, study.json, report.md");
   cmd->add_option("--jobs", o->jobs, "cases run at once (default: the usable CPUs / threads)");
-  cmd->add_option("--threads", o->threads, "OpenMP threads per case (default 1); jobs x threads <= the usable CPUs");
+  cmd->add_option("--threads", o->threads, "engine threads per case (default 1); jobs x threads <= the usable CPUs");
   cmd->add_flag("--list", o->list, "list the cases and their state; run nothing");
   cmd->add_flag("--check", o->check, "check every case's config (run --check) and what the study would do; write nothing");
   cmd->add_flag("--force", o->force, "run again, from scratch, the cases whose resolved config changed");

@@ -21,13 +21,14 @@ int builtin_plugins_anchor();
 }
 
 namespace {
-// Idle OpenMP threads sleep unless the user says otherwise. libgomp's default spins a
-// waiting thread for ~0.3 ms at every barrier and between parallel regions, which on
-// a shared machine takes the cores other work needs: two 2-thread runs on 2 cores
-// fell to a third of one run's throughput each (README, bench/threads.sh). libgomp
-// reads its settings before main, so the program starts itself again with
+// The engine runs its own threads (thread_team.hpp, PENDULAR_WAIT_POLICY); an OpenMP
+// region elsewhere (a plugin loaded at run time, a library built with OpenMP) would
+// run on libgomp's, whose default spins a waiting thread for ~0.3 ms at every barrier
+// and between regions, taking the cores other work needs: two spinning 2-thread runs
+// on 2 cores fell to a fraction of one run's throughput (README, bench/threads.sh).
+// libgomp reads its settings before main, so the program starts itself again with
 // OMP_WAIT_POLICY=PASSIVE when neither OMP_WAIT_POLICY nor GOMP_SPINCOUNT is set.
-// A failed exec leaves the run as it is (spinning), never stops it.
+// A failed exec leaves the run as it is, never stops it.
 void make_idle_threads_sleep(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
   if (::setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0) return;

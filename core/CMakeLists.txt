@@ -36,6 +36,7 @@ add_library(pendular SHARED
   engine/neighbor_list.cpp
   engine/simd.cpp
   engine/contact_scatter.cpp
+  engine/thread_team.cpp
   engine/simulation.cpp
   engine/measurements.cpp
   engine/interaction_state.cpp

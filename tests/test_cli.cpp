@@ -111,19 +111,22 @@ TEST(Cli, CheckRefusesABadStageParameterLikeTheRunWould) {
   EXPECT_NE(r.err.find("strain_rate"), std::string::npos) << r.err;
 }
 
-// Idle OpenMP threads sleep unless the user chose otherwise (issue 11, item 5): the
-// program starts itself again with OMP_WAIT_POLICY=PASSIVE, and the run's log says
-// how its threads wait.
-TEST(Cli, IdleThreadsSleepUnlessTheUserChoseAWaitPolicy) {
+// The engine's idle threads wait as PENDULAR_WAIT_POLICY says (issue 11, item 5;
+// thread_team.hpp): adaptive unless set, and the run's log says which; any other value
+// is refused with a sentence naming the variable.
+TEST(Cli, TheRunSaysHowIdleThreadsWaitAndRefusesAnUnknownPolicy) {
   namespace fs = std::filesystem;
   const fs::path cfg = fs::path(PENDULAR_SOURCE_DIR) / "configs" / "quickstart.yaml";
   const std::string args = "run " + cfg.string() + " --check --set threads=2";
-  const auto plain = run_pendular(args, "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT ");
+  const auto plain = run_pendular(args, "env -u PENDULAR_WAIT_POLICY ");
   EXPECT_EQ(plain.exit_code, 0) << plain.err;
-  EXPECT_NE(plain.err.find("2 OpenMP threads; idle threads wait as OMP_WAIT_POLICY=PASSIVE"), std::string::npos)
-      << plain.err;
-  const auto active = run_pendular(args, "env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=ACTIVE ");
-  EXPECT_NE(active.err.find("idle threads wait as OMP_WAIT_POLICY=ACTIVE"), std::string::npos) << active.err;
-  const auto spin = run_pendular(args, "env -u OMP_WAIT_POLICY GOMP_SPINCOUNT=1000 ");
-  EXPECT_NE(spin.err.find("idle threads spin GOMP_SPINCOUNT=1000"), std::string::npos) << spin.err;
+  EXPECT_NE(plain.err.find("2 threads; idle threads wait: adaptive"), std::string::npos) << plain.err;
+  const auto passive = run_pendular(args, "env PENDULAR_WAIT_POLICY=passive ");
+  EXPECT_EQ(passive.exit_code, 0) << passive.err;
+  EXPECT_NE(passive.err.find("idle threads wait: passive"), std::string::npos) << passive.err;
+  const auto bad = run_pendular(args, "env PENDULAR_WAIT_POLICY=spinning ");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("PENDULAR_WAIT_POLICY = 'spinning' is not a wait policy; allowed: adaptive"),
+            std::string::npos)
+      << bad.err;
 }

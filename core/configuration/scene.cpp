@@ -153,9 +153,9 @@ std::vector<SectionTable> scene_section_tables() {
       {"time_step", "the integration time step", time_step_parameters()},
       {"neighbor", "the Verlet list", neighbor_parameters()},
       {"kernels", "how the force loop computes", kernel_parameters()},
-      {"threads", "a number, not a map: OpenMP threads of the run",
+      {"threads", "a number, not a map: the engine's threads for the run",
        {ParameterSpec::integer("threads").defaults_to(0.0).at_least(0).at_most(1024).described(
-           "OpenMP threads; 0: the OpenMP default")}},
+           "the engine's threads (their idle wait: PENDULAR_WAIT_POLICY); 0: OpenMP's default count (OMP_NUM_THREADS, else the CPUs)")}},
   };
 }
 

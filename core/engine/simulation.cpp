@@ -34,18 +34,10 @@ inline void bridge_forces(const BridgeModel& model, const BridgePair* const* pai
   if (count > 0 && !model.vector_force_batch(pairs, gaps, out, count, simd)) model.force_batch(pairs, gaps, out, count);
 }
 
-#ifdef _OPENMP
 // Wall clock in microseconds (Simulation::time_phases).
 inline double wall_us() {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-
-inline int thread_index() { return omp_get_thread_num(); }
-inline int team_size() { return omp_get_num_threads(); }
-#else
-inline int thread_index() { return 0; }
-inline int team_size() { return 1; }
-#endif
 
 constexpr int kBuf = 6;  // fx fy fz tx ty tz per particle in the thread buffers
 
@@ -137,12 +129,14 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
   }
   nlist_.configure(range, options.skin > 0.0 ? options.skin : 0.1 * mean_d);
 
+  // threads: 0 is OpenMP's default count (OMP_NUM_THREADS, else the CPUs); the engine's
+  // own team runs them (thread_team.hpp: how its idle threads wait).
 #ifdef _OPENMP
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-  threads_ = omp_get_max_threads();
+  threads_ = options.threads > 0 ? options.threads : omp_get_max_threads();
 #else
-  threads_ = 1;
+  threads_ = options.threads > 0 ? options.threads : 1;
 #endif
+  team_ = std::make_unique<ThreadTeam>(threads_, wait_policy_from_environment());
   buffers_.assign(threads_, std::vector<double>(p_.size() * kBuf, 0.0));
   if (wall_friction_ > 0.0) {
     wall_history_.assign(p_.size() * 6 * history_size_, 0.0);
@@ -584,13 +578,13 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
   bool stopped = false;
 
   // The work is split into threads_ parts, each with its own buffer, counts and
-  // records, summed in part order: a team smaller than asked for (OpenMP may give
-  // one) takes several parts per thread and gives the same sums.
-#pragma omp parallel num_threads(threads_)
-  {
-    const int tid = thread_index(), team = team_size();
-    // The region's own copy: the parameter is shared with the team through a pointer,
-    // and the reach passes reloaded it after every flag they store.
+  // records, summed in part order (one part per thread of the engine's team; the loops
+  // over parts would take several per thread and give the same sums).
+  team_->run([&](int tid) {
+    const int team = threads_;
+    // The region's own copy: the parameter is shared with the team through a pointer
+    // (the lambda's reference capture), and the reach passes reloaded it after every
+    // flag they store.
     const bool keep_history = update_history;
     // Simulation::time_phases: the phases' ends on this thread's clock.
     const bool timing = time_phases_ && first_half;
@@ -599,8 +593,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     // The first half of the step (a particle_local integrator: the caller's step)
     // over each part's rows, and the skin test; a particle beyond half the skin stops
     // the pass before the pairs (all threads alike), for the caller to rebuild the
-    // list. One parallel region per step, not two: each costs the sleeping threads'
-    // wake-up.
+    // list. One run of the team per step, not two: each is one more meeting of the
+    // threads.
     if (first_half) {
       for (int q = tid; q < threads_; q += team) {
         try {
@@ -611,7 +605,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         }
       }
       if (timing) t_first = wall_us();
-#pragma omp barrier
+      team_->barrier(tid);
       if (timing) t_first_wait = wall_us();
     }
     bool stop = false;
@@ -635,8 +629,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       // point (arm 0), moving at `vw`, not rotating. `hist` is the stored history (null:
       // none kept), `fresh` whether the contact just formed.
       // The lambdas take the pair loop's read-only inputs by value: captured by
-      // reference, a variable has its address taken, OpenMP then shares it through a
-      // pointer, and the pair loop reloads it after every store of a pointer or an int
+      // reference, a variable has its address taken, the team's body shares it through
+      // a pointer, and the pair loop reloads it after every store of a pointer or an int
       // (which might alias it), twice per pair.
       auto add_wall = [&, vx, vy, vz, wx, wy, wz, h, update_history](int i, int w, double gap, const double nrm[3], double ai, const double vw[3],
                           const double* constants, double* hist, bool fresh) {
@@ -1106,7 +1100,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       // Deterministic reduction: each particle sums the part buffers in part order; then
       // (a particle_local integrator) the second half kick of the same particles, while
       // their forces are in cache.
-#pragma omp barrier
+      team_->barrier(tid);
       if (timing) t_pairs_wait = wall_us();
       bool failed = false;
       for (const auto& e : thread_errors) failed = failed || e;
@@ -1172,7 +1166,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         ++pt.steps;
       }
     }
-  }
+  });
 
   for (const auto& e : first_errors)
     if (e) std::rethrow_exception(e);
@@ -1270,17 +1264,15 @@ void Simulation::step() {
     // A re-sort is due: the first half step in one parallel pass, the re-sort, then
     // the forces with the second half kick.
     std::vector<std::exception_ptr> errors(threads_);
-#pragma omp parallel num_threads(threads_)
-    {
-      const int tid = thread_index(), team = team_size();
-      for (int part = tid; part < threads_; part += team) {
+    team_->run([&](int tid) {
+      for (int part = tid; part < threads_; part += threads_) {
         try {
           integrator.first_half(p_, dt_, particle_split_[part], particle_split_[part + 1]);  // as the force pass's kick
         } catch (...) {
           errors[part] = std::current_exception();
         }
       }
-    }
+    });
     for (const auto& e : errors)
       if (e) std::rethrow_exception(e);
     walls_.advance(dt_);

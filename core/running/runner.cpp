@@ -209,12 +209,9 @@ RunResult run_scene(const RunOptions& opt) {
   const std::string resolved_text = std::string(resolved_emitter.c_str()) + "\n";
 
   {
-    // How idle threads wait (apps/main.cpp sets PASSIVE unless the user chose).
-    const char* policy = std::getenv("OMP_WAIT_POLICY");
-    const char* spin = std::getenv("GOMP_SPINCOUNT");
-    spdlog::info("{} OpenMP thread{}; idle threads {}", sim.threads(), sim.threads() == 1 ? "" : "s",
-                 policy ? std::string("wait as OMP_WAIT_POLICY=") + policy
-                        : spin ? std::string("spin GOMP_SPINCOUNT=") + spin : std::string("spin (libgomp's default)"));
+    // How the engine's idle threads wait (PENDULAR_WAIT_POLICY, thread_team.hpp).
+    spdlog::info("{} thread{}; idle threads wait: {}", sim.threads(), sim.threads() == 1 ? "" : "s",
+                 describe(sim.wait_policy()));
     spdlog::info("force kernels: kernels.simd: {}; vector instruction set here: {}", simd_mode_name(sim.simd()),
                  simd_target());
   }

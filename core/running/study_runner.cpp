@@ -44,8 +44,9 @@ std::string read_text(const fs::path& p) {
 }
 
 // Starts `args` with stdout and stderr into files, OMP_NUM_THREADS=threads and
-// OMP_WAIT_POLICY=PASSIVE (idle OpenMP threads sleep instead of spinning on cores the
-// other cases need). The child gets SIGTERM if the study dies, so a killed study
+// OMP_WAIT_POLICY=PASSIVE (idle OpenMP threads outside the engine sleep instead of
+// spinning on cores the other cases need; the engine's own wait, PENDULAR_WAIT_POLICY,
+// is adaptive and offers the core while it spins). The child gets SIGTERM if the study dies, so a killed study
 // leaves no case running behind it (the next study run resumes the case).
 pid_t spawn(const std::vector<std::string>& args, int threads, const std::string& out_file, const std::string& err_file) {
   std::vector<std::string> env;

@@ -15,7 +15,7 @@
 //   walls:      {enabled: true}                     the data file's box, six smooth planes
 //   time_step:  {value: 0 s, rayleigh_fraction: 0.2}
 //   neighbor:   {skin: 0 m, resort_interval: 1000}  skin 0: 0.1 x the mean diameter
-//   threads:    0                                   OpenMP threads, 0: the default
+//   threads:    0                                   engine threads, 0: OMP_NUM_THREADS or the CPUs
 #include <memory>
 #include <string>
 #include <vector>

@@ -11,8 +11,9 @@
 // The laws are called per chunk of pairs (ContactLaw::compute_batch,
 // BridgeModel::force_batch), never per pair through a virtual call; particle pairs
 // and particle-wall pairs share one geometry and one chunk.
-// The force loop runs on OpenMP threads with per-thread accumulation buffers reduced
-// in thread order, so results are identical from run to run for a fixed thread count.
+// The force loop runs on the engine's threads (thread_team.hpp) with per-thread
+// accumulation buffers reduced in thread order, so results are identical from run to
+// run for a fixed thread count.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -27,6 +28,7 @@
 #include "pendular/neighbor_list.hpp"
 #include "pendular/particles.hpp"
 #include "pendular/simd.hpp"
+#include "pendular/thread_team.hpp"
 #include "pendular/walls.hpp"
 
 namespace pendular {
@@ -40,7 +42,7 @@ struct SimulationModels {
 struct SimulationOptions {
   double time_step = 0.0;    // [s]
   double skin = 0.0;         // Verlet skin [m]; 0: 0.1 x the mean diameter
-  int threads = 0;           // OpenMP threads; 0: OpenMP's default
+  int threads = 0;           // the engine's threads; 0: OpenMP's default count (OMP_NUM_THREADS, else the CPUs)
   int health_interval = 100; // steps between NaN / runaway checks
   double wall_friction = 0.0; // 0: smooth walls (the paper); > 0 keeps tangential history per particle-wall
   double gravity[3] = {0.0, 0.0, 0.0};  // body acceleration [m/s^2]; the paper has none
@@ -103,6 +105,7 @@ class Simulation {
   double time() const { return time_; }
   long step_count() const { return step_; }
   int threads() const { return threads_; }
+  WaitPolicy wait_policy() const { return team_->policy(); }
   // Whether the vector kernels run (SimulationOptions::simd).
   SimdMode simd() const { return simd_; }
   double time_step() const { return dt_; }
@@ -232,6 +235,7 @@ class Simulation {
   double time_ = 0.0;
   long step_ = 0;
   int threads_ = 1;
+  std::unique_ptr<ThreadTeam> team_;  // threads_ threads, made once
   int health_interval_ = 100;
   long resort_interval_ = 0;
   SimdMode simd_ = SimdMode::automatic;

@@ -1,0 +1,85 @@
+#pragma once
+// The engine's threads (issue 11, item 5): a team that runs one function on every
+// thread and meets at barriers, with its own way of waiting.
+//
+// Why not OpenMP's team: a step meets its threads three or four times (the region's
+// start, two barriers, its end), and an idle libgomp thread either sleeps at once
+// (OMP_WAIT_POLICY=PASSIVE: every meeting costs a futex wake-up, 15-30 us each in
+// this project's VMs, ~25 % of a two-thread step on dense10k) or spins a fixed count
+// (libgomp's default, ~0.3 ms: two runs sharing the cores fall to a fraction of one;
+// bench/threads.sh). This team's `adaptive` waiting spins for as long as the thread's
+// recent waits lasted (up to max_spin_us), then sleeps: alone the meetings are caught
+// by the spin; where another program holds the partner's core, the waits grow long,
+// the spin shrinks and the thread sleeps, leaving the core to the other work.
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace pendular {
+
+// How an idle thread of the team waits for the others.
+enum class WaitPolicy {
+  adaptive,  // spin as long as recent waits lasted (<= ThreadTeam::max_spin_us), then sleep
+  passive,   // sleep at once (a futex)
+  active,    // spin until released (a dedicated machine only)
+};
+
+// The policy the environment names: PENDULAR_WAIT_POLICY = adaptive (the default, also
+// when unset), passive or active. Throws InputError for any other value.
+WaitPolicy wait_policy_from_environment();
+const char* to_string(WaitPolicy policy);
+// A sentence's worth: the policy's name, what it does, and the variable that sets it.
+std::string describe(WaitPolicy policy);
+
+class ThreadTeam {
+ public:
+  // The longest an adaptive wait spins before it sleeps [us].
+  static constexpr double max_spin_us = 50.0;
+
+  // `threads` >= 1; the caller is thread 0, threads - 1 workers are started here.
+  ThreadTeam(int threads, WaitPolicy policy);
+  ~ThreadTeam();
+  ThreadTeam(const ThreadTeam&) = delete;
+  ThreadTeam& operator=(const ThreadTeam&) = delete;
+
+  int size() const { return size_; }
+  WaitPolicy policy() const { return policy_; }
+
+  // body(t) on every thread t of the team (0 on the caller); returns when all have
+  // returned. An exception out of body is kept and the first one, in thread order,
+  // rethrown here after all threads are done (body should keep its own: a thread
+  // that throws skips the barriers the others wait at, so a body with barriers must
+  // not throw between them).
+  void run(const std::function<void(int)>& body);
+
+  // Inside run(): thread t waits until every thread of the team has reached it.
+  void barrier(int t);
+
+ private:
+  struct alignas(64) Waiter {
+    double spin_us = max_spin_us;  // this thread's spin budget (adaptive)
+  };
+  void work(int t);
+  // Returns once `word` no longer holds `seen`; thread t's way of waiting.
+  void wait_while(const std::atomic<std::uint32_t>& word, std::uint32_t seen, int t);
+  void wake_all(std::atomic<std::uint32_t>& word);
+
+  const int size_;
+  const WaitPolicy policy_;
+  alignas(64) std::atomic<std::uint32_t> job_{0};       // one more per run()
+  alignas(64) std::atomic<std::uint32_t> finished_{0};  // one more per worker done with a job
+  alignas(64) std::atomic<std::uint32_t> arrived_{0};   // threads at the current barrier
+  alignas(64) std::atomic<std::uint32_t> round_{0};     // one more per completed barrier
+  alignas(64) std::atomic<int> sleepers_{0};            // threads asleep (or about to be) on any word
+  const std::function<void(int)>* body_ = nullptr;
+  bool stop_ = false;
+  std::vector<Waiter> waiters_;
+  std::vector<std::exception_ptr> errors_;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace pendular

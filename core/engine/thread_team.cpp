@@ -1,0 +1,196 @@
+#include "pendular/thread_team.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <cstdlib>
+#include <string>
+
+#if defined(__linux__)
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+#include "pendular/error.hpp"
+
+namespace pendular {
+namespace {
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+inline void yield_core() { std::this_thread::yield(); }
+
+inline double now_us() {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Sleep while `word` holds `seen` (it may return early: the caller tests again).
+inline void sleep_on(const std::atomic<std::uint32_t>& word, std::uint32_t seen) {
+#if defined(__linux__)
+  // The kernel compares the word with `seen` under its lock: a change made before the
+  // call returns at once, one made after it wakes the sleeper (wake_all).
+  static_assert(sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t));
+  ::syscall(SYS_futex, reinterpret_cast<const std::uint32_t*>(&word), FUTEX_WAIT_PRIVATE, seen, nullptr, nullptr, 0);
+#else
+  word.wait(seen, std::memory_order_seq_cst);
+#endif
+}
+
+inline void wake_sleepers(std::atomic<std::uint32_t>& word) {
+#if defined(__linux__)
+  ::syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&word), FUTEX_WAKE_PRIVATE, INT_MAX, nullptr, nullptr, 0);
+#else
+  word.notify_all();
+#endif
+}
+
+}  // namespace
+
+WaitPolicy wait_policy_from_environment() {
+  const char* value = std::getenv("PENDULAR_WAIT_POLICY");
+  if (!value || std::string(value).empty() || std::string(value) == "adaptive") return WaitPolicy::adaptive;
+  const std::string v(value);
+  if (v == "passive") return WaitPolicy::passive;
+  if (v == "active") return WaitPolicy::active;
+  throw InputError("environment variable PENDULAR_WAIT_POLICY = '" + v +
+                   "' is not a wait policy; allowed: adaptive (the default), passive or active");
+}
+
+const char* to_string(WaitPolicy policy) {
+  switch (policy) {
+    case WaitPolicy::adaptive: return "adaptive";
+    case WaitPolicy::passive: return "passive";
+    case WaitPolicy::active: return "active";
+  }
+  return "?";
+}
+
+std::string describe(WaitPolicy policy) {
+  switch (policy) {
+    case WaitPolicy::adaptive:
+      return "adaptive (spin as long as recent waits lasted, at most 50 us, offering the core to other work, then "
+             "sleep; PENDULAR_WAIT_POLICY=passive|active to change)";
+    case WaitPolicy::passive: return "passive (sleep at once; PENDULAR_WAIT_POLICY)";
+    case WaitPolicy::active: return "active (spin until released, offering the core to other work; PENDULAR_WAIT_POLICY)";
+  }
+  return "?";
+}
+
+ThreadTeam::ThreadTeam(int threads, WaitPolicy policy)
+    : size_(threads < 1 ? 1 : threads), policy_(policy), waiters_(static_cast<size_t>(size_)),
+      errors_(static_cast<size_t>(size_)) {
+  workers_.reserve(static_cast<size_t>(size_ - 1));
+  for (int t = 1; t < size_; ++t) workers_.emplace_back([this, t] { work(t); });
+}
+
+ThreadTeam::~ThreadTeam() {
+  stop_ = true;
+  job_.fetch_add(1, std::memory_order_seq_cst);
+  wake_all(job_);
+  for (auto& w : workers_) w.join();
+}
+
+void ThreadTeam::run(const std::function<void(int)>& body) {
+  if (size_ == 1) {
+    body(0);
+    return;
+  }
+  body_ = &body;
+  for (auto& e : errors_) e = nullptr;
+  // Each worker adds one to finished_ per job: the job is done at this count.
+  const std::uint32_t done = finished_.load(std::memory_order_relaxed) + static_cast<std::uint32_t>(size_ - 1);
+  job_.fetch_add(1, std::memory_order_seq_cst);  // publishes body_ and errors_
+  wake_all(job_);
+  try {
+    body(0);
+  } catch (...) {
+    errors_[0] = std::current_exception();
+  }
+  for (std::uint32_t f; (f = finished_.load(std::memory_order_acquire)) != done;) wait_while(finished_, f, 0);
+  body_ = nullptr;
+  for (const auto& e : errors_)
+    if (e) std::rethrow_exception(e);
+}
+
+void ThreadTeam::barrier(int t) {
+  if (size_ == 1) return;
+  // The round is read before arriving: the last thread to arrive ends it only after
+  // every thread's arrival, so none can read the next one.
+  const std::uint32_t round = round_.load(std::memory_order_acquire);
+  if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<std::uint32_t>(size_)) {
+    arrived_.store(0, std::memory_order_relaxed);
+    round_.fetch_add(1, std::memory_order_seq_cst);
+    wake_all(round_);
+  } else {
+    wait_while(round_, round, t);
+  }
+}
+
+void ThreadTeam::work(int t) {
+  std::uint32_t seen = 0;
+  for (;;) {
+    wait_while(job_, seen, t);
+    seen = job_.load(std::memory_order_acquire);
+    if (stop_) return;
+    try {
+      (*body_)(t);
+    } catch (...) {
+      errors_[static_cast<size_t>(t)] = std::current_exception();
+    }
+    finished_.fetch_add(1, std::memory_order_seq_cst);
+    wake_all(finished_);
+  }
+}
+
+void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_t seen, int t) {
+  if (word.load(std::memory_order_acquire) != seen) return;
+  Waiter& me = waiters_[static_cast<size_t>(t)];
+  const double start = now_us();
+  if (policy_ != WaitPolicy::passive) {
+    const bool forever = policy_ == WaitPolicy::active;
+    // The word is read before each pause; every 16 pauses the core is offered to
+    // whatever else waits for it and the clock read.
+    for (;;) {
+      for (int k = 0; k < 16; ++k) {
+        if (word.load(std::memory_order_acquire) != seen) {
+          if (!forever) me.spin_us = std::min(max_spin_us, std::max(me.spin_us, 2.0 * (now_us() - start)));
+          return;
+        }
+        cpu_relax();
+      }
+      // Where another program's thread waits for this core, it gets the core now
+      // (alone, the call returns at once): two runs sharing the cores then lose
+      // nothing to the spinning (bench/threads.sh).
+      yield_core();
+      if (!forever && now_us() - start >= me.spin_us) break;
+    }
+  }
+  // Asleep until the word changes. The count is raised before the word is read again,
+  // and the waker changes the word before it reads the count (both sequentially
+  // consistent): either this thread sees the change or the waker sees the sleeper.
+  sleepers_.fetch_add(1, std::memory_order_seq_cst);
+  while (word.load(std::memory_order_seq_cst) == seen) sleep_on(word, seen);
+  sleepers_.fetch_sub(1, std::memory_order_seq_cst);
+  if (policy_ == WaitPolicy::adaptive) {
+    // A wait the longest spin would have caught: spin twice as long as it lasted next
+    // time. A longer one (the partner was off its core): spin half as long.
+    const double waited = now_us() - start;
+    me.spin_us = waited <= max_spin_us ? std::min(max_spin_us, 2.0 * waited) : 0.5 * me.spin_us;
+  }
+}
+
+void ThreadTeam::wake_all(std::atomic<std::uint32_t>& word) {
+  if (sleepers_.load(std::memory_order_seq_cst) > 0) wake_sleepers(word);
+}
+
+}  // namespace pendular

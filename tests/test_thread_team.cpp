@@ -1,0 +1,137 @@
+// The engine's thread team (thread_team.hpp): every thread runs the body once, the
+// barrier holds every thread until all arrive, errors come back in thread order, idle
+// threads sleep, and the wait policy comes from the environment or is refused.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "pendular/error.hpp"
+#include "pendular/thread_team.hpp"
+
+using pendular::ThreadTeam;
+using pendular::WaitPolicy;
+
+namespace {
+
+const WaitPolicy kPolicies[] = {WaitPolicy::adaptive, WaitPolicy::passive, WaitPolicy::active};
+
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+}  // namespace
+
+TEST(ThreadTeam, EveryThreadRunsTheBodyOnceAndTheCallerIsThreadZero) {
+  for (const WaitPolicy policy : kPolicies) {
+    ThreadTeam team(3, policy);
+    ASSERT_EQ(team.size(), 3);
+    for (int job = 0; job < 200; ++job) {
+      std::vector<int> calls(3, 0);
+      std::vector<std::thread::id> who(3);
+      team.run([&](int t) {
+        ++calls[static_cast<size_t>(t)];
+        who[static_cast<size_t>(t)] = std::this_thread::get_id();
+      });
+      EXPECT_EQ(calls, std::vector<int>({1, 1, 1})) << pendular::to_string(policy) << " job " << job;
+      EXPECT_EQ(who[0], std::this_thread::get_id());
+      EXPECT_EQ(std::set<std::thread::id>(who.begin(), who.end()).size(), 3u);
+    }
+  }
+}
+
+// Each round every thread writes its slot, meets the others, and reads every slot: a
+// thread let through before the last arrival, or one that runs on into the next round
+// before the others have read, shows as a slot holding another round.
+TEST(ThreadTeam, NoThreadPassesABarrierBeforeAllHaveReachedIt) {
+  for (const WaitPolicy policy : kPolicies) {
+    constexpr int kThreads = 2, kRounds = 3000;
+    ThreadTeam team(kThreads, policy);
+    std::vector<std::atomic<int>> slot(kThreads);
+    std::atomic<int> wrong{0};
+    team.run([&](int t) {
+      for (int r = 1; r <= kRounds; ++r) {
+        slot[static_cast<size_t>(t)].store(r, std::memory_order_relaxed);
+        team.barrier(t);
+        for (int u = 0; u < kThreads; ++u)
+          if (slot[static_cast<size_t>(u)].load(std::memory_order_relaxed) != r) ++wrong;
+        team.barrier(t);
+      }
+    });
+    EXPECT_EQ(wrong.load(), 0) << pendular::to_string(policy);
+  }
+}
+
+TEST(ThreadTeam, TheFirstErrorInThreadOrderComesBackAndTheTeamGoesOn) {
+  ThreadTeam team(2, WaitPolicy::adaptive);
+  try {
+    team.run([](int t) { throw std::runtime_error("thread " + std::to_string(t)); });
+    FAIL() << "no error came back";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "thread 0");
+  }
+  try {
+    team.run([](int t) {
+      if (t == 1) throw std::runtime_error("worker");
+    });
+    FAIL() << "the worker's error did not come back";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "worker");
+  }
+  int ran = 0;
+  std::atomic<int> calls{0};
+  team.run([&](int t) {
+    ++calls;
+    if (t == 0) ran = 1;
+  });
+  EXPECT_EQ(ran, 1);
+  EXPECT_EQ(calls.load(), 2);
+}
+
+// Idle threads sleep (the mission's rule for a shared machine): a team between jobs
+// uses next to no CPU time, whatever its policy but `active`. The bound is loose (a
+// spinning worker would use all 300 ms).
+TEST(ThreadTeam, IdleThreadsSleepBetweenJobs) {
+  for (const WaitPolicy policy : {WaitPolicy::adaptive, WaitPolicy::passive}) {
+    ThreadTeam team(2, policy);
+    for (int job = 0; job < 100; ++job) team.run([](int) {});
+    const double before = process_cpu_seconds();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const double used = process_cpu_seconds() - before;
+    EXPECT_LT(used, 0.06) << pendular::to_string(policy) << ": " << used << " s of CPU while idle";
+  }
+}
+
+TEST(ThreadTeam, TheWaitPolicyComesFromTheEnvironmentOrIsRefused) {
+  const char* saved = std::getenv("PENDULAR_WAIT_POLICY");
+  const std::string keep = saved ? saved : "";
+  ::unsetenv("PENDULAR_WAIT_POLICY");
+  EXPECT_EQ(pendular::wait_policy_from_environment(), WaitPolicy::adaptive);
+  ::setenv("PENDULAR_WAIT_POLICY", "passive", 1);
+  EXPECT_EQ(pendular::wait_policy_from_environment(), WaitPolicy::passive);
+  ::setenv("PENDULAR_WAIT_POLICY", "active", 1);
+  EXPECT_EQ(pendular::wait_policy_from_environment(), WaitPolicy::active);
+  ::setenv("PENDULAR_WAIT_POLICY", "PASSIVE", 1);
+  try {
+    pendular::wait_policy_from_environment();
+    FAIL() << "an unknown policy was taken";
+  } catch (const pendular::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("PENDULAR_WAIT_POLICY = 'PASSIVE' is not a wait policy; allowed: adaptive"),
+              std::string::npos)
+        << e.what();
+  }
+  if (saved)
+    ::setenv("PENDULAR_WAIT_POLICY", keep.c_str(), 1);
+  else
+    ::unsetenv("PENDULAR_WAIT_POLICY");
+}
