@@ -56,12 +56,18 @@ constexpr int kChunk = 64;
 constexpr int kNone = 2 * kChunk;
 // Per-contact arrays that the scatter's kernel reads and writes a whole register at a time.
 constexpr int kPadded = kChunk + contact_scatter_padding;
-struct PairChunk {
+static_assert(kChunk % 16 == 0 && kPadded % 16 == 0, "PairChunk: each array a whole number of lines");
+// Every array starts on a cache line (the struct, and each array's size, are whole
+// lines): the vector kernels load and store whole 64-byte registers from them, and one
+// that straddles two lines costs two. Without the alignment the arrays began 16 bytes
+// into a line or not, as the heap gave: 1-3 % of a step from build to build.
+struct alignas(64) PairChunk {
   int nc = 0, no = 0, ncb = 0;  // contacts, bridges without a contact, contacts with a bridge
   bool walls = false;          // whether the contacts include walls' (j < 0)
   // Per contact.
-  int i[kChunk], j[kChunk], bridge[kPadded];  // bridge: slot in the bridge batch (its own index), kNone: none
-  double ai[kPadded], aj[kPadded], n[3][kPadded], overlap[kChunk], v_rel[3][kChunk], fn[kChunk], f[3][kPadded];
+  alignas(64) int i[kChunk], j[kChunk], bridge[kPadded];  // bridge: slot in the bridge batch (its own index), kNone: none
+  alignas(64) double ai[kPadded], aj[kPadded], n[3][kPadded], overlap[kChunk], v_rel[3][kChunk], fn[kChunk],
+      f[3][kPadded];
   const double* constants[kChunk];
   double* history[kChunk];
   // The scatter's per-contact sums (ContactScatterBatch).
@@ -71,7 +77,7 @@ struct PairChunk {
   double on[3][kChunk], ogap[kChunk];
   const BridgePair* pairs[kChunk];
   // Bridge forces: contact c's at c, bridge without a contact o's at kChunk + o.
-  double bforce[2 * kChunk + 1];
+  alignas(64) double bforce[2 * kChunk + 1];
 
   void clear() {  // empty (after a flush, or a chunk dropped on an error)
     nc = no = ncb = 0;
@@ -511,44 +517,8 @@ void Simulation::set_bridges_active(bool active) {
 }
 
 bool Simulation::compute_forces(bool update_history, const Integrator* kick, bool first_half) {
-  const int h = history_size_;
-  const int cs = constants_size_;
-  const bool wet = wet_ && bridges_active_;
   const bool records = want_interactions_;
   const bool smooth_walls = !(wall_friction_ > 0.0);
-  const ContactLaw& law = *models_.contact;
-  const BridgeModel* bridge = wet ? models_.bridge.get() : nullptr;
-  const auto& off = nlist_.offsets();
-  const auto& nb = nlist_.neighbors();
-  const double* x = p_.position.x.data();
-  const double* y = p_.position.y.data();
-  const double* z = p_.position.z.data();
-  const double* vx = p_.velocity.x.data();
-  const double* vy = p_.velocity.y.data();
-  const double* vz = p_.velocity.z.data();
-  const double* wx = p_.angular_velocity.x.data();
-  const double* wy = p_.angular_velocity.y.data();
-  const double* wz = p_.angular_velocity.z.data();
-  const double* rad = p_.radius.data();
-  const double* pair_constants = contact_constants_.data();
-  const double* wall_constants = wall_constants_.data();
-  // Raw pointers in locals: the loops store bytes (touching flags), which may alias
-  // anything reachable through `this`; locals keep the compiler from reloading every
-  // vector's data pointer after each such store.
-  const std::int64_t* offsets = off.data();
-  const int* neighbors = nb.data();
-  const int* entry_row = entry_row_.data();
-  const BridgePair* bridge_pairs = bridge_pairs_.data();
-  const double* bridge_rupture = bridge_rupture_.data();
-  const double* bridge_contact_force = bridge_contact_force_.data();
-  double* history = history_.data();
-  Touch* touching = touching_.data();
-  double* wall_history = wall_history_.data();
-  Touch* wall_touching = wall_touching_.data();
-  const double dt = dt_;
-  const SimdMode simd = simd_;
-  // The contact forces and torques of a chunk of particle contacts in vector registers
-  // where that pays; elsewhere the scalar loop that also takes walls and records.
   // Smooth walls in a step (the positions within half the skin of the neighbour
   // list's): only the particles near a wall can touch one. The list is made again
   // where a wall has moved a quarter of the skin since it was made.
@@ -559,13 +529,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       moved |= !(std::fabs(walls_.walls[w].position - near_wall_at_[w]) < 0.25 * nlist_.skin());
     if (moved) build_near_wall_list();
   }
-  const int* near_wall = near_wall_.data();
-  const size_t near_count = near_wall_.size();
-  // The bridge records' second line, where the model reads past the first (a
-  // tabulated series of more than seven terms, the toroidal model's solve).
-  const bool prefetch_second_line = bridge && bridge->record_bytes_per_evaluation() > 64;
-  const bool vector_scatter =
-      simd == SimdMode::always || (simd == SimdMode::automatic && contact_scatter_vector_pays());
 
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
   std::vector<StepCounts> thread_counts(threads_);
@@ -582,6 +545,54 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
   // over parts would take several per thread and give the same sums).
   team_->run([&](int tid) {
     const int team = threads_;
+    // The pair loop's inputs, declared here: the body's own locals (in registers),
+    // not the caller's through the body's references (reloaded after every store a
+    // char might alias: 2-4 % of a one-thread step).
+    const int h = history_size_;
+    const int cs = constants_size_;
+    const bool wet = wet_ && bridges_active_;
+    const ContactLaw& law = *models_.contact;
+    const BridgeModel* bridge = wet ? models_.bridge.get() : nullptr;
+    const auto& off = nlist_.offsets();
+    const auto& nb = nlist_.neighbors();
+    const double* x = p_.position.x.data();
+    const double* y = p_.position.y.data();
+    const double* z = p_.position.z.data();
+    const double* vx = p_.velocity.x.data();
+    const double* vy = p_.velocity.y.data();
+    const double* vz = p_.velocity.z.data();
+    const double* wx = p_.angular_velocity.x.data();
+    const double* wy = p_.angular_velocity.y.data();
+    const double* wz = p_.angular_velocity.z.data();
+    const double* rad = p_.radius.data();
+    const double* pair_constants = contact_constants_.data();
+    const double* wall_constants = wall_constants_.data();
+    // Raw pointers in locals: the loops store bytes (touching flags), which may alias
+    // anything reachable through `this` or through the team's body's references;
+    // locals keep the compiler from reloading every vector's data pointer after each
+    // such store.
+    const std::int64_t* offsets = off.data();
+    const int* neighbors = nb.data();
+    const int* entry_row = entry_row_.data();
+    const BridgePair* bridge_pairs = bridge_pairs_.data();
+    const double* bridge_rupture = bridge_rupture_.data();
+    const double* bridge_contact_force = bridge_contact_force_.data();
+    double* history = history_.data();
+    Touch* touching = touching_.data();
+    double* wall_history = wall_history_.data();
+    Touch* wall_touching = wall_touching_.data();
+    const double dt = dt_;
+    const SimdMode simd = simd_;
+    const int* near_wall = near_wall_.data();
+    const size_t near_count = near_wall_.size();
+    // The bridge records' second line, where the model reads past the first (a
+    // tabulated series of more than seven terms, the toroidal model's solve).
+    const bool prefetch_second_line = bridge && bridge->record_bytes_per_evaluation() > 64;
+    // The contact forces and torques of a chunk of particle contacts in vector registers
+    // where that pays; elsewhere the scalar loop that also takes walls and records.
+    const bool vector_scatter =
+        simd == SimdMode::always || (simd == SimdMode::automatic && contact_scatter_vector_pays());
+
     // The region's own copy: the parameter is shared with the team through a pointer
     // (the lambda's reference capture), and the reach passes reloaded it after every
     // flag they store.
