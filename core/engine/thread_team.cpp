@@ -5,6 +5,7 @@
 #include <climits>
 #include <cstdlib>
 #include <string>
+#include <system_error>
 
 #if defined(__linux__)
 #include <linux/futex.h>
@@ -90,14 +91,27 @@ ThreadTeam::ThreadTeam(int threads, WaitPolicy policy)
     : size_(threads < 1 ? 1 : threads), policy_(policy), waiters_(static_cast<size_t>(size_)),
       errors_(static_cast<size_t>(size_)) {
   workers_.reserve(static_cast<size_t>(size_ - 1));
-  for (int t = 1; t < size_; ++t) workers_.emplace_back([this, t] { work(t); });
+  try {
+    for (int t = 1; t < size_; ++t) workers_.emplace_back([this, t] { work(t); });
+  } catch (const std::system_error& e) {
+    // The threads already started are stopped and joined (a joinable std::thread
+    // destroyed would end the program).
+    const std::string message = "threads = " + std::to_string(size_) + ": could not start thread " +
+                                std::to_string(workers_.size() + 2) + " (" + e.what() +
+                                "); allowed: as many threads as this machine lets a process start";
+    stop_workers();
+    throw RunError(message);
+  }
 }
 
-ThreadTeam::~ThreadTeam() {
+ThreadTeam::~ThreadTeam() { stop_workers(); }
+
+void ThreadTeam::stop_workers() {
   stop_ = true;
   job_.fetch_add(1, std::memory_order_seq_cst);
   wake_all(job_);
   for (auto& w : workers_) w.join();
+  workers_.clear();
 }
 
 void ThreadTeam::run(const std::function<void(int)>& body) {

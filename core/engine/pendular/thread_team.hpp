@@ -40,7 +40,9 @@ class ThreadTeam {
   // The longest an adaptive wait spins before it sleeps [us].
   static constexpr double max_spin_us = 50.0;
 
-  // `threads` >= 1; the caller is thread 0, threads - 1 workers are started here.
+  // `threads` >= 1; the caller is thread 0, threads - 1 workers are started here
+  // (RunError where the system refuses one). run() is not reentrant: a body must not
+  // call run() of its own team.
   ThreadTeam(int threads, WaitPolicy policy);
   ~ThreadTeam();
   ThreadTeam(const ThreadTeam&) = delete;
@@ -64,6 +66,7 @@ class ThreadTeam {
     double spin_us = max_spin_us;  // this thread's spin budget (adaptive)
   };
   void work(int t);
+  void stop_workers();  // stops and joins the workers started
   // Returns once `word` no longer holds `seen`; thread t's way of waiting.
   void wait_while(const std::atomic<std::uint32_t>& word, std::uint32_t seen, int t);
   void wake_all(std::atomic<std::uint32_t>& word);
