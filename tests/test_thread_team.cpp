@@ -55,20 +55,22 @@ TEST(ThreadTeam, EveryThreadRunsTheBodyOnceAndTheCallerIsThreadZero) {
 // before the others have read, shows as a slot holding another round.
 TEST(ThreadTeam, NoThreadPassesABarrierBeforeAllHaveReachedIt) {
   for (const WaitPolicy policy : kPolicies) {
-    constexpr int kThreads = 2, kRounds = 3000;
-    ThreadTeam team(kThreads, policy);
-    std::vector<std::atomic<int>> slot(kThreads);
-    std::atomic<int> wrong{0};
-    team.run([&](int t) {
-      for (int r = 1; r <= kRounds; ++r) {
-        slot[static_cast<size_t>(t)].store(r, std::memory_order_relaxed);
-        team.barrier(t);
-        for (int u = 0; u < kThreads; ++u)
-          if (slot[static_cast<size_t>(u)].load(std::memory_order_relaxed) != r) ++wrong;
-        team.barrier(t);
-      }
-    });
-    EXPECT_EQ(wrong.load(), 0) << pendular::to_string(policy);
+    for (const int threads : {2, 3}) {
+      const int rounds = threads == 2 ? 2000 : 500;  // three threads on a 2-core machine take turns
+      ThreadTeam team(threads, policy);
+      std::vector<std::atomic<int>> slot(static_cast<size_t>(threads));
+      std::atomic<int> wrong{0};
+      team.run([&](int t) {
+        for (int r = 1; r <= rounds; ++r) {
+          slot[static_cast<size_t>(t)].store(r, std::memory_order_relaxed);
+          team.barrier(t);
+          for (int u = 0; u < threads; ++u)
+            if (slot[static_cast<size_t>(u)].load(std::memory_order_relaxed) != r) ++wrong;
+          team.barrier(t);
+        }
+      });
+      EXPECT_EQ(wrong.load(), 0) << pendular::to_string(policy) << ", " << threads << " threads";
+    }
   }
 }
 

@@ -539,6 +539,19 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
   std::vector<std::exception_ptr> first_errors(first_half ? threads_ : 0);
   std::vector<unsigned char> part_moved(first_half ? threads_ : 0, 0);
   bool stopped = false;
+  // What each thread's pass works in, allocated here: an allocation failing inside the
+  // team's body would leave that thread out of the barriers the others wait at.
+  struct ThreadWork {
+    std::unique_ptr<PairChunk> chunk = std::make_unique<PairChunk>();
+    std::vector<double> scratch;  // contacts whose history is not advanced work on copies
+    std::vector<const int*> ghost, ghost_end;
+  };
+  std::vector<ThreadWork> thread_work(static_cast<size_t>(threads_));
+  for (ThreadWork& w : thread_work) {
+    w.scratch.assign(static_cast<size_t>(kChunk) * std::max(history_size_, 1), 0.0);
+    w.ghost.resize(static_cast<size_t>(threads_));
+    w.ghost_end.resize(static_cast<size_t>(threads_));
+  }
 
   // The work is split into threads_ parts, each with its own buffer, counts and
   // records, summed in part order (one part per thread of the engine's team; the loops
@@ -628,12 +641,11 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       StepCounts cnt;
       std::array<double, 18> wall_f{};
       std::vector<Interaction>* rec = nullptr;
-      auto chunk_ptr = std::make_unique<PairChunk>();
-      PairChunk& ch = *chunk_ptr;
+      PairChunk& ch = *thread_work[static_cast<size_t>(tid)].chunk;
       ch.bforce[kNone] = 0.0;
       // Contacts whose history is not advanced (diagnostic evaluations, smooth walls)
       // work on copies here.
-      std::vector<double> scratch(static_cast<size_t>(kChunk) * std::max(h, 1), 0.0);
+      std::vector<double>& scratch = thread_work[static_cast<size_t>(tid)].scratch;
 
       // A particle's contact with wall w into the chunk (the particle pairs' are staged
       // below): the geometry as for a particle pair, with the wall as j at the contact
@@ -1115,7 +1127,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       if (timing) t_pairs_wait = wall_us();
       bool failed = false;
       for (const auto& e : thread_errors) failed = failed || e;
-      std::vector<const int*> ghost(static_cast<size_t>(threads_)), ghost_end(static_cast<size_t>(threads_));
+      std::vector<const int*>& ghost = thread_work[static_cast<size_t>(tid)].ghost;
+      std::vector<const int*>& ghost_end = thread_work[static_cast<size_t>(tid)].ghost_end;
       for (int q = tid; q < threads_; q += team) {
         // The thread's particles (particle_split_): the force parts' rows among them,
         // each summed as its part sums it.

@@ -5,7 +5,6 @@
 #include <climits>
 #include <cstdlib>
 #include <string>
-#include <system_error>
 
 #if defined(__linux__)
 #include <linux/futex.h>
@@ -40,7 +39,9 @@ inline void sleep_on(const std::atomic<std::uint32_t>& word, std::uint32_t seen)
 #if defined(__linux__)
   // The kernel compares the word with `seen` under its lock: a change made before the
   // call returns at once, one made after it wakes the sleeper (wake_all).
-  static_assert(sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t));
+  static_assert(sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t) &&
+                alignof(std::atomic<std::uint32_t>) == alignof(std::uint32_t) &&
+                std::atomic<std::uint32_t>::is_always_lock_free);
   ::syscall(SYS_futex, reinterpret_cast<const std::uint32_t*>(&word), FUTEX_WAIT_PRIVATE, seen, nullptr, nullptr, 0);
 #else
   word.wait(seen, std::memory_order_seq_cst);
@@ -93,14 +94,20 @@ ThreadTeam::ThreadTeam(int threads, WaitPolicy policy)
   workers_.reserve(static_cast<size_t>(size_ - 1));
   try {
     for (int t = 1; t < size_; ++t) workers_.emplace_back([this, t] { work(t); });
-  } catch (const std::system_error& e) {
-    // The threads already started are stopped and joined (a joinable std::thread
-    // destroyed would end the program).
-    const std::string message = "threads = " + std::to_string(size_) + ": could not start thread " +
-                                std::to_string(workers_.size() + 2) + " (" + e.what() +
-                                "); allowed: as many threads as this machine lets a process start";
+  } catch (...) {
+    // The threads already started are stopped and joined first (a joinable std::thread
+    // destroyed would end the program); std::thread throws system_error or bad_alloc.
+    const size_t started = workers_.size() + 1;
     stop_workers();
-    throw RunError(message);
+    std::string why = "unknown error";
+    try {
+      throw;
+    } catch (const std::exception& e) {
+      why = e.what();
+    } catch (...) {
+    }
+    throw RunError("threads = " + std::to_string(size_) + ": could not start thread " + std::to_string(started + 1) +
+                   " (" + why + "); allowed: as many threads as this machine lets a process start");
   }
 }
 
@@ -121,16 +128,17 @@ void ThreadTeam::run(const std::function<void(int)>& body) {
   }
   body_ = &body;
   for (auto& e : errors_) e = nullptr;
-  // Each worker adds one to finished_ per job: the job is done at this count.
-  const std::uint32_t done = finished_.load(std::memory_order_relaxed) + static_cast<std::uint32_t>(size_ - 1);
-  job_.fetch_add(1, std::memory_order_seq_cst);  // publishes body_ and errors_
+  remaining_.store(static_cast<std::uint32_t>(size_ - 1), std::memory_order_relaxed);
+  const std::uint32_t before = finished_.load(std::memory_order_relaxed);
+  job_.fetch_add(1, std::memory_order_seq_cst);  // publishes body_, errors_ and remaining_
   wake_all(job_);
   try {
     body(0);
   } catch (...) {
     errors_[0] = std::current_exception();
   }
-  for (std::uint32_t f; (f = finished_.load(std::memory_order_acquire)) != done;) wait_while(finished_, f, 0);
+  // The last worker to finish moves finished_ on (one wake-up per job, not one per worker).
+  wait_while(finished_, before, 0);
   body_ = nullptr;
   for (const auto& e : errors_)
     if (e) std::rethrow_exception(e);
@@ -161,8 +169,12 @@ void ThreadTeam::work(int t) {
     } catch (...) {
       errors_[static_cast<size_t>(t)] = std::current_exception();
     }
-    finished_.fetch_add(1, std::memory_order_seq_cst);
-    wake_all(finished_);
+    // The workers' countdown is one release sequence: the last one's add to finished_
+    // publishes every worker's errors to the caller.
+    if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      finished_.fetch_add(1, std::memory_order_seq_cst);
+      wake_all(finished_);
+    }
   }
 }
 

@@ -40,7 +40,7 @@ class ThreadTeam {
   // The longest an adaptive wait spins before it sleeps [us].
   static constexpr double max_spin_us = 50.0;
 
-  // `threads` >= 1; the caller is thread 0, threads - 1 workers are started here
+  // `threads` (below 1 counts as 1); the caller is thread 0, threads - 1 workers are started here
   // (RunError where the system refuses one). run() is not reentrant: a body must not
   // call run() of its own team.
   ThreadTeam(int threads, WaitPolicy policy);
@@ -74,7 +74,8 @@ class ThreadTeam {
   const int size_;
   const WaitPolicy policy_;
   alignas(64) std::atomic<std::uint32_t> job_{0};       // one more per run()
-  alignas(64) std::atomic<std::uint32_t> finished_{0};  // one more per worker done with a job
+  alignas(64) std::atomic<std::uint32_t> remaining_{0};  // workers not yet done with the current job
+  alignas(64) std::atomic<std::uint32_t> finished_{0};   // one more per job all workers are done with
   alignas(64) std::atomic<std::uint32_t> arrived_{0};   // threads at the current barrier
   alignas(64) std::atomic<std::uint32_t> round_{0};     // one more per completed barrier
   alignas(64) std::atomic<int> sleepers_{0};            // threads asleep (or about to be) on any word
