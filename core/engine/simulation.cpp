@@ -78,6 +78,9 @@ struct alignas(64) PairChunk {
   const BridgePair* pairs[kChunk];
   // Bridge forces: contact c's at c, bridge without a contact o's at kChunk + o.
   alignas(64) double bforce[2 * kChunk + 1];
+  // Contacts whose history is not advanced (diagnostic evaluations, smooth walls) work
+  // on copies here, contact c's at c x the law's history size.
+  alignas(64) double scratch[kChunk * PairHistoryRecord::capacity];
 
   void clear() {  // empty (after a flush, or a chunk dropped on an error)
     nc = no = ncb = 0;
@@ -539,19 +542,16 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
   std::vector<std::exception_ptr> first_errors(first_half ? threads_ : 0);
   std::vector<unsigned char> part_moved(first_half ? threads_ : 0, 0);
   bool stopped = false;
-  // What each thread's pass works in, allocated here: an allocation failing inside the
-  // team's body would leave that thread out of the barriers the others wait at.
-  struct ThreadWork {
-    std::unique_ptr<PairChunk> chunk = std::make_unique<PairChunk>();
-    std::vector<double> scratch;  // contacts whose history is not advanced work on copies
-    std::vector<const int*> ghost, ghost_end;
-  };
-  std::vector<ThreadWork> thread_work(static_cast<size_t>(threads_));
-  for (ThreadWork& w : thread_work) {
-    w.scratch.assign(static_cast<size_t>(kChunk) * std::max(history_size_, 1), 0.0);
-    w.ghost.resize(static_cast<size_t>(threads_));
-    w.ghost_end.resize(static_cast<size_t>(threads_));
+  // Each thread's pair chunk, made once, here (not in the team's body: an allocation
+  // failing there would leave that thread out of the barriers the others wait at).
+  // Each chunk is whole cache lines of its own: one thread's writes never share a line
+  // with another's.
+  if (!pass_chunks_) {
+    auto made = std::make_shared<std::vector<std::unique_ptr<PairChunk>>>();
+    for (int t = 0; t < threads_; ++t) made->push_back(std::make_unique<PairChunk>());
+    pass_chunks_ = made;
   }
+  auto& chunks = *static_cast<std::vector<std::unique_ptr<PairChunk>>*>(pass_chunks_.get());
 
   // The work is split into threads_ parts, each with its own buffer, counts and
   // records, summed in part order (one part per thread of the engine's team; the loops
@@ -641,11 +641,10 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       StepCounts cnt;
       std::array<double, 18> wall_f{};
       std::vector<Interaction>* rec = nullptr;
-      PairChunk& ch = *thread_work[static_cast<size_t>(tid)].chunk;
+      PairChunk& ch = *chunks[static_cast<size_t>(tid)];
+      ch.clear();  // (kept from the last step: empty unless that step failed mid-chunk)
       ch.bforce[kNone] = 0.0;
-      // Contacts whose history is not advanced (diagnostic evaluations, smooth walls)
-      // work on copies here.
-      std::vector<double>& scratch = thread_work[static_cast<size_t>(tid)].scratch;
+      double* const scratch = ch.scratch;
 
       // A particle's contact with wall w into the chunk (the particle pairs' are staged
       // below): the geometry as for a particle pair, with the wall as j at the contact
@@ -1127,8 +1126,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       if (timing) t_pairs_wait = wall_us();
       bool failed = false;
       for (const auto& e : thread_errors) failed = failed || e;
-      std::vector<const int*>& ghost = thread_work[static_cast<size_t>(tid)].ghost;
-      std::vector<const int*>& ghost_end = thread_work[static_cast<size_t>(tid)].ghost_end;
+      std::vector<const int*> ghost(static_cast<size_t>(threads_)), ghost_end(static_cast<size_t>(threads_));
       for (int q = tid; q < threads_; q += team) {
         // The thread's particles (particle_split_): the force parts' rows among them,
         // each summed as its part sums it.
