@@ -146,6 +146,13 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
   threads_ = options.threads > 0 ? options.threads : 1;
 #endif
   team_ = std::make_unique<ThreadTeam>(threads_, wait_policy_from_environment());
+  // Each thread's pair chunk, made once (not in the team's body: an allocation failing
+  // there would leave that thread out of the barriers the others wait at). Each chunk
+  // is whole cache lines of its own: one thread's writes never share a line with
+  // another's.
+  auto chunks = std::make_shared<std::vector<std::unique_ptr<PairChunk>>>();
+  for (int t = 0; t < threads_; ++t) chunks->push_back(std::make_unique<PairChunk>());
+  pass_chunks_ = chunks;
   buffers_.assign(threads_, std::vector<double>(p_.size() * kBuf, 0.0));
   if (wall_friction_ > 0.0) {
     wall_history_.assign(p_.size() * 6 * history_size_, 0.0);
@@ -542,15 +549,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
   std::vector<std::exception_ptr> first_errors(first_half ? threads_ : 0);
   std::vector<unsigned char> part_moved(first_half ? threads_ : 0, 0);
   bool stopped = false;
-  // Each thread's pair chunk, made once, here (not in the team's body: an allocation
-  // failing there would leave that thread out of the barriers the others wait at).
-  // Each chunk is whole cache lines of its own: one thread's writes never share a line
-  // with another's.
-  if (!pass_chunks_) {
-    auto made = std::make_shared<std::vector<std::unique_ptr<PairChunk>>>();
-    for (int t = 0; t < threads_; ++t) made->push_back(std::make_unique<PairChunk>());
-    pass_chunks_ = made;
-  }
   auto& chunks = *static_cast<std::vector<std::unique_ptr<PairChunk>>*>(pass_chunks_.get());
 
   // The work is split into threads_ parts, each with its own buffer, counts and

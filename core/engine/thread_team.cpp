@@ -80,8 +80,9 @@ const char* to_string(WaitPolicy policy) {
 std::string describe(WaitPolicy policy) {
   switch (policy) {
     case WaitPolicy::adaptive:
-      return "adaptive (spin as long as recent waits lasted, at most 50 us, offering the core to other work, then "
-             "sleep; PENDULAR_WAIT_POLICY=passive|active to change)";
+      return "adaptive (spin as long as recent waits lasted, at most " +
+             std::to_string(static_cast<int>(ThreadTeam::max_spin_us)) +
+             " us, offering the core to other work, then sleep; PENDULAR_WAIT_POLICY=passive|active to change)";
     case WaitPolicy::passive: return "passive (sleep at once; PENDULAR_WAIT_POLICY)";
     case WaitPolicy::active: return "active (spin until released, offering the core to other work; PENDULAR_WAIT_POLICY)";
   }
@@ -181,7 +182,7 @@ void ThreadTeam::work(int t) {
 void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_t seen, int t) {
   if (word.load(std::memory_order_acquire) != seen) return;
   Waiter& me = waiters_[static_cast<size_t>(t)];
-  const double start = now_us();
+  const double start = policy_ == WaitPolicy::passive ? 0.0 : now_us();  // (passive keeps no budget)
   if (policy_ != WaitPolicy::passive) {
     const bool forever = policy_ == WaitPolicy::active;
     // The word is read before each pause; every 16 pauses the core is offered to

@@ -236,8 +236,8 @@ class Simulation {
   long step_ = 0;
   int threads_ = 1;
   std::unique_ptr<ThreadTeam> team_;  // threads_ threads, made once
-  // The force pass's pair chunk per thread (simulation.cpp's PairChunk), made at its
-  // first step.
+  // The force pass's pair chunk per thread (simulation.cpp's PairChunk), made with the
+  // team.
   std::shared_ptr<void> pass_chunks_;
   int health_interval_ = 100;
   long resort_interval_ = 0;
