@@ -36,6 +36,7 @@ add_library(pendular SHARED
   engine/neighbor_list.cpp
   engine/simd.cpp
   engine/contact_scatter.cpp
+  engine/pair_geometry.cpp
   engine/thread_team.cpp
   engine/simulation.cpp
   engine/measurements.cpp
@@ -70,7 +71,7 @@ target_link_libraries(pendular
   PRIVATE spdlog::spdlog GSL::gsl pendular_sundials nlohmann_json::nlohmann_json Eigen3::Eigen hwy::hwy ${CMAKE_DL_LIBS})
 # The vector kernels give the scalar loops' bits: no contraction into fused multiply-adds
 # where an instruction set has them.
-set_source_files_properties(engine/contact_scatter.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(engine/contact_scatter.cpp engine/pair_geometry.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_source_files_properties(engine/simulation.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 set_target_properties(pendular PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 if(MPI_C_FOUND)

@@ -27,6 +27,7 @@
 #include "contact/hertz_mindlin.hpp"
 #include "pendular/contact_law.hpp"
 #include "pendular/contact_scatter.hpp"
+#include "pendular/pair_geometry.hpp"
 #include "pendular/simd.hpp"
 #include "sim_helpers.hpp"
 
@@ -72,6 +73,16 @@ TEST(VectorKernels, AutoTakesTheVectorPathOnlyWhereItWasMeasuredFaster) {
     EXPECT_EQ(contact::HertzMindlin::vector_pays(), wide || name == "SSE4") << name;
     EXPECT_EQ(bridge::TabulatedBridge::series_vector_pays(), wide) << name;
     EXPECT_EQ(contact_scatter_vector_pays(), wide) << name;
+    // The pair geometry: where it does not pay, auto leaves the batch untouched.
+    double d[3][pair_geometry_padding] = {{3.0}, {4.0}, {0.0}}, d2[pair_geometry_padding] = {25.0};
+    const double sum_r[pair_geometry_padding] = {1.0};
+    PairGeometryBatch g;
+    g.size = 1;
+    for (int a = 0; a < 3; ++a) g.d[a] = d[a];
+    g.d2_gap = d2;
+    g.sum_r = sum_r;
+    EXPECT_EQ(pair_geometry_vector(g, true), wide) << name;
+    EXPECT_EQ(d2[0], wide ? 4.0 : 25.0) << name;
   }
   hwy::SetSupportedTargetsForTest(0);
   EXPECT_EQ(parse_simd_mode("auto"), SimdMode::automatic);
@@ -321,6 +332,61 @@ TEST(VectorKernels, ContactScatterBatchGivesTheScalarSumsBitForBit) {
         for (int q = 0; q < 9; ++q) EXPECT_EQ(out[0][q][length], -7.0) << "the scalar loop wrote past the batch";
       }
     std::printf("contact scatter batch on %s: %ld sums compared\n", simd_target().c_str(), total);
+  });
+}
+
+// The bridges' geometry (pendular/pair_geometry.hpp): unit normals and gaps from
+// separations, in place, bit for bit pair_normal_and_gap's on every instruction set and
+// every batch length up to a chunk's; close pairs and far ones, subnormal components,
+// signed zeros, a distance that is exactly a sum of radii (gap +0).
+TEST(VectorKernels, PairGeometryBatchGivesTheScalarNormalsAndGapsBitForBit) {
+  constexpr int kMax = 64, kPad = pair_geometry_padding;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> sep[3], d2(kMax + kPad), sum_r(kMax + kPad);
+  for (int a = 0; a < 3; ++a) sep[a].resize(kMax + kPad);
+  for (int k = 0; k < kMax + kPad; ++k) {
+    const double scale = k % 5 == 1 ? 1e-3 : 1e-5;
+    for (int a = 0; a < 3; ++a) sep[a][k] = scale * u(rng);
+    if (k % 11 == 3) sep[1][k] = 1e-310;  // subnormal
+    if (k % 13 == 6) sep[2][k] = -0.0;
+    d2[k] = sep[0][k] * sep[0][k] + sep[1][k] * sep[1][k] + sep[2][k] * sep[2][k];
+    sum_r[k] = std::sqrt(d2[k]) * (1.0 + 0.01 * u(rng));
+    if (k % 17 == 8) sum_r[k] = std::sqrt(d2[k]);  // touching: a gap of +0
+  }
+  for_each_instruction_set([&] {
+    long total = 0;
+    for (int length = 1; length <= kMax; ++length) {
+      std::vector<double> out[2][4];
+      PairGeometryBatch b[2];
+      for (int m = 0; m < 2; ++m) {
+        for (int a = 0; a < 3; ++a) {
+          out[m][a].assign(sep[a].begin(), sep[a].end());
+          b[m].d[a] = out[m][a].data();
+        }
+        out[m][3].assign(d2.begin(), d2.end());
+        b[m].d2_gap = out[m][3].data();
+        b[m].sum_r = sum_r.data();
+        b[m].size = length;
+      }
+      pair_geometry_scalar(b[0]);
+      ASSERT_TRUE(pair_geometry_vector(b[1], false));
+      for (int k = 0; k < length; ++k) {
+        double nrm[3];
+        const double gap = pair_normal_and_gap(sep[0][k], sep[1][k], sep[2][k], d2[k], sum_r[k], nrm);
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(out[0][3][k]), std::bit_cast<std::uint64_t>(gap));
+        for (int q = 0; q < 4; ++q) {
+          EXPECT_EQ(std::bit_cast<std::uint64_t>(out[1][q][k]), std::bit_cast<std::uint64_t>(out[0][q][k]))
+              << "batch of " << length << ", pair " << k << ", output " << q << ": " << out[1][q][k] << " against "
+              << out[0][q][k];
+          ++total;
+        }
+        EXPECT_NEAR(out[0][0][k] * out[0][0][k] + out[0][1][k] * out[0][1][k] + out[0][2][k] * out[0][2][k], 1.0,
+                    1e-15);
+      }
+      EXPECT_EQ(out[0][3][length], d2[length]) << "the scalar loop wrote past the batch";
+    }
+    std::printf("pair geometry batch on %s: %ld values compared\n", simd_target().c_str(), total);
   });
 }
 

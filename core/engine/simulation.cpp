@@ -16,6 +16,7 @@
 #endif
 
 #include "pendular/contact_scatter.hpp"
+#include "pendular/pair_geometry.hpp"
 #include "pendular/error.hpp"
 
 namespace pendular {
@@ -57,6 +58,7 @@ constexpr int kNone = 2 * kChunk;
 // Per-contact arrays that the scatter's kernel reads and writes a whole register at a time.
 constexpr int kPadded = kChunk + contact_scatter_padding;
 static_assert(kChunk % 16 == 0 && kPadded % 16 == 0, "PairChunk: each array a whole number of lines");
+static_assert(kChunk % pair_geometry_padding == 0, "PairChunk: the bridges' geometry in whole registers");
 // Every array starts on a cache line (the struct, and each array's size, are whole
 // lines): the vector kernels load and store whole 64-byte registers from them, and one
 // that straddles two lines costs two. Without the alignment the arrays began 16 bytes
@@ -72,9 +74,12 @@ struct alignas(64) PairChunk {
   double* history[kChunk];
   // The scatter's per-contact sums (ContactScatterBatch).
   double force[3][kPadded], torque_i[3][kPadded], torque_j[3][kPadded];
-  // Per bridge without a contact (its pair record for the bridge batch).
+  // Per pair in a bridge's reach without a contact, its pair record for the bridge batch
+  // and its geometry: staged as the separation (on) and squared distance (ogap), made
+  // the unit normal and the gap in vector registers when the chunk is flushed
+  // (PairGeometryBatch: whole registers, so whole lines).
   int oi[kChunk], oj[kChunk];
-  double on[3][kChunk], ogap[kChunk];
+  alignas(64) double on[3][kChunk], ogap[kChunk], osum[kChunk], orupture[kChunk];
   const BridgePair* pairs[kChunk];
   // Bridge forces: contact c's at c, bridge without a contact o's at kChunk + o.
   alignas(64) double bforce[2 * kChunk + 1];
@@ -705,8 +710,15 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           b.simd = simd;
           law.compute_batch(b);
         }
-        if (bridge) {
-          // The bridges without a contact (the contacts' are the pairs' forces at D = 0).
+        if (bridge && ch.no > 0) {
+          // The bridges without a contact (the contacts' are the pairs' forces at D = 0):
+          // their normals and gaps, then their forces, a register of pairs at a time.
+          PairGeometryBatch g;
+          g.size = ch.no;
+          for (int a = 0; a < 3; ++a) g.d[a] = ch.on[a];
+          g.d2_gap = ch.ogap;
+          g.sum_r = ch.osum;
+          pair_geometry(g, simd);
           bridge_forces(*bridge, ch.pairs, ch.ogap, ch.bforce + kChunk, ch.no, simd);
         }
         // An interaction's record (diagnostic evaluations only).
@@ -809,11 +821,16 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           cnt.contacts += ch.nc;
           cnt.bridges += ch.ncb;  // the contacts' bridges
         }
-        // The bridges without a contact: Eq. (1), along the line of centres, no torque.
+        // The bridges without a contact: Eq. (1), along the line of centres, no torque. A
+        // pair in reach by rounding only (its gap, as computed, beyond the rupture
+        // distance) has no bridge: it adds a zero, without a jump.
+        int bridges_alone = 0;
         for (int o = 0; o < ch.no; ++o) {
           const int i = ch.oi[o], j = ch.oj[o];
           const double nrm[3] = {ch.on[0][o], ch.on[1][o], ch.on[2][o]};
-          const double f = ch.bforce[kChunk + o];
+          const bool has_bridge = ch.ogap[o] <= ch.orupture[o];
+          bridges_alone += has_bridge;
+          const double f = has_bridge ? ch.bforce[kChunk + o] : 0.0;
           const double fw[3] = {f * nrm[0], f * nrm[1], f * nrm[2]};
           double* bi = buf + static_cast<size_t>(i) * kBuf;
           double* bj = buf + static_cast<size_t>(j) * kBuf;
@@ -821,12 +838,12 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             bi[a] += fw[a];
             bj[a] -= fw[a];
           }
-          if (rec) {
+          if (rec && has_bridge) {
             const double zero[3] = {0, 0, 0};
             record(i, j, ch.ogap[o], nrm, rad[i] + 0.5 * ch.ogap[o], zero, fw, false, true);
           }
         }
-        cnt.bridges += ch.no;
+        cnt.bridges += bridges_alone;
         ch.clear();
       };
       // A model that fails (a bridge model's solver, a run-time plugin) must not throw
@@ -926,12 +943,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             };
             // The selected pair q's gap, and its unit normal from i to j.
             auto geometry = [&](int q, double nrm[3]) {
-              const double dist = std::sqrt(sd2[q]);
-              const double inv = 1.0 / dist;
-              nrm[0] = sdx[q] * inv;
-              nrm[1] = sdy[q] * inv;
-              nrm[2] = sdz[q] * inv;
-              return dist - ssum[q];
+              return pair_normal_and_gap(sdx[q], sdy[q], sdz[q], sd2[q], ssum[q], nrm);
             };
             if (!bridge) {
               // Dry: in reach is in contact, up to rounding (decided below, from the gap).
@@ -1010,22 +1022,25 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               while (ko < noq && oq[ko] < limit) {
                 const int q = oq[ko++];
                 const std::int64_t e = sel[q];
-                double nrm[3];
-                const double gap = geometry(q, nrm);
-                const bool has_bridge = gap <= bridge_rupture[e];  // not: in reach by rounding only
                 // The bridge's pair record (with its per-pair series) is read when the
                 // chunk is flushed, up to a chunk later: fetch the lines the model reads
                 // (the rupture distance and 7 series terms share the first) now.
                 const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
                 __builtin_prefetch(record);
                 if (prefetch_second_line) __builtin_prefetch(record + 64);
+                // Its geometry is made with the chunk's others, in vector registers, and
+                // whether it has a bridge (a gap within the rupture distance, not in
+                // reach by rounding only) is decided there.
                 ch.oi[no] = si[q];
                 ch.oj[no] = neighbors[e];
-                for (int a = 0; a < 3; ++a) ch.on[a][no] = nrm[a];
-                ch.ogap[no] = gap;
+                ch.on[0][no] = sdx[q];
+                ch.on[1][no] = sdy[q];
+                ch.on[2][no] = sdz[q];
+                ch.ogap[no] = sd2[q];
+                ch.osum[no] = ssum[q];
+                ch.orupture[no] = bridge_rupture[e];
                 ch.pairs[no] = bridge_pairs + e;
-                no += has_bridge;
-                if (no == kChunk) {
+                if (++no == kChunk) {
                   limit = q;
                   break;
                 }
