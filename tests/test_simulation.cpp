@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -363,6 +364,139 @@ TEST(Simulation, PairsAtTouchingAreContactsExactlyWhenTheGapIsNegative) {
     EXPECT_EQ(contacts, 1) << bridge;
     EXPECT_EQ(bridges, bridge == "none" ? 0 : 4) << bridge;
     EXPECT_EQ(sim->interactions().size(), bridge == "none" ? 1u : 4u) << bridge;
+  }
+}
+
+// Likewise at the rupture distance: the pair loop tests each entry's squared distance
+// against thresholds made with its bridge (issue 11), and a pair has a bridge exactly
+// when its gap, as the loop computes it, is within the rupture distance: pairs at the
+// rupture distance and a few ulps either side, and pairs across the line of centres
+// whose squared distance lies on the other side of (r_i + r_j + D_rupture)^2 from what
+// their gap says (where a test on the squared distance alone is wrong).
+TEST(Simulation, PairsAtTheRuptureDistanceHaveBridgesExactlyWhenTheGapIsWithinIt) {
+  SceneSpec s;
+  s.bridge = "toroidal";
+  s.capillary = {20e3, 0.073, 0.0};
+  s.options.time_step = dt_for(s.material);
+  Particles probe;
+  probe.add(0, 0, 0, R, RHO);
+  probe.add(3 * R, 0, 0, 1.1 * R, RHO);
+  auto model = make_simulation(probe, s);
+  // Each pair in a plane of its own (z), i (radius R) at the origin of it, j (radius
+  // r_j) at (dx, dy): the engine's separation is (dx, dy, 0) exactly. Radii r_j near R
+  // are tried until the squared distance and the gap disagree for some pairs (they can
+  // only where r_i + r_j + D_rupture rounds far enough from its exact value).
+  double r_j = R, sum_r = 0, rupture = 0, reach = 0;
+  auto d2_of = [](double dx, double dy) { return dx * dx + dy * dy + 0.0 * 0.0; };
+  auto within = [&](double dx, double dy) { return std::sqrt(d2_of(dx, dy)) - sum_r <= rupture; };
+  auto disagree = [&](double dx, double dy) { return (d2_of(dx, dy) < reach * reach) != within(dx, dy); };
+  std::vector<std::pair<double, double>> pairs;
+  int disagreeing = 0;
+  for (int m = 0; m < 64 && disagreeing == 0; ++m) {
+    r_j = R * (1.0 + m * 1e-7);
+    rupture = model->bridge_model()->rupture_distance(R, r_j);
+    ASSERT_GT(rupture, 1e-6);
+    sum_r = R + r_j;
+    reach = sum_r + rupture;
+    pairs.clear();
+    double x = reach;
+    for (int k = 0; k < 4; ++k) x = std::nextafter(x, 0.0);
+    for (int k = 0; k < 9; ++k, x = std::nextafter(x, 1.0)) pairs.push_back({x, 0.0});
+    for (const auto& [dx, dy] : pairs) disagreeing += disagree(dx, dy);
+    for (int k = 1; k < 20000 && disagreeing < 4; ++k) {
+      const double t = k * 1e-14;
+      double dx = reach - 0.5 * t * t / reach;  // about the same distance
+      for (int q = 0; q < 3; ++q) dx = std::nextafter(dx, 0.0);
+      for (int q = 0; q < 7 && disagreeing < 4; ++q, dx = std::nextafter(dx, 1.0))
+        if (disagree(dx, t)) {
+          pairs.push_back({dx, t});
+          ++disagreeing;
+        }
+    }
+  }
+  ASSERT_GT(disagreeing, 0) << "no pair where the squared distance and the gap disagree";
+  Particles p;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    p.add(0, 0, 10 * R * k, R, RHO);
+    p.add(pairs[k].first, pairs[k].second, 10 * R * k, r_j, RHO);
+  }
+  auto sim = make_simulation(p, s);
+  sim->request_interactions();
+  sim->evaluate_forces();
+  std::map<int, int> bridged;  // by pair
+  for (const auto& r : sim->interactions()) {
+    EXPECT_FALSE(r.contact);
+    EXPECT_TRUE(r.bridge);
+    EXPECT_LE(r.gap, rupture);
+    EXPECT_GT(std::sqrt(r.capillary_force[0] * r.capillary_force[0] + r.capillary_force[1] * r.capillary_force[1]),
+              0.0);
+    ++bridged[std::min(r.i, r.j) / 2];
+  }
+  int expected = 0;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const bool w = within(pairs[k].first, pairs[k].second);
+    expected += w;
+    EXPECT_EQ(bridged[static_cast<int>(k)], w ? 1 : 0)
+        << "pair " << k << (disagree(pairs[k].first, pairs[k].second) ? " (d2 and the gap disagree)" : "")
+        << ": gap - rupture " << std::sqrt(d2_of(pairs[k].first, pairs[k].second)) - sum_r - rupture;
+  }
+  EXPECT_GT(expected, 0);
+  EXPECT_LT(expected, static_cast<int>(pairs.size()));
+  EXPECT_EQ(static_cast<int>(sim->interactions().size()), expected);
+}
+
+// A bridge model (a plugin loaded at run time, say) that gives a pair a rupture
+// distance that is not a length: the scene refuses it in one sentence naming the
+// radii and the value, not a neighbour test against NaN that no pair passes.
+TEST(Simulation, ABridgeModelsRuptureDistanceThatIsNotALengthIsRefused) {
+  class BadRupture : public BridgeModel {
+   public:
+    explicit BadRupture(double rupture) : rupture_(rupture) {}
+    void prepare(const CapillaryConditions&, const RadiusRange&) override {}
+    BridgePair pair(double r1, double r2) const override {
+      BridgePair p;
+      p.rupture_distance = rupture_;
+      p.r1 = r1;
+      p.r2 = r2;
+      return p;
+    }
+    BridgeState evaluate(const BridgePair&, double gap) const override {
+      BridgeState st;
+      st.exists = true;
+      st.gap = gap;
+      st.force = 1e-9;
+      return st;
+    }
+
+   private:
+    double rupture_;
+  };
+  for (double bad : {std::nan(""), -1e-7, std::numeric_limits<double>::infinity()}) {
+    SceneSpec s;
+    SimulationModels m;
+    m.contact = make_plugin<ContactLaw>(s.contact);
+    m.bridge = std::make_unique<BadRupture>(bad);
+    m.integrator = make_plugin<Integrator>("velocity-verlet");
+    Particles p;
+    p.add(0, 0, 0, R, RHO);
+    p.add(2.05 * R, 0, 0, R, RHO);
+    WallBox w = WallBox::cube(s.lo, s.hi);
+    w.enabled = false;
+    SimulationOptions o;
+    o.time_step = dt_for(s.material);
+    try {
+      Simulation sim(std::move(p), w, s.material, std::move(m), s.capillary, o);
+      ADD_FAILURE() << "rupture distance " << bad << " accepted";
+    } catch (const BridgeError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("rupture distance"), std::string::npos) << what;
+      EXPECT_NE(what.find("finite length >= 0"), std::string::npos) << what;
+    } catch (const std::exception& e) {
+      // The neighbour cutoff (from the scene's largest rupture distance) is made first,
+      // and refuses one that is not finite itself.
+      EXPECT_TRUE(std::isinf(bad)) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bridge model"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -3,6 +3,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <bit>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -33,6 +35,26 @@ inline void even_range(size_t n, int parts, int t, size_t& b, size_t& e) {
 inline void bridge_forces(const BridgeModel& model, const BridgePair* const* pairs, const double* gaps, double* out,
                           int count, SimdMode simd) {
   if (count > 0 && !model.vector_force_batch(pairs, gaps, out, count, simd)) model.force_batch(pairs, gaps, out, count);
+}
+
+// The largest double d2 >= 0 where holds(d2), for a predicate that holds from 0 up to a
+// point and not beyond (a gap computed from d2 grows with it: the square root and the
+// subtraction round monotonically), found by bisection on the bit patterns of the
+// non-negative doubles (ordered as the values), first within a few units in the last
+// place of `estimate`.
+template <class Holds>
+double largest_holding(double estimate, Holds holds) {
+  constexpr std::int64_t kNear = 16;
+  const std::int64_t at = std::bit_cast<std::int64_t>(estimate);
+  std::int64_t lo = at - kNear, hi = at + kNear;  // holds at lo, not at hi
+  if (!(estimate >= 0.0) || lo < 0 || !holds(std::bit_cast<double>(lo))) lo = 0;
+  if (!(estimate >= 0.0) || holds(std::bit_cast<double>(hi)))
+    hi = std::bit_cast<std::int64_t>(std::numeric_limits<double>::infinity());
+  while (hi - lo > 1) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    (holds(std::bit_cast<double>(mid)) ? lo : hi) = mid;
+  }
+  return std::bit_cast<double>(lo);
 }
 
 // Wall clock in microseconds (Simulation::time_phases).
@@ -79,7 +101,7 @@ struct alignas(64) PairChunk {
   // the unit normal and the gap in vector registers when the chunk is flushed
   // (PairGeometryBatch: whole registers, so whole lines).
   int oi[kChunk], oj[kChunk];
-  alignas(64) double on[3][kChunk], ogap[kChunk], osum[kChunk], orupture[kChunk];
+  alignas(64) double on[3][kChunk], ogap[kChunk], osum[kChunk];
   const BridgePair* pairs[kChunk];
   // Bridge forces: contact c's at c, bridge without a contact o's at kChunk + o.
   alignas(64) double bforce[2 * kChunk + 1];
@@ -185,7 +207,23 @@ void Simulation::compute_pair_constants(size_t e, int i, int j) {
 
 void Simulation::compute_bridge_pair(size_t e, int i, int j) {
   bridge_pairs_[e] = models_.bridge->pair(p_.radius[i], p_.radius[j]);
-  bridge_rupture_[e] = bridge_pairs_[e].rupture_distance;
+  const double rupture = bridge_pairs_[e].rupture_distance;
+  if (!(rupture >= 0.0 && rupture < std::numeric_limits<double>::infinity()))
+    throw BridgeError(fmt::format("the bridge model gave the pair of radii {:.6g} m and {:.6g} m the rupture "
+                                  "distance {:.6g} m; a rupture distance is a finite length >= 0",
+                                  p_.radius[i], p_.radius[j], rupture));
+  // The squared distances below which the force loop's gap says contact and bridge
+  // (the sum of radii as the loop adds them).
+  const double sum_r = p_.radius[i] + p_.radius[j];
+  const double reach = sum_r + rupture;
+  bridge_reach_[e].contact_d2 = largest_holding(sum_r * sum_r, [sum_r](double d2) {
+    double nrm[3];
+    return pair_normal_and_gap(1.0, 0.0, 0.0, d2, sum_r, nrm) < 0.0;
+  });
+  bridge_reach_[e].bridge_d2 = largest_holding(reach * reach, [sum_r, rupture](double d2) {
+    double nrm[3];
+    return pair_normal_and_gap(1.0, 0.0, 0.0, d2, sum_r, nrm) <= rupture;
+  });
   // In contact (D < 0) a bridge model evaluates the bridge at D = 0 (BridgeModel::
   // evaluate): the force is the pair's, the same at every step of the contact, made
   // here once, through the step's own batch call (so with its bits).
@@ -206,11 +244,11 @@ void Simulation::rebuild_neighbors() {
   std::vector<double>& hist = spare.history;
   std::vector<Touch>& touch = spare.touching;
   std::vector<BridgePair>& bp = spare.bridge_pairs;
-  std::vector<double>& br = spare.rupture;
+  std::vector<BridgeReach>& br = spare.reach;
   std::vector<double>& bf = spare.contact_force;
   std::swap(cc, contact_constants_);
   std::swap(bp, bridge_pairs_);
-  std::swap(br, bridge_rupture_);
+  std::swap(br, bridge_reach_);
   std::swap(bf, bridge_contact_force_);
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
@@ -223,7 +261,7 @@ void Simulation::rebuild_neighbors() {
         for (int k = 0; k < cs; ++k) contact_constants_[e * cs + k] = cc[o * cs + k];
         if (wet_) {
           bridge_pairs_[e] = bp[o];
-          bridge_rupture_[e] = br[o];
+          bridge_reach_[e] = br[o];
           bridge_contact_force_[e] = bf[o];
         }
         for (int k = 0; k < h; ++k) hist[e * h + k] = history_[o * h + k];
@@ -233,7 +271,7 @@ void Simulation::rebuild_neighbors() {
         touch[e] = Touch::apart;
         if (wet_ && !bridges_active_) {  // (compute_pair_constants makes them while bridges act)
           bridge_pairs_[e] = BridgePair{};
-          bridge_rupture_[e] = 0.0;
+          bridge_reach_[e] = BridgeReach{};
           bridge_contact_force_[e] = 0.0;
         }
         compute_pair_constants(e, static_cast<int>(i), nb[e]);
@@ -253,7 +291,7 @@ void Simulation::rebuild_neighbors() {
   room(hist, history_.size());
   room(touch, touching_.size());
   room(bp, bridge_pairs_.size());
-  room(br, bridge_rupture_.size());
+  room(br, bridge_reach_.size());
   room(bf, bridge_contact_force_.size());
   remake_index_state();
 }
@@ -264,7 +302,7 @@ Simulation::EntryArrays& Simulation::spare_entry_arrays(size_t entries) {
   spare_.history.resize(entries * static_cast<size_t>(history_size_));
   spare_.touching.resize(entries);
   spare_.bridge_pairs.resize(bridges);
-  spare_.rupture.resize(bridges);
+  spare_.reach.resize(bridges);
   spare_.contact_force.resize(bridges);
   return spare_;
 }
@@ -465,7 +503,7 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   std::vector<double>& hist = spare.history;
   std::vector<Touch>& touch = spare.touching;
   std::vector<BridgePair>& bp = spare.bridge_pairs;
-  std::vector<double>& br = spare.rupture;
+  std::vector<BridgeReach>& br = spare.reach;
   std::vector<double>& bf = spare.contact_force;
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
@@ -481,7 +519,7 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
       for (size_t k = 0; k < h; ++k) hist[ue * h + k] = flip ? -history_[o * h + k] : history_[o * h + k];
       touch[ue] = touching_[o];
       if (!bp.empty()) bp[ue] = bridge_pairs_[o];
-      if (!br.empty()) br[ue] = bridge_rupture_[o];
+      if (!br.empty()) br[ue] = bridge_reach_[o];  // (r_i + r_j is r_j + r_i, bit for bit)
       if (!bf.empty()) bf[ue] = bridge_contact_force_[o];
     }
   }
@@ -489,7 +527,7 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   history_.swap(hist);
   touching_.swap(touch);
   bridge_pairs_.swap(bp);
-  bridge_rupture_.swap(br);
+  bridge_reach_.swap(br);
   bridge_contact_force_.swap(bf);
   return true;
 }
@@ -591,7 +629,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     const int* neighbors = nb.data();
     const int* entry_row = entry_row_.data();
     const BridgePair* bridge_pairs = bridge_pairs_.data();
-    const double* bridge_rupture = bridge_rupture_.data();
+    const BridgeReach* bridge_reach = bridge_reach_.data();
     const double* bridge_contact_force = bridge_contact_force_.data();
     double* history = history_.data();
     Touch* touching = touching_.data();
@@ -821,16 +859,11 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           cnt.contacts += ch.nc;
           cnt.bridges += ch.ncb;  // the contacts' bridges
         }
-        // The bridges without a contact: Eq. (1), along the line of centres, no torque. A
-        // pair in reach by rounding only (its gap, as computed, beyond the rupture
-        // distance) has no bridge: it adds a zero, without a jump.
-        int bridges_alone = 0;
+        // The bridges without a contact: Eq. (1), along the line of centres, no torque.
         for (int o = 0; o < ch.no; ++o) {
           const int i = ch.oi[o], j = ch.oj[o];
           const double nrm[3] = {ch.on[0][o], ch.on[1][o], ch.on[2][o]};
-          const bool has_bridge = ch.ogap[o] <= ch.orupture[o];
-          bridges_alone += has_bridge;
-          const double f = has_bridge ? ch.bforce[kChunk + o] : 0.0;
+          const double f = ch.bforce[kChunk + o];
           const double fw[3] = {f * nrm[0], f * nrm[1], f * nrm[2]};
           double* bi = buf + static_cast<size_t>(i) * kBuf;
           double* bj = buf + static_cast<size_t>(j) * kBuf;
@@ -838,12 +871,12 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             bi[a] += fw[a];
             bj[a] -= fw[a];
           }
-          if (rec && has_bridge) {
+          if (rec) {
             const double zero[3] = {0, 0, 0};
             record(i, j, ch.ogap[o], nrm, rad[i] + 0.5 * ch.ogap[o], zero, fw, false, true);
           }
         }
-        cnt.bridges += bridges_alone;
+        cnt.bridges += ch.no;
         ch.clear();
       };
       // A model that fails (a bridge model's solver, a run-time plugin) must not throw
@@ -979,11 +1012,10 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             // Wet: the reach test also sorts the pairs in reach into contacts (cq) and
             // bridges without a contact (oq), so that each kind has a pass of its own
             // and a bridge without a contact costs its geometry and its bridge slot only
-            // (no relative velocity, history or contact slot). A contact is gap < 0 as
-            // the passes compute the gap, sqrt(d2) - (r_i + r_j); the test on d2 against
-            // (r_i + r_j)^2 decides it unless the two are within 2^-40 of each other,
-            // where rounding might: there (never in practice, so the branch is predicted)
-            // the gap itself decides.
+            // (no relative velocity, history or contact slot). In reach is a bridge: the
+            // entry's squared-distance thresholds (BridgeReach) give the verdicts of the
+            // gap the passes compute, sqrt(d2) - (r_i + r_j): < 0 a contact, <= the
+            // rupture distance a bridge, each in one comparison.
             int cq[kRowBlock], oq[kRowBlock];
             int ncq = 0, noq = 0;
             for (int q = 0; q < m; ++q) {
@@ -992,12 +1024,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
               const double d2 = dx * dx + dy * dy + dz * dz;
               const double sum_r = rad[i] + rad[j];
-              const double reach = sum_r + bridge_rupture[e];
-              const bool in_reach = d2 < reach * reach;
-              const double s2 = sum_r * sum_r;
-              bool touch = d2 < s2;
-              if (__builtin_expect(std::fabs(d2 - s2) <= 0x1p-40 * s2, 0)) touch = std::sqrt(d2) - sum_r < 0.0;
-              const bool contact = touch && in_reach;
+              const BridgeReach reach = bridge_reach[e];
+              const bool in_reach = d2 <= reach.bridge_d2;
+              const bool contact = d2 <= reach.contact_d2;  // (a contact has its bridge: within reach)
               select(e, i, dx, dy, dz, d2, sum_r);
               cq[ncq] = ns;
               oq[noq] = ns;
@@ -1028,9 +1057,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
                 __builtin_prefetch(record);
                 if (prefetch_second_line) __builtin_prefetch(record + 64);
-                // Its geometry is made with the chunk's others, in vector registers, and
-                // whether it has a bridge (a gap within the rupture distance, not in
-                // reach by rounding only) is decided there.
+                // Its geometry is made with the chunk's others, in vector registers.
                 ch.oi[no] = si[q];
                 ch.oj[no] = neighbors[e];
                 ch.on[0][no] = sdx[q];
@@ -1038,7 +1065,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 ch.on[2][no] = sdz[q];
                 ch.ogap[no] = sd2[q];
                 ch.osum[no] = ssum[q];
-                ch.orupture[no] = bridge_rupture[e];
                 ch.pairs[no] = bridge_pairs + e;
                 if (++no == kChunk) {
                   limit = q;
@@ -1053,13 +1079,12 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 const std::int64_t e = sel[q];
                 double nrm[3];
                 const double gap = geometry(q, nrm);
-                const bool has_bridge = gap <= bridge_rupture[e];
                 stage_contact(nc, e, si[q], neighbors[e], gap, nrm, true);
                 // In contact the bridge's force is the pair's force at D = 0: no
                 // evaluation, no record to fetch.
-                ch.bridge[nc] = has_bridge ? nc : kNone;
+                ch.bridge[nc] = nc;
                 ch.bforce[nc] = bridge_contact_force[e];
-                ncb += has_bridge;
+                ++ncb;
                 ++nc;
               }
               ch.nc = nc;

@@ -220,7 +220,7 @@ class Simulation {
   // skin (the caller rebuilds the list and calls again without it).
   bool compute_forces(bool update_history, const Integrator* kick = nullptr, bool first_half = false);
   void compute_pair_constants(size_t entry, int i, int j);
-  // Entry e's bridge pair and its rupture distance (the two arrays kept together).
+  // Entry e's bridge pair, its reach and its force in contact (the arrays kept together).
   void compute_bridge_pair(size_t e, int i, int j);
   void compute_wall_constants();
   void check_health() const;
@@ -277,9 +277,17 @@ class Simulation {
   enum class Touch : unsigned char { apart = 0, touching = 1 };
   std::vector<Touch> touching_;
   std::vector<BridgePair> bridge_pairs_;
-  // Each entry's rupture distance apart from its BridgePair: the pair loop tests every
-  // entry's reach, and a BridgePair (with its per-pair series) is several cache lines.
-  std::vector<double> bridge_rupture_;
+  // Each entry's reach apart from its BridgePair (the pair loop tests every entry's, and
+  // a BridgePair with its per-pair series is several cache lines): the largest squared
+  // distances at which the gap the force loop computes from them, sqrt(d2) - (r_i + r_j)
+  // (pair_normal_and_gap), is below 0 (a contact) and within the rupture distance (a
+  // bridge). The loop compares d2 with them: one comparison each, exactly the gap's
+  // verdict, no square root, no rounding margin.
+  struct BridgeReach {
+    double contact_d2 = -1.0;  // -1: never (no bridge made for the pair)
+    double bridge_d2 = -1.0;
+  };
+  std::vector<BridgeReach> bridge_reach_;
   // Each entry's bridge force in contact: the force at D = 0 (made with the pair).
   std::vector<double> bridge_contact_force_;
   // The per-entry arrays' previous storage, kept from one neighbour rebuild or re-sort
@@ -287,7 +295,8 @@ class Simulation {
   // allocation, no page faults, no zeroing of a wet scene's 192-byte bridge records
   // (~9 MB for 10,000 particles) at each (measured: 3 % of a wet step).
   struct EntryArrays {
-    std::vector<double> constants, history, rupture, contact_force;
+    std::vector<double> constants, history, contact_force;
+    std::vector<BridgeReach> reach;
     std::vector<Touch> touching;
     std::vector<BridgePair> bridge_pairs;
   } spare_;
