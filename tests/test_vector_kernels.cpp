@@ -271,14 +271,13 @@ TEST(VectorKernels, TabulatedSeriesBatchGivesTheScalarForcesBitForBit) {
 }
 
 // The scatter's per-contact sums (pendular/contact_scatter.hpp): the force i gains and
-// j loses, with and without bridges (slot kNone's zero among them), and both torques,
+// j loses, with and without bridges (a zero bridge force among them), and both torques,
 // bit for bit the scalar loop's on every instruction set, for every batch length.
 TEST(VectorKernels, ContactScatterBatchGivesTheScalarSumsBitForBit) {
   constexpr int kMax = 70, kPad = contact_scatter_padding;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<double> n[3], f[3], ai(kMax + kPad), aj(kMax + kPad), bforce(kMax + 1);
-  std::vector<int> slot(kMax + kPad, kMax);  // kMax: the zero slot
+  std::vector<double> n[3], f[3], ai(kMax + kPad), aj(kMax + kPad), bforce(kMax + kPad, 0.0);
   for (int a = 0; a < 3; ++a) {
     n[a].resize(kMax + kPad);
     f[a].resize(kMax + kPad);
@@ -293,10 +292,8 @@ TEST(VectorKernels, ContactScatterBatchGivesTheScalarSumsBitForBit) {
     if (k % 9 == 4) f[0][k] = -0.0;  // the signed zero
     ai[k] = 1e-5 * (1.0 + 0.1 * u(rng));
     aj[k] = 1e-5 * (1.0 + 0.1 * u(rng));
-    bforce[k] = -1e-4 * (1.0 + u(rng));
-    slot[k] = k % 3 == 0 ? kMax : (k * 7) % kMax;  // a third without a bridge
+    bforce[k] = k % 3 == 0 ? 0.0 : -1e-4 * (1.0 + u(rng));  // a third without a bridge
   }
-  bforce[kMax] = 0.0;
   for_each_instruction_set([&] {
     long total = 0;
     for (bool wet : {false, true})
@@ -315,10 +312,7 @@ TEST(VectorKernels, ContactScatterBatchGivesTheScalarSumsBitForBit) {
           }
           b[m].ai = ai.data();
           b[m].aj = aj.data();
-          if (wet) {
-            b[m].bridge = slot.data();
-            b[m].bridge_force = bforce.data();
-          }
+          if (wet) b[m].bridge_force = bforce.data();
         }
         contact_scatter_scalar(b[0]);
         ASSERT_TRUE(contact_scatter_vector(b[1], false));

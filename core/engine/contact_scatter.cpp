@@ -41,8 +41,6 @@ HWY_INLINE void Cross(const V a[3], const V b[3], V out[3]) {
 bool ContactScatterBatchVector(const ContactScatterBatch& b, bool only_if_faster) {
   if (only_if_faster && !kVectorPays) return false;
   const hn::ScalableTag<double> d;
-  const hn::RebindToSigned<decltype(d)> di;  // int64 lanes: the gather's indices
-  const hn::Rebind<std::int32_t, decltype(d)> d32;
   using V = hn::Vec<decltype(d)>;
   const std::size_t lanes = hn::Lanes(d);
   const V zero = hn::Zero(d);
@@ -57,8 +55,8 @@ bool ContactScatterBatchVector(const ContactScatterBatch& b, bool only_if_faster
       fw[a] = zero;
     }
     if (b.bridge_force) {
-      // fw = bridge_force[slot] * n (Eq. (1)).
-      const V fb = hn::GatherIndex(d, b.bridge_force, hn::PromoteTo(di, hn::LoadU(d32, b.bridge + k)));
+      // fw = bridge_force * n (Eq. (1)).
+      const V fb = hn::LoadU(d, b.bridge_force + k);
       for (int a = 0; a < 3; ++a) fw[a] = hn::Mul(fb, nrm[a]);
     }
     // arm_i = ai * n, arm_j = -aj * n; t_i = arm_i x fc, t_j = arm_j x (-fc).
@@ -93,9 +91,8 @@ void contact_scatter_scalar(const ContactScatterBatch& b) {
     const double fc[3] = {b.f[0][k], b.f[1][k], b.f[2][k]};
     double fw[3] = {0.0, 0.0, 0.0};
     if (b.bridge_force) {
-      // Eq. (1): attractive, along the line of centres; slot kNone's zero for a contact
-      // without a bridge.
-      const double f = b.bridge_force[b.bridge[k]];
+      // Eq. (1): attractive, along the line of centres (0: no bridge).
+      const double f = b.bridge_force[k];
       for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
     }
     double force[3], ti[3], tj[3];

@@ -74,9 +74,8 @@ constexpr int kChunk = 64;
 // and the bridges without a contact, which need only their normal (a bridge's force
 // lies along the line of centres: no torque, no relative velocity). The bridges without
 // a contact are the bridge model's batch; a contact's bridge force is its pair's, made
-// once. A contact without a bridge points at slot kNone of the bridge forces, which
-// holds a zero: the scatter adds it without a jump.
-constexpr int kNone = 2 * kChunk;
+// once (wet, every particle contact has a bridge: its gap is below 0, within any
+// rupture distance; a wall contact has none, and a bridge force of 0).
 // Per-contact arrays that the scatter's kernel reads and writes a whole register at a time.
 constexpr int kPadded = kChunk + contact_scatter_padding;
 static_assert(kChunk % 16 == 0 && kPadded % 16 == 0, "PairChunk: each array a whole number of lines");
@@ -86,10 +85,10 @@ static_assert(kChunk % pair_geometry_padding == 0, "PairChunk: the bridges' geom
 // that straddles two lines costs two. Without the alignment the arrays began 16 bytes
 // into a line or not, as the heap gave: 1-3 % of a step from build to build.
 struct alignas(64) PairChunk {
-  int nc = 0, no = 0, ncb = 0;  // contacts, bridges without a contact, contacts with a bridge
+  int nc = 0, no = 0;  // contacts, bridges without a contact
   bool walls = false;          // whether the contacts include walls' (j < 0)
   // Per contact.
-  alignas(64) int i[kChunk], j[kChunk], bridge[kPadded];  // bridge: slot in the bridge batch (its own index), kNone: none
+  alignas(64) int i[kChunk], j[kChunk];
   alignas(64) double ai[kPadded], aj[kPadded], n[3][kPadded], overlap[kChunk], v_rel[3][kChunk], fn[kChunk],
       f[3][kPadded];
   const double* constants[kChunk];
@@ -103,14 +102,15 @@ struct alignas(64) PairChunk {
   int oi[kChunk], oj[kChunk];
   alignas(64) double on[3][kChunk], ogap[kChunk], osum[kChunk];
   const BridgePair* pairs[kChunk];
-  // Bridge forces: contact c's at c, bridge without a contact o's at kChunk + o.
-  alignas(64) double bforce[2 * kChunk + 1];
+  // Bridge forces (wet): contact c's at cbforce[c] (0 for a wall), bridge without a
+  // contact o's at obforce[o].
+  alignas(64) double cbforce[kPadded], obforce[kChunk];
   // Contacts whose history is not advanced (diagnostic evaluations, smooth walls) work
   // on copies here, contact c's at c x the law's history size.
   alignas(64) double scratch[kChunk * PairHistoryRecord::capacity];
 
   void clear() {  // empty (after a flush, or a chunk dropped on an error)
-    nc = no = ncb = 0;
+    nc = no = 0;
     walls = false;
   }
 };
@@ -684,7 +684,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       std::vector<Interaction>* rec = nullptr;
       PairChunk& ch = *chunks[static_cast<size_t>(tid)];
       ch.clear();  // (kept from the last step: empty unless that step failed mid-chunk)
-      ch.bforce[kNone] = 0.0;
       double* const scratch = ch.scratch;
 
       // A particle's contact with wall w into the chunk (the particle pairs' are staged
@@ -705,7 +704,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         ch.ai[c] = ai;
         ch.aj[c] = aj;
         for (int a = 0; a < 3; ++a) ch.n[a][c] = nrm[a];
-        ch.bridge[c] = kNone;
+        ch.cbforce[c] = 0.0;  // no bridge with a wall
         ch.overlap[c] = -gap;
         // Velocity of i relative to the wall at the point of action, rotation included.
         const double wi[3] = {wx[i], wy[i], wz[i]};
@@ -757,7 +756,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           g.d2_gap = ch.ogap;
           g.sum_r = ch.osum;
           pair_geometry(g, simd);
-          bridge_forces(*bridge, ch.pairs, ch.ogap, ch.bforce + kChunk, ch.no, simd);
+          bridge_forces(*bridge, ch.pairs, ch.ogap, ch.obforce, ch.no, simd);
         }
         // An interaction's record (diagnostic evaluations only).
         auto record = [&](int i, int j, double gap, const double nrm[3], double ai, const double fc[3],
@@ -781,7 +780,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           for (int c = 0; c < ch.nc; ++c) {
             const int i = ch.i[c], j = ch.j[c];
             const double nrm[3] = {ch.n[0][c], ch.n[1][c], ch.n[2][c]};
-            const int bb = ch.bridge[c];
             double fc[3] = {ch.f[0][c], ch.f[1][c], ch.f[2][c]}, fw[3] = {0, 0, 0};
             double* bi = buf + static_cast<size_t>(i) * kBuf;
             cnt.contact_force_sum += std::fabs(ch.fn[c]);
@@ -805,11 +803,10 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               double* bj = buf + static_cast<size_t>(j) * kBuf;
               ++cnt.contacts;
               if (bridge) {
-                // Eq. (1): attractive, along the line of centres, at max(D, 0); kNone's zero
-                // for a contact without a bridge.
-                const double f = ch.bforce[bb];
+                // Eq. (1): attractive, along the line of centres, at max(D, 0).
+                const double f = ch.cbforce[c];
                 for (int a = 0; a < 3; ++a) fw[a] = f * nrm[a];
-                cnt.bridges += bb != kNone;
+                ++cnt.bridges;
               }
               double force[3], ti[3], tj[3];
               contact_sums(nrm, fc, fw, ch.ai[c], ch.aj[c], force, ti, tj);
@@ -822,7 +819,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 bj[a] -= force[a];
               }
             }
-            if (rec) record(i, j, -ch.overlap[c], nrm, ch.ai[c], fc, fw, true, bb != kNone);
+            if (rec) record(i, j, -ch.overlap[c], nrm, ch.ai[c], fc, fw, true, bridge && j >= 0);
           }
         } else {
           // Particle contacts only: their forces and torques for the whole chunk in vector
@@ -838,10 +835,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           }
           sb.ai = ch.ai;
           sb.aj = ch.aj;
-          if (bridge) {
-            sb.bridge = ch.bridge;
-            sb.bridge_force = ch.bforce;
-          }
+          if (bridge) sb.bridge_force = ch.cbforce;
           contact_scatter_vector(sb, false);
           for (int c = 0; c < ch.nc; ++c) {
             double* bi = buf + static_cast<size_t>(ch.i[c]) * kBuf;
@@ -857,13 +851,13 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             cnt.contact_force_sum += std::fabs(ch.fn[c]);
           }
           cnt.contacts += ch.nc;
-          cnt.bridges += ch.ncb;  // the contacts' bridges
+          if (bridge) cnt.bridges += ch.nc;  // the contacts' bridges
         }
         // The bridges without a contact: Eq. (1), along the line of centres, no torque.
         for (int o = 0; o < ch.no; ++o) {
           const int i = ch.oi[o], j = ch.oj[o];
           const double nrm[3] = {ch.on[0][o], ch.on[1][o], ch.on[2][o]};
-          const double f = ch.bforce[kChunk + o];
+          const double f = ch.obforce[o];
           const double fw[3] = {f * nrm[0], f * nrm[1], f * nrm[2]};
           double* bi = buf + static_cast<size_t>(i) * kBuf;
           double* bj = buf + static_cast<size_t>(j) * kBuf;
@@ -1003,7 +997,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 // only a contact claims it: no jump on the outcome.
                 const int c = ch.nc;
                 stage_contact(c, e, si[q], j, gap, nrm, contact);
-                ch.bridge[c] = kNone;
                 ch.nc = c + contact;
                 if (ch.nc == kChunk) flush();
               }
@@ -1073,7 +1066,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               }
               ch.no = no;
               // The contacts up to the limit; each has its bridge slot at its own index.
-              int nc = ch.nc, ncb = ch.ncb;
+              int nc = ch.nc;
               while (kc < ncq && cq[kc] <= limit) {
                 const int q = cq[kc++];
                 const std::int64_t e = sel[q];
@@ -1082,13 +1075,10 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 stage_contact(nc, e, si[q], neighbors[e], gap, nrm, true);
                 // In contact the bridge's force is the pair's force at D = 0: no
                 // evaluation, no record to fetch.
-                ch.bridge[nc] = nc;
-                ch.bforce[nc] = bridge_contact_force[e];
-                ++ncb;
+                ch.cbforce[nc] = bridge_contact_force[e];
                 ++nc;
               }
               ch.nc = nc;
-              ch.ncb = ncb;
               if (nc < kChunk && no < kChunk) break;  // the block is done, the chunk not full
               flush();
             }

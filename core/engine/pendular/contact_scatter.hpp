@@ -39,17 +39,16 @@ struct ContactScatterBatch {
   const double* f[3] = {nullptr, nullptr, nullptr};  // the contact law's force on i
   const double* ai = nullptr;                        // arms: r_i + D/2, r_j + D/2
   const double* aj = nullptr;
-  // Wet only (null: none): each contact's slot in bridge_force, whose slot kNone holds 0.
-  const int* bridge = nullptr;
-  const double* bridge_force = nullptr;  // signed magnitude along n
+  // Wet only (null: none): each contact's bridge force, a signed magnitude along n (0:
+  // no bridge).
+  const double* bridge_force = nullptr;
   double* force[3] = {nullptr, nullptr, nullptr};     // out: what i gains and j loses
   double* torque_i[3] = {nullptr, nullptr, nullptr};  // out: (ai n) x f
   double* torque_j[3] = {nullptr, nullptr, nullptr};  // out: (-aj n) x (-f)
 };
 
 // Every array must hold contact_scatter_padding entries past `size` (the vector path
-// reads and writes whole registers; what it writes there is not meant to be kept), and
-// `bridge` there must hold valid slots.
+// reads and writes whole registers; what it writes there is not meant to be kept).
 constexpr int contact_scatter_padding = 16;
 
 void contact_scatter_scalar(const ContactScatterBatch& b);
