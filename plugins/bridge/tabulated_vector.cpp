@@ -116,16 +116,16 @@ bool TabulatedSeriesBatch(const BridgePair* const* pairs, const double* gaps, do
     const V root = hn::Sqrt(hn::IfThenElse(hn::Lt(zero, q), q, zero));
     const V u = hn::IfThenElse(hn::Gt(gap, rd), minus_one, root);
     // numerics::chebyshev_value: x = 2u - 1, Clenshaw's recurrence from the last term,
-    // b0 = x2 * b1 - b2 + c[m], then x * b1 - b2 + c[0] (term m is field 1 + m).
+    // b0 = x2 * b1 + (c[m] - b2), then x * b1 + (c[0] - b2) (term m is field 1 + m).
     const V x = hn::Sub(hn::Mul(two, u), one);
     const V x2 = hn::Mul(two, x);
     V b1 = zero, b2 = zero;
     for (int m = terms - 1; m >= 1; --m) {
-      const V b0 = hn::Add(hn::Sub(hn::Mul(x2, b1), b2), col[1 + m]);
+      const V b0 = hn::Add(hn::Mul(x2, b1), hn::Sub(col[1 + m], b2));
       b2 = b1;
       b1 = b0;
     }
-    const V value = hn::Add(hn::Sub(hn::Mul(x, b1), b2), col[1]);
+    const V value = hn::Add(hn::Mul(x, b1), hn::Sub(col[1], b2));
     // out = u < 0 ? 0 : value.
     const V f = hn::IfThenElse(hn::Lt(u, zero), zero, value);
     // A partial last block goes through a whole-register copy on the stack, so that no

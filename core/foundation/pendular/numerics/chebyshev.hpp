@@ -50,18 +50,20 @@ class ChebyshevFit {
 
 // The series at u in [0, 1] (Clenshaw). N > 0: the term count known at compile time
 // (the recurrence unrolled, for per-step loops); the same arithmetic either way, so
-// both give the same value bit for bit.
+// both give the same value bit for bit. Each step adds c_m - b_{k+2}, known a step
+// early, to 2 x b_{k+1}: a multiplication and one addition on the recurrence's path
+// where (2 x b_{k+1} - b_{k+2}) + c_m had two (the per-step series is latency-bound).
 template <int N = 0>
 inline double chebyshev_value(const double* c, int n, double u) {
   const int terms = N > 0 ? N : n;
   const double x = 2.0 * u - 1.0, x2 = 2.0 * x;
   double b1 = 0.0, b2 = 0.0;
   for (int m = terms - 1; m >= 1; --m) {
-    const double b0 = x2 * b1 - b2 + c[m];
+    const double b0 = x2 * b1 + (c[m] - b2);
     b2 = b1;
     b1 = b0;
   }
-  return x * b1 - b2 + c[0];
+  return x * b1 + (c[0] - b2);
 }
 
 // The series' derivative d/du at u in [0, 1]: T_m'(x) = m U_{m-1}(x), summed by
