@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <bit>
-#include <limits>
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -95,10 +95,10 @@ struct alignas(64) PairChunk {
   double* history[kChunk];
   // The scatter's per-contact sums (ContactScatterBatch).
   double force[3][kPadded], torque_i[3][kPadded], torque_j[3][kPadded];
-  // Per pair in a bridge's reach without a contact, its pair record for the bridge batch
-  // and its geometry: staged as the separation (on) and squared distance (ogap), made
-  // the unit normal and the gap in vector registers when the chunk is flushed
-  // (PairGeometryBatch: whole registers, so whole lines).
+  // Per bridge without a contact, its pair record for the bridge batch and its
+  // geometry: staged as the separation (on) and squared distance (ogap), made the unit
+  // normal and the gap in vector registers when the chunk is flushed (PairGeometryBatch:
+  // whole registers, so whole lines).
   int oi[kChunk], oj[kChunk];
   alignas(64) double on[3][kChunk], ogap[kChunk], osum[kChunk];
   const BridgePair* pairs[kChunk];
