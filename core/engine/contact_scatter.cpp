@@ -6,7 +6,6 @@
 #include "pendular/contact_scatter.hpp"
 
 #include <cstddef>
-#include <cstdint>
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "contact_scatter.cpp"

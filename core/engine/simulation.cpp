@@ -216,14 +216,12 @@ void Simulation::compute_bridge_pair(size_t e, int i, int j) {
   // (the sum of radii as the loop adds them).
   const double sum_r = p_.radius[i] + p_.radius[j];
   const double reach = sum_r + rupture;
-  bridge_reach_[e].contact_d2 = largest_holding(sum_r * sum_r, [sum_r](double d2) {
-    double nrm[3];
-    return pair_normal_and_gap(1.0, 0.0, 0.0, d2, sum_r, nrm) < 0.0;
-  });
-  bridge_reach_[e].bridge_d2 = largest_holding(reach * reach, [sum_r, rupture](double d2) {
-    double nrm[3];
-    return pair_normal_and_gap(1.0, 0.0, 0.0, d2, sum_r, nrm) <= rupture;
-  });
+  auto gap_at = [sum_r](double d2) {
+    double nrm[3];  // (not needed: the gap is)
+    return pair_normal_and_gap(1.0, 0.0, 0.0, d2, sum_r, nrm);
+  };
+  bridge_reach_[e].contact_d2 = largest_holding(sum_r * sum_r, [&](double d2) { return gap_at(d2) < 0.0; });
+  bridge_reach_[e].bridge_d2 = largest_holding(reach * reach, [&](double d2) { return gap_at(d2) <= rupture; });
   // In contact (D < 0) a bridge model evaluates the bridge at D = 0 (BridgeModel::
   // evaluate): the force is the pair's, the same at every step of the contact, made
   // here once, through the step's own batch call (so with its bits).
@@ -1065,7 +1063,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 }
               }
               ch.no = no;
-              // The contacts up to the limit; each has its bridge slot at its own index.
+              // The contacts up to the limit, each with its bridge's force in contact.
               int nc = ch.nc;
               while (kc < ncq && cq[kc] <= limit) {
                 const int q = cq[kc++];
