@@ -16,6 +16,7 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <hwy/highway.h>
@@ -382,6 +383,75 @@ TEST(VectorKernels, PairGeometryBatchGivesTheScalarNormalsAndGapsBitForBit) {
     }
     std::printf("pair geometry batch on %s: %ld values compared\n", simd_target().c_str(), total);
   });
+}
+
+// The bridges without a contact into the force rows (pendular/contact_scatter.hpp): f n
+// added to row i and taken from row j, in bridge order, bit for bit the scalar loop's
+// on every instruction set with 256-bit registers (elsewhere the vector path declines),
+// for every batch length; rows that recur (one bridge's j the next one's i, a row in
+// many bridges), rows at +0, the torques left as they were.
+TEST(VectorKernels, BridgeScatterBatchGivesTheScalarSumsBitForBit) {
+  constexpr int kMax = 64, kRows = 40, kStride = 6, kPad = bridge_scatter_padding;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> row(0, kRows - 1);
+  std::vector<double> n[3], force(kMax + kPad), start(kRows * kStride);
+  std::vector<int> bi(kMax), bj(kMax);
+  for (int a = 0; a < 3; ++a) n[a].resize(kMax + kPad);
+  for (int k = 0; k < kMax + kPad; ++k) {
+    double v[3] = {u(rng), u(rng), u(rng)};
+    if (k % 13 == 5) v[1] = 0.0;
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int a = 0; a < 3; ++a) n[a][k] = v[a] / len;
+    force[k] = k % 11 == 3 ? 0.0 : -1e-4 * (1.0 + u(rng)) * (k % 7 == 1 ? 1e-300 : 1.0);
+  }
+  for (int k = 0; k < kMax; ++k) {
+    bi[k] = row(rng);
+    bj[k] = row(rng);
+    if (k % 5 == 2 && k > 0) bi[k] = bj[k - 1];  // the last bridge's j
+    if (k % 3 == 1 && k > 0) bi[k] = bi[k - 1];  // the same row again
+    if (bj[k] == bi[k]) bj[k] = (bi[k] + 1) % kRows;
+  }
+  for (int r = 0; r < kRows; ++r)
+    for (int c = 0; c < kStride; ++c) start[r * kStride + c] = r % 4 == 1 ? 0.0 : 1e-3 * u(rng);
+  bool any_vector = false;
+  for_each_instruction_set([&] {
+    long total = 0;
+    for (int length = 1; length <= kMax; ++length) {
+      std::vector<double> rows[2] = {start, start};
+      BridgeScatterBatch b[2];
+      for (int m = 0; m < 2; ++m) {
+        b[m].size = length;
+        b[m].i = bi.data();
+        b[m].j = bj.data();
+        for (int a = 0; a < 3; ++a) b[m].n[a] = n[a].data();
+        b[m].force = force.data();
+        b[m].buffer = rows[m].data();
+        b[m].stride = kStride;
+      }
+      bridge_scatter_scalar(b[0]);
+      if (!bridge_scatter_vector(b[1], false)) {
+        EXPECT_EQ(rows[1], start) << "a vector path that declines must leave the rows alone";
+        continue;
+      }
+      any_vector = true;
+      for (int r = 0; r < kRows; ++r)
+        for (int c = 0; c < kStride; ++c) {
+          const size_t at = static_cast<size_t>(r * kStride + c);
+          EXPECT_EQ(std::bit_cast<std::uint64_t>(rows[1][at]), std::bit_cast<std::uint64_t>(rows[0][at]))
+              << "batch of " << length << ", row " << r << ", value " << c << ": " << rows[1][at] << " against "
+              << rows[0][at];
+          if (c >= 3) {
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(rows[1][at]), std::bit_cast<std::uint64_t>(start[at]));
+          }
+          ++total;
+        }
+    }
+    std::printf("bridge scatter batch on %s: %ld row values compared\n", simd_target().c_str(), total);
+  });
+  if (simd_target().rfind("AVX", 0) == 0) {
+    EXPECT_TRUE(any_vector) << "the 256-bit path ran on no instruction set";
+  }
 }
 
 // Whole runs of the busy cluster (frictional walls pressing in, sliding contacts),

@@ -77,6 +77,47 @@ bool ContactScatterBatchVector(const ContactScatterBatch& b, bool only_if_faster
   return true;
 }
 
+bool BridgeScatterBatchVector(const BridgeScatterBatch& b, bool only_if_faster) {
+#if HWY_TARGET <= HWY_AVX2 && HWY_ARCH_X86
+  (void)only_if_faster;
+  // Four bridges at a time: their force vectors f n in lanes (one component a
+  // register), turned into one register per bridge (fx fy fz 0) by a 4 x 4 transpose,
+  // then one load, add and store per row in place of three of each.
+  const hn::FixedTag<double, 4> d;
+  using V = hn::Vec<decltype(d)>;
+  const V zero = hn::Zero(d);
+  const std::size_t size = static_cast<std::size_t>(b.size);
+  const std::size_t stride = static_cast<std::size_t>(b.stride);
+  double* const buf = b.buffer;
+  for (std::size_t k = 0; k < size; k += 4) {
+    const V f = hn::LoadU(d, b.force + k);
+    const V fx = hn::Mul(f, hn::LoadU(d, b.n[0] + k));
+    const V fy = hn::Mul(f, hn::LoadU(d, b.n[1] + k));
+    const V fz = hn::Mul(f, hn::LoadU(d, b.n[2] + k));
+    // Within each 128-bit half: (x0 y0 | x2 y2), (x1 y1 | x3 y3), (z0 0 | z2 0), (z1 0 | z3 0).
+    const V xy02 = hn::InterleaveLower(d, fx, fy), xy13 = hn::InterleaveUpper(d, fx, fy);
+    const V z02 = hn::InterleaveLower(d, fz, zero), z13 = hn::InterleaveUpper(d, fz, zero);
+    V rec[4];
+    rec[0] = hn::ConcatLowerLower(d, z02, xy02);
+    rec[1] = hn::ConcatLowerLower(d, z13, xy13);
+    rec[2] = hn::ConcatUpperUpper(d, z02, xy02);
+    rec[3] = hn::ConcatUpperUpper(d, z13, xy13);
+    const std::size_t m = size - k < 4 ? size - k : 4;
+    for (std::size_t q = 0; q < m; ++q) {
+      double* bi = buf + static_cast<std::size_t>(b.i[k + q]) * stride;
+      double* bj = buf + static_cast<std::size_t>(b.j[k + q]) * stride;
+      hn::StoreU(hn::Add(hn::LoadU(d, bi), rec[q]), d, bi);
+      hn::StoreU(hn::Sub(hn::LoadU(d, bj), rec[q]), d, bj);
+    }
+  }
+  return true;
+#else
+  (void)b;
+  (void)only_if_faster;
+  return false;  // no 256-bit registers: the scalar loop
+#endif
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace pendular
 HWY_AFTER_NAMESPACE();
@@ -102,6 +143,30 @@ void contact_scatter_scalar(const ContactScatterBatch& b) {
       b.torque_j[a][k] = tj[a];
     }
   }
+}
+
+void bridge_scatter_scalar(const BridgeScatterBatch& b) {
+  const std::size_t stride = static_cast<std::size_t>(b.stride);
+  for (int k = 0; k < b.size; ++k) {
+    const double f = b.force[k];
+    const double fw[3] = {f * b.n[0][k], f * b.n[1][k], f * b.n[2][k]};
+    double* bi = b.buffer + static_cast<std::size_t>(b.i[k]) * stride;
+    double* bj = b.buffer + static_cast<std::size_t>(b.j[k]) * stride;
+    for (int a = 0; a < 3; ++a) {
+      bi[a] += fw[a];
+      bj[a] -= fw[a];
+    }
+  }
+}
+
+HWY_EXPORT(BridgeScatterBatchVector);
+
+bool bridge_scatter_vector(const BridgeScatterBatch& b, bool only_if_faster) {
+  return HWY_DYNAMIC_DISPATCH(BridgeScatterBatchVector)(b, only_if_faster);
+}
+
+void bridge_scatter(const BridgeScatterBatch& b, SimdMode mode) {
+  if (mode == SimdMode::off || !bridge_scatter_vector(b, mode == SimdMode::automatic)) bridge_scatter_scalar(b);
 }
 
 HWY_EXPORT(ContactScatterBatchVector);

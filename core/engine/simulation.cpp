@@ -852,7 +852,18 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           if (bridge) cnt.bridges += ch.nc;  // the contacts' bridges
         }
         // The bridges without a contact: Eq. (1), along the line of centres, no torque.
-        for (int o = 0; o < ch.no; ++o) {
+        if (!rec && ch.no > 0) {
+          BridgeScatterBatch bs;
+          bs.size = ch.no;
+          bs.i = ch.oi;
+          bs.j = ch.oj;
+          for (int a = 0; a < 3; ++a) bs.n[a] = ch.on[a];
+          bs.force = ch.obforce;
+          bs.buffer = buf;
+          bs.stride = kBuf;
+          bridge_scatter(bs, simd);
+        }
+        for (int o = 0; rec && o < ch.no; ++o) {
           const int i = ch.oi[o], j = ch.oj[o];
           const double nrm[3] = {ch.on[0][o], ch.on[1][o], ch.on[2][o]};
           const double f = ch.obforce[o];

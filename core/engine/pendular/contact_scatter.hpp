@@ -51,6 +51,31 @@ struct ContactScatterBatch {
 // reads and writes whole registers; what it writes there is not meant to be kept).
 constexpr int contact_scatter_padding = 16;
 
+// A chunk of bridges without a contact into the force sums: bridge k adds f_k n_k
+// (Eq. (1), along the line of centres, no torque) to the first three values of row
+// i[k] of `buffer` (rows of `stride` doubles: force, then torque) and takes it from row
+// j[k], in bridge order (i then j), as the scalar loop does. The vector path (Google
+// Highway, 256-bit registers, where they exist) adds a register of four to each row:
+// the fourth lane (the row's first torque) gains +0, which changes no value a row can
+// hold (a row starts at +0 and only sums: it is never -0).
+struct BridgeScatterBatch {
+  int size = 0;
+  const int* i = nullptr;
+  const int* j = nullptr;
+  const double* n[3] = {nullptr, nullptr, nullptr};  // unit normal, i toward j
+  const double* force = nullptr;                     // signed magnitude along n
+  double* buffer = nullptr;
+  int stride = 0;  // doubles per row, at least 4
+};
+
+// The vector path reads whole groups of four: n and force must hold `size` rounded up
+// to a multiple of bridge_scatter_padding entries (the lanes past `size` are not added).
+constexpr int bridge_scatter_padding = 4;
+
+void bridge_scatter_scalar(const BridgeScatterBatch& b);
+bool bridge_scatter_vector(const BridgeScatterBatch& b, bool only_if_faster);
+void bridge_scatter(const BridgeScatterBatch& b, SimdMode mode);
+
 void contact_scatter_scalar(const ContactScatterBatch& b);
 // The vector path; returns false (having done nothing) where only_if_faster and it was
 // not measured faster on this instruction set.
