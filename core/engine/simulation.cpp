@@ -63,29 +63,28 @@ inline double wall_us() {
 }
 
 constexpr int kBuf = 6;  // fx fy fz tx ty tz per particle in the thread buffers
+constexpr int kBridgeBuf = 4;  // fx fy fz and +0 per particle in the bridge sums (one 256-bit register)
 
 // Pairs per chunk: enough to amortise the laws' one virtual call per chunk, few
 // enough that a chunk's arrays (~12 kB) stay in L1.
 constexpr int kChunk = 64;
 
-// The interacting pairs of one chunk between the geometry pass and the force scatter,
-// in two lists: the contacts (particle pairs and particle-wall pairs, j < 0: wall
-// -1 - j), each with its normal, arms and relative velocity, the contact law's batch;
-// and the bridges without a contact, which need only their normal (a bridge's force
-// lies along the line of centres: no torque, no relative velocity). The bridges without
-// a contact are the bridge model's batch; a contact's bridge force is its pair's, made
-// once (wet, every particle contact has a bridge: its gap is below 0, within any
-// rupture distance; a wall contact has none, and a bridge force of 0).
+// The contacts of one chunk between the geometry pass and the force scatter (particle
+// pairs and particle-wall pairs, j < 0: wall -1 - j), each with its normal, arms and
+// relative velocity: the contact law's batch. Wet, a contact's bridge force is its
+// pair's force at D = 0, made once (every particle contact has a bridge: its gap is
+// below 0, within any rupture distance; a wall contact has none, and a bridge force of
+// 0). The bridges without a contact need no chunk: a block of neighbour entries
+// evaluates them where the reach test left them (below), into sums of their own.
 // Per-contact arrays that the scatter's kernel reads and writes a whole register at a time.
 constexpr int kPadded = kChunk + contact_scatter_padding;
 static_assert(kChunk % 16 == 0 && kPadded % 16 == 0, "PairChunk: each array a whole number of lines");
-static_assert(kChunk % pair_geometry_padding == 0, "PairChunk: the bridges' geometry in whole registers");
 // Every array starts on a cache line (the struct, and each array's size, are whole
 // lines): the vector kernels load and store whole 64-byte registers from them, and one
 // that straddles two lines costs two. Without the alignment the arrays began 16 bytes
 // into a line or not, as the heap gave: 1-3 % of a step from build to build.
 struct alignas(64) PairChunk {
-  int nc = 0, no = 0;  // contacts, bridges without a contact
+  int nc = 0;  // contacts
   bool walls = false;          // whether the contacts include walls' (j < 0)
   // Per contact.
   alignas(64) int i[kChunk], j[kChunk];
@@ -95,29 +94,23 @@ struct alignas(64) PairChunk {
   double* history[kChunk];
   // The scatter's per-contact sums (ContactScatterBatch).
   double force[3][kPadded], torque_i[3][kPadded], torque_j[3][kPadded];
-  // Per bridge without a contact, its pair record for the bridge batch and its
-  // geometry: staged as the separation (on) and squared distance (ogap), made the unit
-  // normal and the gap in vector registers when the chunk is flushed (PairGeometryBatch:
-  // whole registers, so whole lines).
-  int oi[kChunk], oj[kChunk];
-  alignas(64) double on[3][kChunk], ogap[kChunk], osum[kChunk];
-  const BridgePair* pairs[kChunk];
-  // Bridge forces (wet): contact c's at cbforce[c] (0 for a wall), bridge without a
-  // contact o's at obforce[o].
-  alignas(64) double cbforce[kPadded], obforce[kChunk];
+  // Bridge forces (wet): contact c's at cbforce[c] (0 for a wall).
+  alignas(64) double cbforce[kPadded];
   // Contacts whose history is not advanced (diagnostic evaluations, smooth walls) work
   // on copies here, contact c's at c x the law's history size.
   alignas(64) double scratch[kChunk * PairHistoryRecord::capacity];
 
   void clear() {  // empty (after a flush, or a chunk dropped on an error)
-    nc = no = 0;
+    nc = 0;
     walls = false;
   }
 };
 
 // Neighbour entries per reach pass: whole rows (a longer row alone, in blocks). Measured
 // on the dense 10k scene against one row per pass: 32 entries 1.045x, 64 1.056x, 128 1.066x.
-constexpr int kRowBlock = 128;
+constexpr int kRowBlock = 256;
+static_assert(kRowBlock % pair_geometry_padding == 0 && kRowBlock % bridge_scatter_padding == 0,
+              "a block's bridges in whole registers");
 
 }  // namespace
 
@@ -181,6 +174,15 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
   for (int t = 0; t < threads_; ++t) chunks->push_back(std::make_unique<PairChunk>());
   pass_chunks_ = chunks;
   buffers_.assign(threads_, std::vector<double>(p_.size() * kBuf, 0.0));
+  if (wet_) {
+    bridge_buffers_.assign(threads_, std::vector<double>(p_.size() * kBridgeBuf + kBridgeBuf, 0.0));
+    for (auto& b : bridge_buffers_) {
+      void* start = b.data();
+      size_t room = b.size() * sizeof(double);
+      bridge_rows_.push_back(static_cast<double*>(
+          std::align(kBridgeBuf * sizeof(double), p_.size() * kBridgeBuf * sizeof(double), start, room)));
+    }
+  }
   if (wall_friction_ > 0.0) {
     wall_history_.assign(p_.size() * 6 * history_size_, 0.0);
     wall_touching_.assign(p_.size() * 6, Touch::apart);
@@ -413,6 +415,7 @@ void Simulation::update_part_ghosts() {
   // thread read last step (the reduction zeroes the rest of its own as it reads them),
   // and the rows and the ghosts change here.
   for (auto& b : buffers_) std::fill(b.begin(), b.end(), 0.0);
+  for (auto& b : bridge_buffers_) std::fill(b.begin(), b.end(), 0.0);
   particle_split_ = force_split_;
   for (int t = 1; t < threads_; ++t) {
     const size_t b = force_split_[t], next = force_split_[t + 1];
@@ -677,6 +680,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     if (!stop) {
       int part = tid;
       double* buf = nullptr;
+      double* bbuf = nullptr;  // the part's bridge sums (wet)
       StepCounts cnt;
       std::array<double, 18> wall_f{};
       std::vector<Interaction>* rec = nullptr;
@@ -726,9 +730,27 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         ch.history[c] = work;
       };
 
+      // An interaction's record (diagnostic evaluations only).
+      auto record = [&, x, y, z](int i, int j, double gap, const double nrm[3], double ai, const double fc[3],
+                                 const double fw[3], bool contact, bool has_bridge) {
+        Interaction it;
+        it.i = i;
+        it.j = j;
+        it.gap = gap;
+        it.contact = contact;
+        it.bridge = has_bridge;
+        const double pos_i[3] = {x[i], y[i], z[i]};
+        for (int a = 0; a < 3; ++a) {
+          it.normal[a] = nrm[a];
+          it.point[a] = pos_i[a] + ai * nrm[a];
+          it.contact_force[a] = fc[a];
+          it.capillary_force[a] = fw[a];
+        }
+        rec->push_back(it);
+      };
       // The chunk's laws, one call each, then the forces and torques into the buffers
       // in pair order (so a fixed thread count gives identical sums).
-      auto flush_chunk = [&, x, y, z, rad, bridge, dt, simd, smooth_walls, vector_scatter]() {
+      auto flush_chunk = [&, bridge, dt, simd, smooth_walls, vector_scatter]() {
         if (ch.nc > 0) {
           ContactBatch b;
           b.size = ch.nc;
@@ -745,35 +767,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           b.simd = simd;
           law.compute_batch(b);
         }
-        if (bridge && ch.no > 0) {
-          // The bridges without a contact (the contacts' are the pairs' forces at D = 0):
-          // their normals and gaps, then their forces, a register of pairs at a time.
-          PairGeometryBatch g;
-          g.size = ch.no;
-          for (int a = 0; a < 3; ++a) g.d[a] = ch.on[a];
-          g.d2_gap = ch.ogap;
-          g.sum_r = ch.osum;
-          pair_geometry(g, simd);
-          bridge_forces(*bridge, ch.pairs, ch.ogap, ch.obforce, ch.no, simd);
-        }
-        // An interaction's record (diagnostic evaluations only).
-        auto record = [&](int i, int j, double gap, const double nrm[3], double ai, const double fc[3],
-                          const double fw[3], bool contact, bool has_bridge) {
-          Interaction it;
-          it.i = i;
-          it.j = j;
-          it.gap = gap;
-          it.contact = contact;
-          it.bridge = has_bridge;
-          const double pos_i[3] = {x[i], y[i], z[i]};
-          for (int a = 0; a < 3; ++a) {
-            it.normal[a] = nrm[a];
-            it.point[a] = pos_i[a] + ai * nrm[a];
-            it.contact_force[a] = fc[a];
-            it.capillary_force[a] = fw[a];
-          }
-          rec->push_back(it);
-        };
         if (ch.walls || rec || !vector_scatter) {
           for (int c = 0; c < ch.nc; ++c) {
             const int i = ch.i[c], j = ch.j[c];
@@ -851,35 +844,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           cnt.contacts += ch.nc;
           if (bridge) cnt.bridges += ch.nc;  // the contacts' bridges
         }
-        // The bridges without a contact: Eq. (1), along the line of centres, no torque.
-        if (!rec && ch.no > 0) {
-          BridgeScatterBatch bs;
-          bs.size = ch.no;
-          bs.i = ch.oi;
-          bs.j = ch.oj;
-          for (int a = 0; a < 3; ++a) bs.n[a] = ch.on[a];
-          bs.force = ch.obforce;
-          bs.buffer = buf;
-          bs.stride = kBuf;
-          bridge_scatter(bs, simd);
-        }
-        for (int o = 0; rec && o < ch.no; ++o) {
-          const int i = ch.oi[o], j = ch.oj[o];
-          const double nrm[3] = {ch.on[0][o], ch.on[1][o], ch.on[2][o]};
-          const double f = ch.obforce[o];
-          const double fw[3] = {f * nrm[0], f * nrm[1], f * nrm[2]};
-          double* bi = buf + static_cast<size_t>(i) * kBuf;
-          double* bj = buf + static_cast<size_t>(j) * kBuf;
-          for (int a = 0; a < 3; ++a) {
-            bi[a] += fw[a];
-            bj[a] -= fw[a];
-          }
-          if (rec) {
-            const double zero[3] = {0, 0, 0};
-            record(i, j, ch.ogap[o], nrm, rad[i] + 0.5 * ch.ogap[o], zero, fw, false, true);
-          }
-        }
-        cnt.bridges += ch.no;
         ch.clear();
       };
       // A model that fails (a bridge model's solver, a run-time plugin) must not throw
@@ -945,6 +909,12 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         buf = buffers_[part].data();
         std::fill(buf + force_split_[part] * kBuf, buf + particle_split_[part] * kBuf, 0.0);
         for (const int g : part_ghosts_[part]) std::fill_n(buf + static_cast<size_t>(g) * kBuf, kBuf, 0.0);
+        if (bridge) {
+          bbuf = bridge_rows_[part];
+          std::fill(bbuf + force_split_[part] * kBridgeBuf, bbuf + particle_split_[part] * kBridgeBuf, 0.0);
+          for (const int g : part_ghosts_[part])
+            std::fill_n(bbuf + static_cast<size_t>(g) * kBridgeBuf, kBridgeBuf, 0.0);
+        }
         cnt = StepCounts{};
         wall_f = {};
         rec = records ? &thread_records[part] : nullptr;
@@ -965,17 +935,17 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             const int m = static_cast<int>(std::min<std::int64_t>(kRowBlock, e_end - e0));
             std::int64_t sel[kRowBlock];
             int si[kRowBlock];
-            double sdx[kRowBlock], sdy[kRowBlock], sdz[kRowBlock], sd2[kRowBlock], ssum[kRowBlock];
+            alignas(64) double sdx[kRowBlock], sdy[kRowBlock], sdz[kRowBlock], sd2[kRowBlock], ssum[kRowBlock];
             int ns = 0;
-            // Entry e (row i) into the selection's next slot (kept where ns advances).
-            auto select = [&](std::int64_t e, int i, double dx, double dy, double dz, double d2, double sum_r) {
-              sel[ns] = e;
-              si[ns] = i;
-              sdx[ns] = dx;
-              sdy[ns] = dy;
-              sdz[ns] = dz;
-              sd2[ns] = d2;
-              ssum[ns] = sum_r;
+            // Entry e (row i) into selection slot q (kept where the caller's count advances).
+            auto select = [&](int q, std::int64_t e, int i, double dx, double dy, double dz, double d2, double sum_r) {
+              sel[q] = e;
+              si[q] = i;
+              sdx[q] = dx;
+              sdy[q] = dy;
+              sdz[q] = dz;
+              sd2[q] = d2;
+              ssum[q] = sum_r;
             };
             // The selected pair q's gap, and its unit normal from i to j.
             auto geometry = [&](int q, double nrm[3]) {
@@ -990,7 +960,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 const double d2 = dx * dx + dy * dy + dz * dz;
                 const double sum_r = rad[i] + rad[j];
                 const bool in_reach = d2 < sum_r * sum_r;
-                select(e, i, dx, dy, dz, d2, sum_r);
+                select(ns, e, i, dx, dy, dz, d2, sum_r);
                 ns += in_reach;
                 // Out of reach: no contact now (a pair in reach is set below).
                 if (keep_history)  // as a bitwise and: a select here compiles to a jump per entry
@@ -1011,14 +981,16 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               }
               continue;
             }
-            // Wet: the reach test also sorts the pairs in reach into contacts (cq) and
-            // bridges without a contact (oq), so that each kind has a pass of its own
-            // and a bridge without a contact costs its geometry and its bridge slot only
-            // (no relative velocity, history or contact slot). In reach is a bridge: the
-            // entry's squared-distance thresholds (BridgeReach) give the verdicts of the
-            // gap the passes compute, sqrt(d2) - (r_i + r_j): < 0 a contact, <= the
-            // rupture distance a bridge, each in one comparison.
-            int cq[kRowBlock], oq[kRowBlock];
+            // Wet: the reach test also sorts the pairs in reach into contacts and bridges
+            // without a contact, so that each kind has a pass of its own and a bridge
+            // without a contact costs its geometry and its force only (no relative
+            // velocity, history or contact slot). The selection holds the bridges from
+            // its front (slots 0, 1, ..., in pair order) and the contacts from its back
+            // (slots m-1, m-2, ...): each in one run of slots, the bridges' as the vector
+            // kernels read them, in place. In reach is a bridge: the entry's
+            // squared-distance thresholds (BridgeReach) give the verdicts of the gap the
+            // passes compute, sqrt(d2) - (r_i + r_j): < 0 a contact, <= the rupture
+            // distance a bridge, each in one comparison.
             int ncq = 0, noq = 0;
             for (int q = 0; q < m; ++q) {
               const std::int64_t e = e0 + q;
@@ -1029,67 +1001,78 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               const BridgeReach reach = bridge_reach[e];
               const bool in_reach = d2 <= reach.bridge_d2;
               const bool contact = d2 <= reach.contact_d2;  // (a contact has its bridge: within reach)
-              select(e, i, dx, dy, dz, d2, sum_r);
-              cq[ncq] = ns;
-              oq[noq] = ns;
+              // An entry out of reach fills the next bridge slot, which the next bridge
+              // takes again: the two runs never meet (ncq + noq < m until the last).
+              select(contact ? m - 1 - ncq : noq, e, i, dx, dy, dz, d2, sum_r);
               ncq += contact;
               noq += in_reach && !contact;
-              ns += in_reach;
               // Not a contact now: apart (a contact's flag is set by its pass, which
               // reads the old one first).
               if (keep_history)
                 touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(contact));
             }
-            // The passes fill the chunk in the order of the pairs: the chunk is flushed
-            // at the pair that fills either of its lists (as one pass over the pairs
-            // would), so the chunks depend on the pairs in reach only, not on where a
-            // block begins (a resumed run's list has other entries out of reach).
-            for (int kc = 0, ko = 0;;) {
-              const int room = kChunk - ch.nc;
-              // The contact that fills the chunk, if it is in this block.
-              int limit = kc + room <= ncq ? cq[kc + room - 1] : kRowBlock;
-              // The bridges without a contact before it, unless their list fills first.
-              int no = ch.no;
-              while (ko < noq && oq[ko] < limit) {
-                const int q = oq[ko++];
-                const std::int64_t e = sel[q];
-                // The bridge's pair record (with its per-pair series) is read when the
-                // chunk is flushed, up to a chunk later: fetch the lines the model reads
-                // (the rupture distance and 7 series terms share the first) now.
-                const char* record = reinterpret_cast<const char*>(bridge_pairs + e);
-                __builtin_prefetch(record);
-                if (prefetch_second_line) __builtin_prefetch(record + 64);
-                // Its geometry is made with the chunk's others, in vector registers.
-                ch.oi[no] = si[q];
-                ch.oj[no] = neighbors[e];
-                ch.on[0][no] = sdx[q];
-                ch.on[1][no] = sdy[q];
-                ch.on[2][no] = sdz[q];
-                ch.ogap[no] = sd2[q];
-                ch.osum[no] = ssum[q];
-                ch.pairs[no] = bridge_pairs + e;
-                if (++no == kChunk) {
-                  limit = q;
-                  break;
+            // The bridges' records are read after the contacts' pass: fetch the lines the
+            // model reads (the rupture distance and 7 series terms share the first) now.
+            for (int q = 0; q < noq; ++q) {
+              const char* record = reinterpret_cast<const char*>(bridge_pairs + sel[q]);
+              __builtin_prefetch(record);
+              if (prefetch_second_line) __builtin_prefetch(record + 64);
+            }
+            // The contacts, in pair order, each with its bridge's force in contact: the
+            // pair's force at D = 0, no evaluation, no record to fetch.
+            for (int k = 0; k < ncq; ++k) {
+              const int q = m - 1 - k;
+              const std::int64_t e = sel[q];
+              double nrm[3];
+              const double gap = geometry(q, nrm);
+              const int c = ch.nc;
+              stage_contact(c, e, si[q], neighbors[e], gap, nrm, true);
+              ch.cbforce[c] = bridge_contact_force[e];
+              ch.nc = c + 1;
+              if (ch.nc == kChunk) flush();
+            }
+            if (noq > 0 && !thread_errors[part]) {
+              // The bridges without a contact, where the reach test put them: their
+              // normals and gaps in place, their forces, a register of pairs at a time,
+              // and their sums (Eq. (1): along the line of centres, no torque). The
+              // kernels' padding lanes reach into the contacts' slots, done with.
+              try {
+                alignas(64) const BridgePair* pairs[kRowBlock];
+                int sj[kRowBlock];
+                for (int q = 0; q < noq; ++q) {
+                  pairs[q] = bridge_pairs + sel[q];
+                  sj[q] = neighbors[sel[q]];
                 }
+                PairGeometryBatch g;
+                g.size = noq;
+                g.d[0] = sdx;
+                g.d[1] = sdy;
+                g.d[2] = sdz;
+                g.d2_gap = sd2;
+                g.sum_r = ssum;
+                pair_geometry(g, simd);
+                alignas(64) double force[kRowBlock];
+                bridge_forces(*bridge, pairs, sd2, force, noq, simd);
+                BridgeScatterBatch bs;
+                bs.size = noq;
+                bs.i = si;
+                bs.j = sj;
+                bs.n[0] = sdx;
+                bs.n[1] = sdy;
+                bs.n[2] = sdz;
+                bs.force = force;
+                bs.buffer = bbuf;
+                bs.stride = kBridgeBuf;
+                bridge_scatter(bs, simd);
+                for (int q = 0; rec && q < noq; ++q) {
+                  const double nrm[3] = {sdx[q], sdy[q], sdz[q]}, zero[3] = {0, 0, 0};
+                  const double fw[3] = {force[q] * nrm[0], force[q] * nrm[1], force[q] * nrm[2]};
+                  record(si[q], sj[q], sd2[q], nrm, rad[si[q]] + 0.5 * sd2[q], zero, fw, false, true);
+                }
+                cnt.bridges += noq;
+              } catch (...) {
+                thread_errors[part] = std::current_exception();
               }
-              ch.no = no;
-              // The contacts up to the limit, each with its bridge's force in contact.
-              int nc = ch.nc;
-              while (kc < ncq && cq[kc] <= limit) {
-                const int q = cq[kc++];
-                const std::int64_t e = sel[q];
-                double nrm[3];
-                const double gap = geometry(q, nrm);
-                stage_contact(nc, e, si[q], neighbors[e], gap, nrm, true);
-                // In contact the bridge's force is the pair's force at D = 0: no
-                // evaluation, no record to fetch.
-                ch.cbforce[nc] = bridge_contact_force[e];
-                ++nc;
-              }
-              ch.nc = nc;
-              if (nc < kChunk && no < kChunk) break;  // the block is done, the chunk not full
-              flush();
             }
           }
         }
@@ -1151,6 +1134,13 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           for (size_t ii = force_split_[part]; ii < part_end; ++ii) walls_of(static_cast<int>(ii));
         }
         flush();
+        // The records in one order whatever the blocks (the bridges of a block are
+        // recorded when it is done, the contacts when their chunk is): by pair, i then j
+        // (a wall's j is -1 - w), so that the statistics made from them sum them alike
+        // in a run and in its resumed copy.
+        if (rec)
+          std::sort(rec->begin(), rec->end(),
+                    [](const Interaction& a, const Interaction& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
         thread_counts[part] = cnt;
         thread_wall[part] = wall_f;
       }
@@ -1162,6 +1152,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       team_->barrier(tid);
       if (timing) t_pairs_wait = wall_us();
       bool failed = false;
+      const bool wet_pass = bridge != nullptr;  // the bridges without a contact have sums of their own
       for (const auto& e : thread_errors) failed = failed || e;
       std::vector<const int*> ghost(static_cast<size_t>(threads_)), ghost_end(static_cast<size_t>(threads_));
       for (int q = tid; q < threads_; q += team) {
@@ -1182,8 +1173,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           }
           for (size_t ii = lo; ii < hi; ++ii) {
             // In part order, the parts whose pairs reached ii (a part adds nothing else:
-            // leaving out its zeros changes no sum).
-            double s[kBuf] = {0, 0, 0, 0, 0, 0};
+            // leaving out its zeros changes no sum); the contacts' sums, then (wet) the
+            // bridges' without a contact.
+            double s[kBuf] = {0, 0, 0, 0, 0, 0}, sb[3] = {0, 0, 0};
             for (int t = 0; t < part; ++t) {
               if (ghost[t] == ghost_end[t] || static_cast<size_t>(*ghost[t]) != ii) continue;
               ++ghost[t];
@@ -1191,11 +1183,24 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               for (int c = 0; c < kBuf; ++c) s[c] += b[c];
               if (t == q)
                 for (int c = 0; c < kBuf; ++c) b[c] = 0.0;  // its own buffer: zero for the next step
+              if (wet_pass) {
+                double* bb = bridge_rows_[t] + ii * kBridgeBuf;
+                for (int c = 0; c < 3; ++c) sb[c] += bb[c];
+                if (t == q)
+                  for (int c = 0; c < 3; ++c) bb[c] = 0.0;
+              }
             }
             double* own = buffers_[part].data() + ii * kBuf;
             for (int c = 0; c < kBuf; ++c) s[c] += own[c];
             if (part == q)
               for (int c = 0; c < kBuf; ++c) own[c] = 0.0;
+            if (wet_pass) {
+              double* bb = bridge_rows_[part] + ii * kBridgeBuf;
+              for (int c = 0; c < 3; ++c) sb[c] += bb[c];
+              if (part == q)
+                for (int c = 0; c < 3; ++c) bb[c] = 0.0;
+              for (int c = 0; c < 3; ++c) s[c] += sb[c];
+            }
             const double m = p_.mass[ii];
             p_.force.x[ii] = s[0] + m * gravity_[0];
             p_.force.y[ii] = s[1] + m * gravity_[1];

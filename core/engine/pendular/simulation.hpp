@@ -321,6 +321,14 @@ class Simulation {
   double gravity_[3] = {0.0, 0.0, 0.0};
   // Per-thread accumulation buffers: force xyz, torque xyz for each particle.
   std::vector<std::vector<double>> buffers_;
+  // Wet only: per-thread sums of the bridges without a contact, force xyz and a lane of
+  // +0 per particle (rows of four, each on a 32-byte boundary: bridge_rows_[t] is
+  // bridge_buffers_[t]'s first aligned double). Kept apart from the contacts' sums so
+  // that each receives its pairs in pair order, however the blocks of neighbour
+  // entries fall: the bridges of a block are summed when the block is done, the
+  // contacts when their chunk is.
+  std::vector<std::vector<double>> bridge_buffers_;
+  std::vector<double*> bridge_rows_;
   std::vector<Interaction> interactions_;
   StepCounts counts_;
   ParticleSums sums_;
