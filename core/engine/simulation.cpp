@@ -107,7 +107,10 @@ struct alignas(64) PairChunk {
 };
 
 // Neighbour entries per reach pass: whole rows (a longer row alone, in blocks). Measured
-// on the dense 10k scene against one row per pass: 32 entries 1.045x, 64 1.056x, 128 1.066x.
+// on the dense 10k scene against one row per pass: 32 entries 1.045x, 64 1.056x, 128 1.066x;
+// 256 against 128 (bench/engine-ab.sh, 9 x 1500 steps), once the wet blocks evaluated
+// their bridges in place: dry 1.009, wet 1.018 (fewer, longer bridge batches); 512
+// against 256: dry 0.991, wet 1.004.
 constexpr int kRowBlock = 256;
 static_assert(kRowBlock % pair_geometry_padding == 0 && kRowBlock % bridge_scatter_padding == 0,
               "a block's bridges in whole registers");
@@ -1011,10 +1014,16 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               if (keep_history)
                 touching[e] = Touch(static_cast<unsigned char>(touching[e]) & static_cast<unsigned char>(contact));
             }
-            // The bridges' records are read after the contacts' pass: fetch the lines the
-            // model reads (the rupture distance and 7 series terms share the first) now.
+            // The bridges' records and particles j, for their pass after the contacts':
+            // fetch the lines the model reads (the rupture distance and 7 series terms
+            // share the first) now.
+            alignas(64) const BridgePair* pairs[kRowBlock];
+            int sj[kRowBlock];
             for (int q = 0; q < noq; ++q) {
-              const char* record = reinterpret_cast<const char*>(bridge_pairs + sel[q]);
+              const std::int64_t e = sel[q];
+              pairs[q] = bridge_pairs + e;
+              sj[q] = neighbors[e];
+              const char* record = reinterpret_cast<const char*>(pairs[q]);
               __builtin_prefetch(record);
               if (prefetch_second_line) __builtin_prefetch(record + 64);
             }
@@ -1037,12 +1046,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               // and their sums (Eq. (1): along the line of centres, no torque). The
               // kernels' padding lanes reach into the contacts' slots, done with.
               try {
-                alignas(64) const BridgePair* pairs[kRowBlock];
-                int sj[kRowBlock];
-                for (int q = 0; q < noq; ++q) {
-                  pairs[q] = bridge_pairs + sel[q];
-                  sj[q] = neighbors[sel[q]];
-                }
                 PairGeometryBatch g;
                 g.size = noq;
                 g.d[0] = sdx;
