@@ -1158,6 +1158,13 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       const bool wet_pass = bridge != nullptr;  // the bridges without a contact have sums of their own
       for (const auto& e : thread_errors) failed = failed || e;
       std::vector<const int*> ghost(static_cast<size_t>(threads_)), ghost_end(static_cast<size_t>(threads_));
+      const double* mass = p_.mass.data();
+      double* fx = p_.force.x.data();
+      double* fy = p_.force.y.data();
+      double* fz = p_.force.z.data();
+      double* tx = p_.torque.x.data();
+      double* ty = p_.torque.y.data();
+      double* tz = p_.torque.z.data();
       for (int q = tid; q < threads_; q += team) {
         // The thread's particles (particle_split_): the force parts' rows among them,
         // each summed as its part sums it.
@@ -1174,7 +1181,42 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             ghost[t] = std::lower_bound(g.data(), g.data() + g.size(), static_cast<int>(lo));
             ghost_end[t] = g.data() + g.size();
           }
-          for (size_t ii = lo; ii < hi; ++ii) {
+          double* const own_buf = buffers_[part].data();
+          double* const own_bridge = wet_pass ? bridge_rows_[part] : nullptr;
+          const bool own_part = part == q;
+          // Row ii's sums into the particle's force and torque (and gravity).
+          auto store = [&](size_t ii, const double s[kBuf]) {
+            const double m = mass[ii];
+            fx[ii] = s[0] + m * gravity_[0];
+            fy[ii] = s[1] + m * gravity_[1];
+            fz[ii] = s[2] + m * gravity_[2];
+            tx[ii] = s[3];
+            ty[ii] = s[4];
+            tz[ii] = s[5];
+          };
+          for (size_t ii = lo; ii < hi;) {
+            // The next row an earlier part's pairs reached (its ghost); the rows before it
+            // hold this part's sums only, summed in a loop of their own (no test per part).
+            size_t next = hi;
+            for (int t = 0; t < part; ++t)
+              if (ghost[t] != ghost_end[t]) next = std::min(next, static_cast<size_t>(*ghost[t]));
+            for (; ii < next; ++ii) {
+              double s[kBuf] = {0, 0, 0, 0, 0, 0};
+              double* own = own_buf + ii * kBuf;
+              for (int c = 0; c < kBuf; ++c) s[c] += own[c];
+              if (own_part)
+                for (int c = 0; c < kBuf; ++c) own[c] = 0.0;
+              if (own_bridge) {
+                double sb[3] = {0, 0, 0};
+                double* bb = own_bridge + ii * kBridgeBuf;
+                for (int c = 0; c < 3; ++c) sb[c] += bb[c];
+                if (own_part)
+                  for (int c = 0; c < 3; ++c) bb[c] = 0.0;
+                for (int c = 0; c < 3; ++c) s[c] += sb[c];
+              }
+              store(ii, s);
+            }
+            if (ii == hi) break;
             // In part order, the parts whose pairs reached ii (a part adds nothing else:
             // leaving out its zeros changes no sum); the contacts' sums, then (wet) the
             // bridges' without a contact.
@@ -1193,24 +1235,19 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                   for (int c = 0; c < 3; ++c) bb[c] = 0.0;
               }
             }
-            double* own = buffers_[part].data() + ii * kBuf;
+            double* own = own_buf + ii * kBuf;
             for (int c = 0; c < kBuf; ++c) s[c] += own[c];
-            if (part == q)
+            if (own_part)
               for (int c = 0; c < kBuf; ++c) own[c] = 0.0;
-            if (wet_pass) {
-              double* bb = bridge_rows_[part] + ii * kBridgeBuf;
+            if (own_bridge) {
+              double* bb = own_bridge + ii * kBridgeBuf;
               for (int c = 0; c < 3; ++c) sb[c] += bb[c];
-              if (part == q)
+              if (own_part)
                 for (int c = 0; c < 3; ++c) bb[c] = 0.0;
               for (int c = 0; c < 3; ++c) s[c] += sb[c];
             }
-            const double m = p_.mass[ii];
-            p_.force.x[ii] = s[0] + m * gravity_[0];
-            p_.force.y[ii] = s[1] + m * gravity_[1];
-            p_.force.z[ii] = s[2] + m * gravity_[2];
-            p_.torque.x[ii] = s[3];
-            p_.torque.y[ii] = s[4];
-            p_.torque.z[ii] = s[5];
+            store(ii, s);
+            ++ii;
           }
         }
         const size_t lo = plo, hi = phi;
