@@ -116,8 +116,7 @@ ThreadTeam::~ThreadTeam() { stop_workers(); }
 
 void ThreadTeam::stop_workers() {
   stop_ = true;
-  job_.fetch_add(1, std::memory_order_seq_cst);
-  wake_all(job_);
+  advance(job_);
   for (auto& w : workers_) w.join();
   workers_.clear();
 }
@@ -131,8 +130,7 @@ void ThreadTeam::run(const std::function<void(int)>& body) {
   for (auto& e : errors_) e = nullptr;
   remaining_.store(static_cast<std::uint32_t>(size_ - 1), std::memory_order_relaxed);
   const std::uint32_t before = finished_.load(std::memory_order_relaxed);
-  job_.fetch_add(1, std::memory_order_seq_cst);  // publishes body_, errors_ and remaining_
-  wake_all(job_);
+  advance(job_);  // publishes body_, errors_ and remaining_
   try {
     body(0);
   } catch (...) {
@@ -152,8 +150,7 @@ void ThreadTeam::barrier(int t) {
   const std::uint32_t round = round_.load(std::memory_order_acquire);
   if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<std::uint32_t>(size_)) {
     arrived_.store(0, std::memory_order_relaxed);
-    round_.fetch_add(1, std::memory_order_seq_cst);
-    wake_all(round_);
+    advance(round_);
   } else {
     wait_while(round_, round, t);
   }
@@ -173,8 +170,7 @@ void ThreadTeam::work(int t) {
     // The workers' countdown is one release sequence: the last one's add to finished_
     // publishes every worker's errors to the caller.
     if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-      finished_.fetch_add(1, std::memory_order_seq_cst);
-      wake_all(finished_);
+      advance(finished_);
     }
   }
 }
@@ -185,10 +181,13 @@ void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_
   const double start = policy_ == WaitPolicy::passive ? 0.0 : now_us();  // (passive keeps no budget)
   if (policy_ != WaitPolicy::passive) {
     const bool forever = policy_ == WaitPolicy::active;
-    // The word is read before each pause; every 16 pauses the core is offered to
-    // whatever else waits for it and the clock read.
+    // The word is read before each pause; every 64 pauses (~1.4 us: a pause takes 22
+    // ns here, a sched_yield 360 ns) the core is offered to whatever else waits for it
+    // and the clock read. Every 16, half the spin went to the system call, and a word
+    // that moved on during one was seen a call late: two-thread dry 1.011 at 64 (and at
+    // 256) against 16, 9 interleaved rounds.
     for (;;) {
-      for (int k = 0; k < 16; ++k) {
+      for (int k = 0; k < 64; ++k) {
         if (word.load(std::memory_order_acquire) != seen) {
           if (!forever) me.spin_us = std::min(max_spin_us, std::max(me.spin_us, 2.0 * (now_us() - start)));
           return;
@@ -210,10 +209,21 @@ void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_
   sleepers_.fetch_sub(1, std::memory_order_seq_cst);
   if (policy_ == WaitPolicy::adaptive) {
     // A wait the longest spin would have caught: spin twice as long as it lasted next
-    // time. A longer one (the partner was off its core): spin half as long.
-    const double waited = now_us() - start;
+    // time. A longer one (the partner was off its core): spin half as long. The wait is
+    // until the word moved on, not until this thread woke: a sleeper's own wake-up
+    // (tens of us in a VM, whose idle core the host may have taken back) counted in
+    // it made each sleep look like a late partner, halved the spin, and made the next
+    // wait a sleep too (bench/threads.sh alone: 1.78 against active's 1.92 before).
+    const double waited = std::max(0.0, changed_at_us_.load(std::memory_order_relaxed) - start);
     me.spin_us = waited <= max_spin_us ? std::min(max_spin_us, 2.0 * waited) : 0.5 * me.spin_us;
   }
+}
+
+void ThreadTeam::advance(std::atomic<std::uint32_t>& word) {
+  // The stamp first: a thread that sees the word moved on sees the stamp too.
+  changed_at_us_.store(now_us(), std::memory_order_relaxed);
+  word.fetch_add(1, std::memory_order_seq_cst);
+  wake_all(word);
 }
 
 void ThreadTeam::wake_all(std::atomic<std::uint32_t>& word) {

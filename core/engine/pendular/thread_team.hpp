@@ -70,6 +70,8 @@ class ThreadTeam {
   // Returns once `word` no longer holds `seen`; thread t's way of waiting.
   void wait_while(const std::atomic<std::uint32_t>& word, std::uint32_t seen, int t);
   void wake_all(std::atomic<std::uint32_t>& word);
+  // Moves `word` on (publishing what was written before) and wakes its sleepers.
+  void advance(std::atomic<std::uint32_t>& word);
 
   const int size_;
   const WaitPolicy policy_;
@@ -79,6 +81,10 @@ class ThreadTeam {
   alignas(64) std::atomic<std::uint32_t> arrived_{0};   // threads at the current barrier
   alignas(64) std::atomic<std::uint32_t> round_{0};     // one more per completed barrier
   alignas(64) std::atomic<int> sleepers_{0};            // threads asleep (or about to be) on any word
+  // When the last of job_, round_ and finished_ was moved on (steady clock, us): a
+  // sleeper's wait is what its partner took, not that plus its own wake-up. One serves
+  // all three: a word moves on only once every thread has met the one before.
+  alignas(64) std::atomic<double> changed_at_us_{0.0};
   const std::function<void(int)>* body_ = nullptr;
   bool stop_ = false;
   std::vector<Waiter> waiters_;
