@@ -6,6 +6,9 @@
 // time is then the steadier figure (for several threads it sums over them).
 // state_fnv1a: a hash of the bits of every position, velocity and spin at the end, so
 // that two builds (or options) meant to give the same bits can be seen to.
+// idle_sleeps: how many times the engine's idle threads went to sleep during the timed
+// steps (ThreadTeam::sleeps; alone, an adaptive team sleeps at the rebuilds and little
+// else).
 // --phases: also, per thread, the mean wall time per step of the fused step's phases
 // (Simulation::time_phases): lines `phases thread=T first_half_us=.. wait_us=..
 // pairs_us=.. wait_us=.. sums_kick_us=.. steps=..` (the timed steps that ran the fused
@@ -75,7 +78,7 @@ int main(int argc, char** argv) {
     auto& sim = *scene.simulation;
     sim.run(warmup);
     if (phases) sim.time_phases(true);
-    const long builds0 = sim.neighbor_list().builds();
+    const long builds0 = sim.neighbor_list().builds(), sleeps0 = sim.idle_sleeps();
     const std::clock_t c0 = std::clock();
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(steps);
@@ -89,6 +92,7 @@ int main(int argc, char** argv) {
                 sim.time_step(), sim.simd() == pendular::SimdMode::off ? "scalar" : pendular::simd_target().c_str());
     std::printf("cpu_seconds=%.4f cpu_particle_steps_per_s=%.6g\n", cpu, n * static_cast<double>(steps) / cpu);
     std::printf("state_fnv1a=%016llx\n", static_cast<unsigned long long>(state_fnv1a(sim.particles())));
+    std::printf("idle_sleeps=%ld\n", sim.idle_sleeps() - sleeps0);
     if (phases) {
       const auto& times = sim.phase_times();
       for (size_t t = 0; t < times.size(); ++t) {

@@ -111,7 +111,13 @@ TEST(ThreadTeam, IdleThreadsSleepBetweenJobs) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     const double used = process_cpu_seconds() - before;
     EXPECT_LT(used, 0.06) << pendular::to_string(policy) << ": " << used << " s of CPU while idle";
+    // The worker's wait for a job that did not come ended in a sleep, and was counted.
+    team.run([](int) {});
+    EXPECT_GE(team.sleeps(), 1) << pendular::to_string(policy);
   }
+  ThreadTeam active(2, WaitPolicy::active);
+  for (int job = 0; job < 10; ++job) active.run([](int) {});
+  EXPECT_EQ(active.sleeps(), 0) << "an active team never sleeps";
 }
 
 TEST(ThreadTeam, TheWaitPolicyComesFromTheEnvironmentOrIsRefused) {

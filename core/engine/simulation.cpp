@@ -1409,6 +1409,8 @@ void Simulation::update_neighbors(bool resort, bool moved) {
   }
 }
 
+long Simulation::idle_sleeps() const { return team_->sleeps(); }
+
 void Simulation::run(long steps) {
   for (long s = 0; s < steps; ++s) step();
 }

@@ -205,6 +205,7 @@ void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_
   // and the waker changes the word before it reads the count (both sequentially
   // consistent): either this thread sees the change or the waker sees the sleeper.
   sleepers_.fetch_add(1, std::memory_order_seq_cst);
+  sleeps_.fetch_add(1, std::memory_order_relaxed);
   while (word.load(std::memory_order_seq_cst) == seen) sleep_on(word, seen);
   sleepers_.fetch_sub(1, std::memory_order_seq_cst);
   if (policy_ == WaitPolicy::adaptive) {

@@ -114,6 +114,8 @@ class Simulation {
   const NeighborList& neighbor_list() const { return nlist_; }
   // Re-sorts along the space-filling curve so far (SimulationOptions::resort_interval).
   long resorts() const { return resorts_; }
+  // Times the engine's idle threads went to sleep (ThreadTeam::sleeps).
+  long idle_sleeps() const;
   const BridgeModel* bridge_model() const { return wet_ ? models_.bridge.get() : nullptr; }
   const ContactLaw& contact_law() const { return *models_.contact; }
   // The integrator of the steps to come: `stage_integrator` (owned by the caller, which

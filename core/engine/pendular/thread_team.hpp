@@ -61,6 +61,11 @@ class ThreadTeam {
   // Inside run(): thread t waits until every thread of the team has reached it.
   void barrier(int t);
 
+  // How many times an idle thread has gone to sleep (a futex wait) since the team was
+  // made: a diagnostic (bench_dem_throughput's idle_sleeps); alone, an adaptive team
+  // sleeps at the neighbour rebuilds and little else.
+  long sleeps() const { return sleeps_.load(std::memory_order_relaxed); }
+
  private:
   struct alignas(64) Waiter {
     double spin_us = max_spin_us;  // this thread's spin budget (adaptive)
@@ -85,6 +90,7 @@ class ThreadTeam {
   // sleeper's wait is what its partner took, not that plus its own wake-up. One serves
   // all three: a word moves on only once every thread has met the one before.
   alignas(64) std::atomic<double> changed_at_us_{0.0};
+  std::atomic<long> sleeps_{0};
   const std::function<void(int)>* body_ = nullptr;
   bool stop_ = false;
   std::vector<Waiter> waiters_;
