@@ -1184,8 +1184,21 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           double* const own_buf = buffers_[part].data();
           double* const own_bridge = wet_pass ? bridge_rows_[part] : nullptr;
           const bool own_part = part == q;
-          // Row ii's sums into the particle's force and torque (and gravity).
-          auto store = [&](size_t ii, const double s[kBuf]) {
+          // Row ii: the part's own sums added to those of the earlier parts (s, and sb of
+          // the bridges without a contact), then into the particle's force and torque
+          // (and gravity).
+          auto finish_row = [&](size_t ii, double s[kBuf], double sb[3]) {
+            double* own = own_buf + ii * kBuf;
+            for (int c = 0; c < kBuf; ++c) s[c] += own[c];
+            if (own_part)
+              for (int c = 0; c < kBuf; ++c) own[c] = 0.0;
+            if (own_bridge) {
+              double* bb = own_bridge + ii * kBridgeBuf;
+              for (int c = 0; c < 3; ++c) sb[c] += bb[c];
+              if (own_part)
+                for (int c = 0; c < 3; ++c) bb[c] = 0.0;
+              for (int c = 0; c < 3; ++c) s[c] += sb[c];
+            }
             const double m = mass[ii];
             fx[ii] = s[0] + m * gravity_[0];
             fy[ii] = s[1] + m * gravity_[1];
@@ -1201,20 +1214,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             for (int t = 0; t < part; ++t)
               if (ghost[t] != ghost_end[t]) next = std::min(next, static_cast<size_t>(*ghost[t]));
             for (; ii < next; ++ii) {
-              double s[kBuf] = {0, 0, 0, 0, 0, 0};
-              double* own = own_buf + ii * kBuf;
-              for (int c = 0; c < kBuf; ++c) s[c] += own[c];
-              if (own_part)
-                for (int c = 0; c < kBuf; ++c) own[c] = 0.0;
-              if (own_bridge) {
-                double sb[3] = {0, 0, 0};
-                double* bb = own_bridge + ii * kBridgeBuf;
-                for (int c = 0; c < 3; ++c) sb[c] += bb[c];
-                if (own_part)
-                  for (int c = 0; c < 3; ++c) bb[c] = 0.0;
-                for (int c = 0; c < 3; ++c) s[c] += sb[c];
-              }
-              store(ii, s);
+              double s[kBuf] = {0, 0, 0, 0, 0, 0}, sb[3] = {0, 0, 0};
+              finish_row(ii, s, sb);
             }
             if (ii == hi) break;
             // In part order, the parts whose pairs reached ii (a part adds nothing else:
@@ -1235,18 +1236,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                   for (int c = 0; c < 3; ++c) bb[c] = 0.0;
               }
             }
-            double* own = own_buf + ii * kBuf;
-            for (int c = 0; c < kBuf; ++c) s[c] += own[c];
-            if (own_part)
-              for (int c = 0; c < kBuf; ++c) own[c] = 0.0;
-            if (own_bridge) {
-              double* bb = own_bridge + ii * kBridgeBuf;
-              for (int c = 0; c < 3; ++c) sb[c] += bb[c];
-              if (own_part)
-                for (int c = 0; c < 3; ++c) bb[c] = 0.0;
-              for (int c = 0; c < 3; ++c) s[c] += sb[c];
-            }
-            store(ii, s);
+            finish_row(ii, s, sb);
             ++ii;
           }
         }

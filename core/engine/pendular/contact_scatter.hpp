@@ -51,13 +51,14 @@ struct ContactScatterBatch {
 // reads and writes whole registers; what it writes there is not meant to be kept).
 constexpr int contact_scatter_padding = 16;
 
-// A chunk of bridges without a contact into the force sums: bridge k adds f_k n_k
-// (Eq. (1), along the line of centres, no torque) to the first three values of row
-// i[k] of `buffer` (rows of `stride` doubles: force, then torque) and takes it from row
-// j[k], in bridge order (i then j), as the scalar loop does. The vector path (Google
-// Highway, 256-bit registers, where they exist) adds a register of four to each row:
-// the fourth lane (the row's first torque) gains +0, which changes no value a row can
-// hold (a row starts at +0 and only sums: it is never -0).
+// A batch of bridges without a contact into force sums: bridge k adds f_k n_k (Eq. (1),
+// along the line of centres, no torque) to the first three values of row i[k] of
+// `buffer` (rows of `stride` >= 4 doubles, the force first; the engine's bridge sums
+// have rows of four) and takes it from row j[k], in bridge order (i then j), as the
+// scalar loop does. The vector path (Google Highway, 256-bit registers: AVX2 and
+// AVX-512, measured on AVX-512; elsewhere it declines) adds a register of four to each
+// row: the fourth value gains +0, which changes no value a sum row can hold (a row
+// starts at +0 and only sums: it is never -0).
 struct BridgeScatterBatch {
   int size = 0;
   const int* i = nullptr;
