@@ -939,7 +939,6 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             std::int64_t sel[kRowBlock];
             int si[kRowBlock];
             alignas(64) double sdx[kRowBlock], sdy[kRowBlock], sdz[kRowBlock], sd2[kRowBlock], ssum[kRowBlock];
-            int ns = 0;
             // Entry e (row i) into selection slot q (kept where the caller's count advances).
             auto select = [&](int q, std::int64_t e, int i, double dx, double dy, double dz, double d2, double sum_r) {
               sel[q] = e;
@@ -956,6 +955,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             };
             if (!bridge) {
               // Dry: in reach is in contact, up to rounding (decided below, from the gap).
+              int ns = 0;
               for (int q = 0; q < m; ++q) {
                 const std::int64_t e = e0 + q;
                 const int i = entry_row[e], j = neighbors[e];
