@@ -10,3 +10,18 @@ set_target_properties(bench_dem_throughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 add_executable(bench_contact_kernels contact_kernels.cpp)
 target_link_libraries(bench_contact_kernels PRIVATE pendular pendular_plugins benchmark::benchmark hwy::hwy)
 set_target_properties(bench_contact_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_executable(bench_core_to_core core_to_core.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(bench_core_to_core PRIVATE Threads::Threads)
+set_target_properties(bench_core_to_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(PENDULAR_BUILD_TESTS)
+  # The probe runs and prints its figure (skipped on a one-CPU machine), and refuses a
+  # count that is not one.
+  add_test(NAME bench.core_to_core COMMAND bench_core_to_core 2000 1)
+  set_tests_properties(bench.core_to_core PROPERTIES PASS_REGULAR_EXPRESSION "core_to_core_round_trip_ns=[0-9]+[.][0-9]"
+                       SKIP_RETURN_CODE 77)
+  add_test(NAME bench.core_to_core_bad_count COMMAND bench_core_to_core 2000x 1)
+  set_tests_properties(bench.core_to_core_bad_count PROPERTIES PASS_REGULAR_EXPRESSION
+                       "ROUND_TRIPS = '2000x' is not a count; allowed: an integer from 2 to 100000000")
+endif()

@@ -12,13 +12,22 @@ ratio_median() {
 }
 
 # The dense10k benchmarks' set-up (needs $root): sets bin, bench_dem_throughput of
-# $BUILD (default build/release, built if missing), and data, bench/data/dense10k.data
+# $BUILD (default build/release, built if missing), probe, bench_core_to_core of the same
+# build (the round trip of a cache line between two cores, bench/core_to_core.cpp), and data, bench/data/dense10k.data
 # (made by bench/make-dense-packing.sh if missing).
 dense10k_setup() {
   bin=${BUILD:-$root/build/release}/bin/bench_dem_throughput
   if [ ! -x "$bin" ]; then
     (cd "$root" && cmake --preset release -G Ninja > /dev/null && cmake --build --preset release --target bench_dem_throughput > /dev/null)
   fi
+  probe=${BUILD:-$root/build/release}/bin/bench_core_to_core
+  if [ ! -x "$probe" ]; then
+    (cd "$root" && cmake --preset release -G Ninja > /dev/null && cmake --build --preset release --target bench_core_to_core > /dev/null)
+  fi
   data=$root/bench/data/dense10k.data
   [ -f "$data" ] || bash "$root/bench/make-dense-packing.sh" "$data" >&2
 }
+
+# The round trip in ns of a cache line between the first two CPUs now (needs probe;
+# "n/a" on a machine with one).
+core_round_trip() { "$probe" 20000 3 2> /dev/null | sed -n 's/^core_to_core_round_trip_ns=//p' | grep . || echo n/a; }

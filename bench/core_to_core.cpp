@@ -1,0 +1,142 @@
+// The round trip of one cache line between two cores: one thread writes a word, the
+// other waits to see it and answers, N times; the median of R such runs.
+//
+// Why it is a benchmark of its own: the engine's two threads exchange a few thousand
+// cache lines per step (the particles one part's pairs read and the other part
+// integrates, the rows of force sums both parts add to, the team's meeting words), and
+// on this project's virtual machines the host places the two virtual cores now on
+// neighbouring physical cores (40-60 ns round trip here), now far apart (320-380 ns). The
+// two-thread speed-up follows: bench/vs-liggghts.sh prints this figure beside it.
+//
+//   bench_core_to_core [ROUND_TRIPS] [RUNS] [CPU_A] [CPU_B]   (defaults 50000 5, and
+//   the first two CPUs this process may run on)
+// Last line: core_to_core_round_trip_ns=X. Exit status 2 on a bad argument, 77 where the
+// process may run on fewer than two CPUs.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#if defined(__linux__)
+#include <pthread.h>
+#include <sched.h>
+#endif
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+namespace {
+
+bool pin_to(int cpu) {
+#if defined(__linux__)
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
+#else
+  (void)cpu;
+  return false;
+#endif
+}
+
+// The CPUs this process may run on.
+std::vector<int> allowed_cpus() {
+  std::vector<int> cpus;
+#if defined(__linux__)
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &set)) cpus.push_back(c);
+#endif
+  return cpus;
+}
+
+int parse_count(const char* text, const char* what, int least) {
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (!end || *end != '\0' || v < least || v > 100000000) {
+    std::fprintf(stderr, "bench_core_to_core: %s = '%s' is not a count; allowed: an integer from %d to 100000000\n", what,
+                 text, least);
+    std::exit(2);
+  }
+  return static_cast<int>(v);
+}
+
+// One run: the mean round trip in ns of `trips` round trips between cpu_a and cpu_b.
+double round_trip_ns(int trips, int cpu_a, int cpu_b) {
+  alignas(64) std::atomic<int> word{0};
+  bool pinned_b = true;
+  std::thread partner([&] {
+    pinned_b = pin_to(cpu_b);
+    for (int k = 0; k < trips; ++k) {
+      while (word.load(std::memory_order_acquire) != 2 * k + 1) {
+#if defined(__x86_64__) || defined(__i386__)
+        _mm_pause();
+#endif
+      }
+      word.store(2 * k + 2, std::memory_order_release);
+    }
+  });
+  const bool pinned_a = pin_to(cpu_a);
+  // Wait until the partner runs (its first answer), then time the rest.
+  word.store(1, std::memory_order_release);
+  while (word.load(std::memory_order_acquire) != 2) {
+  }
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 1; k < trips; ++k) {
+    word.store(2 * k + 1, std::memory_order_release);
+    while (word.load(std::memory_order_acquire) != 2 * k + 2) {
+#if defined(__x86_64__) || defined(__i386__)
+      _mm_pause();
+#endif
+    }
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  partner.join();
+  if (!pinned_a || !pinned_b) {
+    std::fprintf(stderr, "bench_core_to_core: could not pin the threads to CPUs %d and %d\n", cpu_a, cpu_b);
+    std::exit(2);
+  }
+  return std::chrono::duration<double, std::nano>(stop - start).count() / (trips - 1);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int trips = argc > 1 ? parse_count(argv[1], "ROUND_TRIPS", 2) : 50000;
+  const int runs = argc > 2 ? parse_count(argv[2], "RUNS", 1) : 5;
+  const std::vector<int> cpus = allowed_cpus();
+  if (cpus.size() < 2) {
+    std::fprintf(stderr, "bench_core_to_core: this process may run on %zu CPU(s); the probe needs two\n", cpus.size());
+    return 77;  // (ctest: skipped, not failed, on a one-CPU machine)
+  }
+  const int cpu_a = argc > 3 ? parse_count(argv[3], "CPU_A", 0) : cpus[0];
+  const int cpu_b = argc > 4 ? parse_count(argv[4], "CPU_B", 0) : cpus[1];
+  std::string list;
+  for (int c : cpus) {
+    if (!list.empty()) list += ',';
+    list += std::to_string(c);
+  }
+  for (const int c : {cpu_a, cpu_b})
+    if (std::find(cpus.begin(), cpus.end(), c) == cpus.end() || cpu_a == cpu_b) {
+      std::fprintf(stderr, "bench_core_to_core: CPU_A = %d, CPU_B = %d; allowed: two distinct CPUs of %s\n", cpu_a,
+                   cpu_b, list.c_str());
+      return 2;
+    }
+  std::vector<double> ns;
+  for (int r = 0; r < runs; ++r) ns.push_back(round_trip_ns(trips, cpu_a, cpu_b));
+  std::vector<double> sorted = ns;
+  std::sort(sorted.begin(), sorted.end());
+  const double median =
+      sorted.size() % 2 ? sorted[sorted.size() / 2] : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+  std::printf("cpus=%d,%d round_trips=%d runs_ns=", cpu_a, cpu_b, trips);
+  for (size_t r = 0; r < ns.size(); ++r) std::printf("%s%.0f", r ? "," : "", ns[r]);
+  std::printf("\n");
+  std::printf("core_to_core_round_trip_ns=%.1f\n", median);
+  return 0;
+}
