@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -18,6 +17,7 @@
 #endif
 
 #include "pendular/contact_scatter.hpp"
+#include "pendular/monotonic_clock.hpp"
 #include "pendular/pair_geometry.hpp"
 #include "pendular/error.hpp"
 
@@ -55,11 +55,6 @@ double largest_holding(double estimate, Holds holds) {
     (holds(std::bit_cast<double>(mid)) ? lo : hi) = mid;
   }
   return std::bit_cast<double>(lo);
-}
-
-// Wall clock in microseconds (Simulation::time_phases).
-inline double wall_us() {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 constexpr int kBuf = 6;  // fx fy fz tx ty tz per particle in the thread buffers
@@ -657,7 +652,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     const bool keep_history = update_history;
     // Simulation::time_phases: the phases' ends on this thread's clock.
     const bool timing = time_phases_ && first_half;
-    double t_start = timing ? wall_us() : 0.0, t_first = t_start, t_first_wait = t_start, t_pairs = t_start,
+    double t_start = timing ? monotonic_us() : 0.0, t_first = t_start, t_first_wait = t_start, t_pairs = t_start,
            t_pairs_wait = t_start;
     // The first half of the step (a particle_local integrator: the caller's step)
     // over each part's rows, and the skin test; a particle beyond half the skin stops
@@ -673,9 +668,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           first_errors[q] = std::current_exception();
         }
       }
-      if (timing) t_first = wall_us();
+      if (timing) t_first = monotonic_us();
       team_->barrier(tid);
-      if (timing) t_first_wait = wall_us();
+      if (timing) t_first_wait = monotonic_us();
     }
     bool stop = false;
     for (int q = 0; first_half && q < threads_; ++q) stop = stop || part_moved[q] || first_errors[q];
@@ -1147,13 +1142,13 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         thread_counts[part] = cnt;
         thread_wall[part] = wall_f;
       }
-      if (timing) t_pairs = wall_us();
+      if (timing) t_pairs = monotonic_us();
 
       // Deterministic reduction: each particle sums the part buffers in part order; then
       // (a particle_local integrator) the second half kick of the same particles, while
       // their forces are in cache.
       team_->barrier(tid);
-      if (timing) t_pairs_wait = wall_us();
+      if (timing) t_pairs_wait = monotonic_us();
       bool failed = false;
       const bool wet_pass = bridge != nullptr;  // the bridges without a contact have sums of their own
       for (const auto& e : thread_errors) failed = failed || e;
@@ -1256,7 +1251,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         pt.wait_first += t_first_wait - t_first;
         pt.pairs += t_pairs - t_first_wait;
         pt.wait_pairs += t_pairs_wait - t_pairs;
-        pt.sums += wall_us() - t_pairs_wait;
+        pt.sums += monotonic_us() - t_pairs_wait;
         ++pt.steps;
       }
     }

@@ -1,7 +1,6 @@
 #include "pendular/thread_team.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <climits>
 #include <cstdlib>
 #include <string>
@@ -16,6 +15,7 @@
 #endif
 
 #include "pendular/error.hpp"
+#include "pendular/monotonic_clock.hpp"
 
 namespace pendular {
 namespace {
@@ -29,10 +29,6 @@ inline void cpu_relax() {
 }
 
 inline void yield_core() { std::this_thread::yield(); }
-
-inline double now_us() {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // Sleep while `word` holds `seen` (it may return early: the caller tests again).
 inline void sleep_on(const std::atomic<std::uint32_t>& word, std::uint32_t seen) {
@@ -178,7 +174,7 @@ void ThreadTeam::work(int t) {
 void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_t seen, int t) {
   if (word.load(std::memory_order_acquire) != seen) return;
   Waiter& me = waiters_[static_cast<size_t>(t)];
-  const double start = policy_ == WaitPolicy::passive ? 0.0 : now_us();  // (passive keeps no budget)
+  const double start = policy_ == WaitPolicy::passive ? 0.0 : monotonic_us();  // (passive keeps no budget)
   if (policy_ != WaitPolicy::passive) {
     const bool forever = policy_ == WaitPolicy::active;
     // The word is read before each pause; every 64 pauses (~1.4 us: a pause takes 22
@@ -189,7 +185,7 @@ void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_
     for (;;) {
       for (int k = 0; k < 64; ++k) {
         if (word.load(std::memory_order_acquire) != seen) {
-          if (!forever) me.spin_us = std::min(max_spin_us, std::max(me.spin_us, 2.0 * (now_us() - start)));
+          if (!forever) me.spin_us = std::min(max_spin_us, std::max(me.spin_us, 2.0 * (monotonic_us() - start)));
           return;
         }
         cpu_relax();
@@ -198,7 +194,7 @@ void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_
       // (alone, the call returns at once): two runs sharing the cores then lose
       // nothing to the spinning (bench/threads.sh).
       yield_core();
-      if (!forever && now_us() - start >= me.spin_us) break;
+      if (!forever && monotonic_us() - start >= me.spin_us) break;
     }
   }
   // Asleep until the word changes. The count is raised before the word is read again,
@@ -222,7 +218,7 @@ void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_
 
 void ThreadTeam::advance(std::atomic<std::uint32_t>& word) {
   // The stamp first: a thread that sees the word moved on sees the stamp too.
-  changed_at_us_.store(now_us(), std::memory_order_relaxed);
+  changed_at_us_.store(monotonic_us(), std::memory_order_relaxed);
   word.fetch_add(1, std::memory_order_seq_cst);
   wake_all(word);
 }
