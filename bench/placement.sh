@@ -12,12 +12,21 @@
 # co-scheduled; else changed within the round), the rounds' count and speed-up median,
 # and last:
 #   speedup_close=A speedup_distant=B speedup_coscheduled=C rounds_close=N rounds_distant=M rounds_coscheduled=K
+# With PEER=liggghts, each round also runs LIGGGHTS on the same packing
+# (bench/run-liggghts.sh, STEPS steps) with one MPI process and with two, after the
+# Pendular pair; its lines gain LIGGGHTS_ONE LIGGGHTS_TWO LIGGGHTS_SPEED_UP, and the
+# last line liggghts_close=A' liggghts_distant=B' (the speed-up of LIGGGHTS' own domain
+# decomposition on the same placements: a peer's view of the same host).
 #   bench/placement.sh [SECONDS] [STEPS]        (defaults 300, 1500)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-300}
 steps=${2:-1500}
 near_ns=${NEAR_NS:-150}
+case "${PEER:-}" in
+  "" | liggghts) ;;
+  *) echo "placement.sh: PEER = '$PEER' is not a peer code; allowed: liggghts (or PEER unset)" >&2; exit 2 ;;
+esac
 . "$root/bench/lib.sh"
 dense10k_setup
 cfg=$root/bench/configs/dense10k_dry.yaml
@@ -32,8 +41,14 @@ while [ "$(date +%s)" -lt "$end" ]; do
   before=$(core_round_trip)
   one=$(run 1)
   two=$(run 2)
+  peer=""
+  if [ "${PEER:-}" = liggghts ]; then
+    l1=$(bash "$root/bench/run-liggghts.sh" "$steps" "$data" 2> /dev/null | sed -n 's/^liggghts_particle_steps_per_s=//p')
+    l2=$(PROCS=2 bash "$root/bench/run-liggghts.sh" "$steps" "$data" 2> /dev/null | sed -n 's/^liggghts_particle_steps_per_s=//p')
+    peer=" $l1 $l2 $(awk -v a="$l1" -v b="$l2" 'BEGIN { printf "%.3f", b / a }')"
+  fi
   after=$(core_round_trip)
-  line="$(date +%T) $before $after $one $two $(awk -v a="$one" -v b="$two" 'BEGIN { printf "%.3f", b / a }')"
+  line="$(date +%T) $before $after $one $two $(awk -v a="$one" -v b="$two" 'BEGIN { printf "%.3f", b / a }')$peer"
   echo "$line" | tee -a "$rounds"
 done
 awk -v t="$near_ns" '
@@ -44,8 +59,8 @@ awk -v t="$near_ns" '
   $2 == "n/a" || $3 == "n/a" { next }
   {
     if ($6 < 1.4) co[++nco] = $6
-    else if ($2 < t && $3 < t) close_[++ncl] = $6
-    else if ($2 >= t && $3 >= t) far[++nfar] = $6
+    else if ($2 < t && $3 < t) { close_[++ncl] = $6; if (NF >= 9) pclose[++npc] = $9 }
+    else if ($2 >= t && $3 >= t) { far[++nfar] = $6; if (NF >= 9) pfar[++npf] = $9 }
     else mixed[++nmix] = $6
   }
   END {
@@ -53,6 +68,8 @@ awk -v t="$near_ns" '
     printf "distant cores: %d rounds, speed-up median %s\n", nfar, med(far, nfar) > "/dev/stderr"
     printf "co-scheduled (two threads <= 1.4 x one): %d rounds, speed-up median %s\n", nco, med(co, nco) > "/dev/stderr"
     printf "changed within the round: %d rounds, speed-up median %s\n", nmix, med(mixed, nmix) > "/dev/stderr"
-    printf "speedup_close=%s speedup_distant=%s speedup_coscheduled=%s rounds_close=%d rounds_distant=%d rounds_coscheduled=%d\n",
+    printf "speedup_close=%s speedup_distant=%s speedup_coscheduled=%s rounds_close=%d rounds_distant=%d rounds_coscheduled=%d",
       med(close_, ncl), med(far, nfar), med(co, nco), ncl, nfar, nco
+    if (npc + npf > 0) printf " liggghts_close=%s liggghts_distant=%s", med(pclose, npc), med(pfar, npf)
+    printf "\n"
   }' "$rounds"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The LIGGGHTS side of the dry Hertz-Mindlin comparison: runs bench/liggghts/dry_hertz.in
-# on the dense 10,000-particle packing, one MPI process, one thread, and prints
+# on the dense 10,000-particle packing, one MPI process (PROCS=N: N processes under
+# mpirun, LIGGGHTS' own domain decomposition), one thread each, and prints
 #
 #   liggghts_particle_steps_per_s=X
 #
@@ -21,7 +22,14 @@ command -v liggghts > /dev/null || { echo "run-liggghts.sh: liggghts is not inst
 data=$(cd "$(dirname "$data")" && pwd)/$(basename "$data")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-(cd "$work" && OMP_NUM_THREADS=1 liggghts -in "$root/bench/liggghts/dry_hertz.in" -var data "$data" \
+procs_wanted=${PROCS:-1}
+[[ "$procs_wanted" =~ ^[1-9][0-9]*$ ]] || { echo "run-liggghts.sh: PROCS '$procs_wanted' is refused; give a positive whole number" >&2; exit 2; }
+launch=()
+if [ "$procs_wanted" -gt 1 ]; then
+  command -v mpirun > /dev/null || { echo "run-liggghts.sh: PROCS=$procs_wanted needs mpirun (Debian 12: apt-get install openmpi-bin)" >&2; exit 2; }
+  launch=(mpirun --allow-run-as-root --oversubscribe -np "$procs_wanted")
+fi
+(cd "$work" && OMP_NUM_THREADS=1 "${launch[@]}" liggghts -in "$root/bench/liggghts/dry_hertz.in" -var data "$data" \
     -var steps "$steps" -log none -echo none > "$work/screen.txt" 2>&1) || {
   echo "run-liggghts.sh: LIGGGHTS failed; its last lines:" >&2
   tail -20 "$work/screen.txt" >&2
