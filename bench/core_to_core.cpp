@@ -10,13 +10,17 @@
 //
 //   bench_core_to_core [ROUND_TRIPS] [RUNS] [CPU_A] [CPU_B]   (defaults 50000 5, and
 //   the first two CPUs this process may run on)
-// Last line: core_to_core_round_trip_ns=X. Exit status 2 on a bad argument, 77 where the
+// It also times the exchange an explicit ghost copy would make (one core writes 64 KiB
+// the other read before, the other copies them: exchange_64KiB_us=Y, the line before
+// the last). Last line: core_to_core_round_trip_ns=X. Exit status 2 on a bad argument, 77 where the
 // process may run on fewer than two CPUs.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <thread>
 #include <vector>
@@ -30,6 +34,8 @@
 #endif
 
 namespace {
+
+constexpr size_t kExchangeBytes = 64 * 1024;
 
 bool pin_to(int cpu) {
 #if defined(__linux__)
@@ -105,6 +111,47 @@ double round_trip_ns(int trips, int cpu_a, int cpu_b) {
   return std::chrono::duration<double, std::nano>(stop - start).count() / (trips - 1);
 }
 
+// One run of the exchange an explicit ghost copy would make each step: cpu_a writes a
+// buffer of `bytes` (which cpu_b read the cycle before), cpu_b copies it into a buffer of
+// its own; the mean cycle in us (both writes, the copy, two hand-overs) of `cycles`.
+double exchange_us(size_t bytes, int cycles, int cpu_a, int cpu_b) {
+  const size_t n = bytes / sizeof(double);
+  std::vector<double> shared(n + 8), copy(n + 8);
+  // Both at a cache line's start.
+  double* src = shared.data() + (8 - (reinterpret_cast<std::uintptr_t>(shared.data()) / sizeof(double)) % 8) % 8;
+  double* dst = copy.data() + (8 - (reinterpret_cast<std::uintptr_t>(copy.data()) / sizeof(double)) % 8) % 8;
+  alignas(64) std::atomic<int> word{0};
+  double sink = 0.0;
+  std::thread partner([&] {
+    pin_to(cpu_b);
+    for (int k = 0; k < cycles; ++k) {
+      while (word.load(std::memory_order_acquire) != 2 * k + 1) {
+      }
+      std::memcpy(dst, src, n * sizeof(double));
+      sink += dst[k % n];
+      word.store(2 * k + 2, std::memory_order_release);
+    }
+  });
+  pin_to(cpu_a);
+  std::chrono::steady_clock::time_point start;
+  for (int k = 0; k < cycles; ++k) {
+    if (k == 1) start = std::chrono::steady_clock::now();  // the first cycle warms up
+    for (size_t i = 0; i < n; ++i) src[i] = static_cast<double>(k) + static_cast<double>(i);
+    word.store(2 * k + 1, std::memory_order_release);
+    while (word.load(std::memory_order_acquire) != 2 * k + 2) {
+    }
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  partner.join();
+  if (sink == -1.0) std::printf("%g\n", sink);  // (keeps the copy)
+  return std::chrono::duration<double, std::micro>(stop - start).count() / (cycles - 1);
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,15 +175,17 @@ int main(int argc, char** argv) {
                    cpu_b, list.c_str());
       return 2;
     }
-  std::vector<double> ns;
-  for (int r = 0; r < runs; ++r) ns.push_back(round_trip_ns(trips, cpu_a, cpu_b));
-  std::vector<double> sorted = ns;
-  std::sort(sorted.begin(), sorted.end());
-  const double median =
-      sorted.size() % 2 ? sorted[sorted.size() / 2] : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+  std::vector<double> ns, us;
+  for (int r = 0; r < runs; ++r) {
+    ns.push_back(round_trip_ns(trips, cpu_a, cpu_b));
+    us.push_back(exchange_us(kExchangeBytes, 200, cpu_a, cpu_b));
+  }
   std::printf("cpus=%d,%d round_trips=%d runs_ns=", cpu_a, cpu_b, trips);
   for (size_t r = 0; r < ns.size(); ++r) std::printf("%s%.0f", r ? "," : "", ns[r]);
   std::printf("\n");
-  std::printf("core_to_core_round_trip_ns=%.1f\n", median);
+  // The explicit exchange's figure: 64 KiB, about what the engine's two threads would
+  // copy each step for dense10k's ~900 ghosts (9 doubles each).
+  std::printf("exchange_64KiB_us=%.2f\n", median_of(us));
+  std::printf("core_to_core_round_trip_ns=%.1f\n", median_of(ns));
   return 0;
 }
