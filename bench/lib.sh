@@ -3,8 +3,23 @@
 # seconds apart and see the same phase, so a ratio is taken per repeat and the median of
 # those ratios reported (a ratio of medians would pair runs from different phases).
 
-# The median of the numbers on standard input, one per line.
-median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+# The median of the numbers on standard input, one per line (median FORMAT: printed
+# with that printf format).
+median() {
+  sort -g | awk -v fmt="${1:-}" '{a[NR]=$1} END {m = NR % 2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2
+    if (fmt == "") print m; else printf fmt "\n", m}'
+}
+
+# The median of the numbers on standard input (blank lines skipped) to three decimals,
+# or n/a where there are none.
+median_or_na() {
+  local values
+  values=$(awk 'NF')
+  if [ -z "$values" ]; then echo n/a; else median %.3f <<< "$values"; fi
+}
+
+# ratio A B: A / B to three decimals.
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f\n", a / b }'; }
 
 # ratio_median "A1 A2 ..." "B1 B2 ...": the median over repeats of A_r / B_r.
 ratio_median() {

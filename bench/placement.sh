@@ -45,31 +45,28 @@ while [ "$(date +%s)" -lt "$end" ]; do
   if [ "${PEER:-}" = liggghts ]; then
     l1=$(bash "$root/bench/run-liggghts.sh" "$steps" "$data" 2> /dev/null | sed -n 's/^liggghts_particle_steps_per_s=//p')
     l2=$(PROCS=2 bash "$root/bench/run-liggghts.sh" "$steps" "$data" 2> /dev/null | sed -n 's/^liggghts_particle_steps_per_s=//p')
-    peer=" $l1 $l2 $(awk -v a="$l1" -v b="$l2" 'BEGIN { printf "%.3f", b / a }')"
+    peer=" $l1 $l2 $(ratio "$l2" "$l1")"
   fi
   after=$(core_round_trip)
-  line="$(date +%T) $before $after $one $two $(awk -v a="$one" -v b="$two" 'BEGIN { printf "%.3f", b / a }')$peer"
+  line="$(date +%T) $before $after $one $two $(ratio "$two" "$one")$peer"
   echo "$line" | tee -a "$rounds"
 done
-awk -v t="$near_ns" '
-  function med(a, k,   i, j, x) {
-    for (i = 2; i <= k; ++i) { x = a[i]; for (j = i - 1; j >= 1 && a[j] > x; --j) a[j + 1] = a[j]; a[j + 1] = x }
-    return k == 0 ? "n/a" : (k % 2 ? sprintf("%.3f", a[(k + 1) / 2]) : sprintf("%.3f", (a[k / 2] + a[k / 2 + 1]) / 2))
-  }
-  $2 == "n/a" || $3 == "n/a" { next }
-  {
-    if ($6 < 1.4) co[++nco] = $6
-    else if ($2 < t && $3 < t) { close_[++ncl] = $6; if (NF >= 9) pclose[++npc] = $9 }
-    else if ($2 >= t && $3 >= t) { far[++nfar] = $6; if (NF >= 9) pfar[++npf] = $9 }
-    else mixed[++nmix] = $6
-  }
-  END {
-    printf "close cores (round trip < %s ns): %d rounds, speed-up median %s\n", t, ncl, med(close_, ncl) > "/dev/stderr"
-    printf "distant cores: %d rounds, speed-up median %s\n", nfar, med(far, nfar) > "/dev/stderr"
-    printf "co-scheduled (two threads <= 1.4 x one): %d rounds, speed-up median %s\n", nco, med(co, nco) > "/dev/stderr"
-    printf "changed within the round: %d rounds, speed-up median %s\n", nmix, med(mixed, nmix) > "/dev/stderr"
-    printf "speedup_close=%s speedup_distant=%s speedup_coscheduled=%s rounds_close=%d rounds_distant=%d rounds_coscheduled=%d",
-      med(close_, ncl), med(far, nfar), med(co, nco), ncl, nfar, nco
-    if (npc + npf > 0) printf " liggghts_close=%s liggghts_distant=%s", med(pclose, npc), med(pfar, npf)
-    printf "\n"
-  }' "$rounds"
+# Each round's placement (co-scheduled: two threads no faster than 1.4 x one), its
+# speed-up and LIGGGHTS' (where PEER ran).
+placed=$(awk -v t="$near_ns" '$2 != "n/a" && $3 != "n/a" {
+  c = $6 < 1.4 ? "coscheduled" : ($2 < t && $3 < t ? "close" : ($2 >= t && $3 >= t ? "distant" : "mixed"))
+  print c, $6, (NF >= 9 ? $9 : "") }' "$rounds")
+# column N (2: Pendular, 3: LIGGGHTS) of the rounds of placement C
+of() { awk -v c="$1" -v k="$2" '$1 == c && $k != "" { print $k }' <<< "$placed"; }
+rounds_of() { of "$1" 2 | grep -c . || true; }
+echo "close cores (round trip < $near_ns ns): $(rounds_of close) rounds, speed-up median $(of close 2 | median_or_na)" >&2
+echo "distant cores: $(rounds_of distant) rounds, speed-up median $(of distant 2 | median_or_na)" >&2
+echo "co-scheduled (two threads <= 1.4 x one): $(rounds_of coscheduled) rounds, speed-up median $(of coscheduled 2 | median_or_na)" >&2
+echo "changed within the round: $(rounds_of mixed) rounds, speed-up median $(of mixed 2 | median_or_na)" >&2
+last="speedup_close=$(of close 2 | median_or_na) speedup_distant=$(of distant 2 | median_or_na)"
+last+=" speedup_coscheduled=$(of coscheduled 2 | median_or_na) rounds_close=$(rounds_of close)"
+last+=" rounds_distant=$(rounds_of distant) rounds_coscheduled=$(rounds_of coscheduled)"
+if awk 'NF >= 3' <<< "$placed" | grep -q .; then
+  last+=" liggghts_close=$(of close 3 | median_or_na) liggghts_distant=$(of distant 3 | median_or_na)"
+fi
+echo "$last"

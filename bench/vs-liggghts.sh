@@ -30,7 +30,7 @@ fi
 . "$root/bench/lib.sh"
 dense10k_setup
 pend() { "$bin" "$@" --steps "$steps" --warmup 200 | sed -n 's/^particle_steps_per_s=//p'; }
-lig=(); dry=(); wet=(); two=(); trip=()
+lig=(); dry=(); wet=(); two=(); trip=(); speedup=()
 near_ns=${NEAR_NS:-150}
 for r in $(seq "$repeats"); do
   lig+=("$(bash "$root/bench/run-liggghts.sh" "$steps" "$data" 2> /dev/null | sed -n 's/^liggghts_particle_steps_per_s=//p')")
@@ -38,8 +38,9 @@ for r in $(seq "$repeats"); do
   wet+=("$(OMP_NUM_THREADS=1 pend "$root/bench/configs/dense10k_wet.yaml" --set threads=1)")
   trip+=("$(core_round_trip)")
   two+=("$(pend "$root/bench/configs/dense10k_dry.yaml" --set threads=2)")
+  speedup+=("$(ratio "${two[-1]}" "${dry[-1]}")")
   echo "repeat $r: liggghts ${lig[-1]} pendular dry ${dry[-1]} wet ${wet[-1]} dry-2-threads ${two[-1]} particle-steps/s;" \
-    "core-to-core round trip ${trip[-1]} ns, speed-up $(awk -v a="${two[-1]}" -v b="${dry[-1]}" 'BEGIN { printf "%.3f", a / b }')" >&2
+    "core-to-core round trip ${trip[-1]} ns, speed-up ${speedup[-1]}" >&2
 done
 L=$(printf '%s\n' "${lig[@]}" | median); D=$(printf '%s\n' "${dry[@]}" | median)
 W=$(printf '%s\n' "${wet[@]}" | median); T=$(printf '%s\n' "${two[@]}" | median)
@@ -47,9 +48,9 @@ echo "medians: liggghts $L, pendular dry $D, wet $W, dry 2 threads $T particle-s
 # Each ratio: the median over repeats of that repeat's ratio (bench/lib.sh).
 DR=$(ratio_median "${dry[*]}" "${lig[*]}"); WD=$(ratio_median "${dry[*]}" "${wet[*]}"); SU=$(ratio_median "${two[*]}" "${dry[*]}")
 # The speed-up on close and on distant cores (the repeats' own ratios, by the round trip).
-for r in "${!two[@]}"; do echo "${trip[$r]} $(awk -v a="${two[$r]}" -v b="${dry[$r]}" 'BEGIN { print a / b }')"; done |
-  awk -v t="$near_ns" '$1 != "n/a" { if ($1 < t) near[++n] = $2; else far[++f] = $2 }
-    function med(a, k,   i, j, x) { for (i = 2; i <= k; ++i) { x = a[i]; for (j = i - 1; j >= 1 && a[j] > x; --j) a[j + 1] = a[j]; a[j + 1] = x }
-      return k == 0 ? "n/a" : (k % 2 ? sprintf("%.3f", a[(k + 1) / 2]) : sprintf("%.3f", (a[k / 2] + a[k / 2 + 1]) / 2)) }
-    END { printf "speedup_2threads by placement: close cores (round trip < %s ns) %s over %d repeats, distant cores %s over %d\n", t, med(near, n), n, med(far, f), f }' >&2
+placed=$(for r in "${!two[@]}"; do echo "${trip[$r]} ${speedup[$r]}"; done |
+  awk -v t="$near_ns" '$1 != "n/a" { print ($1 < t ? "close" : "distant"), $2 }')
+on() { awk -v c="$1" '$1 == c { print $2 }' <<< "$placed"; }
+echo "speedup_2threads by placement: close cores (round trip < $near_ns ns) $(on close | median_or_na) over" \
+  "$(on close | grep -c . || true) repeats, distant cores $(on distant | median_or_na) over $(on distant | grep -c . || true)" >&2
 awk -v a="$DR" -v b="$WD" -v c="$SU" 'BEGIN { printf "dry_ratio=%.3f wet_over_dry=%.3f speedup_2threads=%.3f\n", a, b, c }'
