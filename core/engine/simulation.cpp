@@ -60,6 +60,15 @@ double largest_holding(double estimate, Holds holds) {
 constexpr int kBuf = 6;  // fx fy fz tx ty tz per particle in the thread buffers
 constexpr int kBridgeBuf = 4;  // fx fy fz and +0 per particle in the bridge sums (one 256-bit register)
 
+// The reduction's step for one part's row of sums: its first N values added into s,
+// and zeroed for the next step where the summing thread owns the buffer.
+template <int N>
+inline void take_row(double s[], double* row, bool zero) {
+  for (int c = 0; c < N; ++c) s[c] += row[c];
+  if (zero)
+    for (int c = 0; c < N; ++c) row[c] = 0.0;
+}
+
 // Pairs per chunk: enough to amortise the laws' one virtual call per chunk, few
 // enough that a chunk's arrays (~12 kB) stay in L1.
 constexpr int kChunk = 64;
@@ -904,14 +913,15 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         // reduction zeroes the rows of its own buffer as it reads them): the ghosts, and
         // the leading rows the particle split gives the thread before. Zeroed here, by
         // the core that writes them next.
+        auto zero_rows_read_elsewhere = [&](double* rows, size_t stride) {
+          std::fill(rows + force_split_[part] * stride, rows + particle_split_[part] * stride, 0.0);
+          for (const int g : part_ghosts_[part]) std::fill_n(rows + static_cast<size_t>(g) * stride, stride, 0.0);
+        };
         buf = buffers_[part].data();
-        std::fill(buf + force_split_[part] * kBuf, buf + particle_split_[part] * kBuf, 0.0);
-        for (const int g : part_ghosts_[part]) std::fill_n(buf + static_cast<size_t>(g) * kBuf, kBuf, 0.0);
+        zero_rows_read_elsewhere(buf, kBuf);
         if (bridge) {
           bbuf = bridge_rows_[part];
-          std::fill(bbuf + force_split_[part] * kBridgeBuf, bbuf + particle_split_[part] * kBridgeBuf, 0.0);
-          for (const int g : part_ghosts_[part])
-            std::fill_n(bbuf + static_cast<size_t>(g) * kBridgeBuf, kBridgeBuf, 0.0);
+          zero_rows_read_elsewhere(bbuf, kBridgeBuf);
         }
         cnt = StepCounts{};
         wall_f = {};
@@ -1183,15 +1193,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
           // the bridges without a contact), then into the particle's force and torque
           // (and gravity).
           auto finish_row = [&](size_t ii, double s[kBuf], double sb[3]) {
-            double* own = own_buf + ii * kBuf;
-            for (int c = 0; c < kBuf; ++c) s[c] += own[c];
-            if (own_part)
-              for (int c = 0; c < kBuf; ++c) own[c] = 0.0;
+            take_row<kBuf>(s, own_buf + ii * kBuf, own_part);
             if (own_bridge) {
-              double* bb = own_bridge + ii * kBridgeBuf;
-              for (int c = 0; c < 3; ++c) sb[c] += bb[c];
-              if (own_part)
-                for (int c = 0; c < 3; ++c) bb[c] = 0.0;
+              take_row<3>(sb, own_bridge + ii * kBridgeBuf, own_part);
               for (int c = 0; c < 3; ++c) s[c] += sb[c];
             }
             const double m = mass[ii];
@@ -1220,16 +1224,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
             for (int t = 0; t < part; ++t) {
               if (ghost[t] == ghost_end[t] || static_cast<size_t>(*ghost[t]) != ii) continue;
               ++ghost[t];
-              double* b = buffers_[t].data() + ii * kBuf;
-              for (int c = 0; c < kBuf; ++c) s[c] += b[c];
-              if (t == q)
-                for (int c = 0; c < kBuf; ++c) b[c] = 0.0;  // its own buffer: zero for the next step
-              if (wet_pass) {
-                double* bb = bridge_rows_[t] + ii * kBridgeBuf;
-                for (int c = 0; c < 3; ++c) sb[c] += bb[c];
-                if (t == q)
-                  for (int c = 0; c < 3; ++c) bb[c] = 0.0;
-              }
+              // (this thread's own buffer: zeroed for the next step)
+              take_row<kBuf>(s, buffers_[t].data() + ii * kBuf, t == q);
+              if (wet_pass) take_row<3>(sb, bridge_rows_[t] + ii * kBridgeBuf, t == q);
             }
             finish_row(ii, s, sb);
             ++ii;
