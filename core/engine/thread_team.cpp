@@ -34,7 +34,7 @@ inline void yield_core() { std::this_thread::yield(); }
 inline void sleep_on(const std::atomic<std::uint32_t>& word, std::uint32_t seen) {
 #if defined(__linux__)
   // The kernel compares the word with `seen` under its lock: a change made before the
-  // call returns at once, one made after it wakes the sleeper (wake_all).
+  // call returns at once, one made after it wakes the sleeper (advance).
   static_assert(sizeof(std::atomic<std::uint32_t>) == sizeof(std::uint32_t) &&
                 alignof(std::atomic<std::uint32_t>) == alignof(std::uint32_t) &&
                 std::atomic<std::uint32_t>::is_always_lock_free);
@@ -220,10 +220,6 @@ void ThreadTeam::advance(std::atomic<std::uint32_t>& word) {
   // The stamp first: a thread that sees the word moved on sees the stamp too.
   changed_at_us_.store(monotonic_us(), std::memory_order_relaxed);
   word.fetch_add(1, std::memory_order_seq_cst);
-  wake_all(word);
-}
-
-void ThreadTeam::wake_all(std::atomic<std::uint32_t>& word) {
   if (sleepers_.load(std::memory_order_seq_cst) > 0) wake_sleepers(word);
 }
 

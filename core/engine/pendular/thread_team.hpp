@@ -74,7 +74,6 @@ class ThreadTeam {
   void stop_workers();  // stops and joins the workers started
   // Returns once `word` no longer holds `seen`; thread t's way of waiting.
   void wait_while(const std::atomic<std::uint32_t>& word, std::uint32_t seen, int t);
-  void wake_all(std::atomic<std::uint32_t>& word);
   // Moves `word` on (publishing what was written before) and wakes its sleepers.
   void advance(std::atomic<std::uint32_t>& word);
 
