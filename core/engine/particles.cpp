@@ -1,6 +1,7 @@
 #include "pendular/particles.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 
@@ -89,20 +90,42 @@ std::vector<size_t> spatial_order(const Particles& p) {
   std::vector<size_t> order(n);
   for (size_t i = 0; i < n; ++i) order[i] = i;
   if (n == 0) return order;
-  double lo[3] = {1e300, 1e300, 1e300}, rmax = 0.0;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, rmax = 0.0;
   const std::vector<double>* X[3] = {&p.position.x, &p.position.y, &p.position.z};
   for (size_t i = 0; i < n; ++i) {
     rmax = std::max(rmax, p.radius[i]);
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], (*X[a])[i]);
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], (*X[a])[i]);
+      hi[a] = std::max(hi[a], (*X[a])[i]);
+    }
   }
-  const double cell = std::max(2.0 * rmax, 1e-300);
+  // Cubic cells of at most one largest diameter, a power of two of them spanning the
+  // longest extent, and that axis in the highest bit of each triple: the curve's first
+  // halves are then half-boxes, so the engine's threads, which split the particles
+  // along this order, meet at a plane. With cells of one diameter counted from the
+  // lowest centre (the order before), the first half of dense10k (18.6 cells wide,
+  // the top bit at cell 16) ended in a staircase: at two threads 913 ghosts and 2,253
+  // pairs across the split, against 428 and 1,060 at the mid-plane; at four threads
+  // 1,896 ghosts against 889.
+  int axis[3] = {0, 1, 2};  // shortest extent first: the last is the triple's top bit
+  std::stable_sort(axis, axis + 3, [&](int a, int b) { return hi[a] - lo[a] < hi[b] - lo[b]; });
+  const double extent = hi[axis[2]] - lo[axis[2]];
+  const double largest_cell = std::max(2.0 * rmax, 1e-300);
+  int levels = 0;  // 2^levels cells across the longest extent (the code keeps 21 bits)
+  while (levels < 21 && std::ldexp(largest_cell, levels) < extent) ++levels;
+  const double cell = levels > 0 ? extent / std::ldexp(1.0, levels) : largest_cell;
+  const double top = std::ldexp(1.0, levels > 0 ? levels : 21) - 1.0;
   std::vector<std::uint64_t> key(n);
   for (size_t i = 0; i < n; ++i) {
     std::uint64_t c[3];
     // Clamped in floating point before the conversion (a huge extent or a tiny cell
-    // would overflow it); the Morton code keeps 21 bits per axis anyway.
-    for (int a = 0; a < 3; ++a)
-      c[a] = static_cast<std::uint64_t>(std::clamp(((*X[a])[i] - lo[a]) / cell, 0.0, 2097151.0));
+    // would overflow it, and the highest centre falls on the grid's far edge); a
+    // centre that is not a number (the health check's to report) in the first cell.
+    for (int k = 0; k < 3; ++k) {
+      const int a = axis[k];
+      const double at = ((*X[a])[i] - lo[a]) / cell;
+      c[k] = static_cast<std::uint64_t>(std::clamp(std::isnan(at) ? 0.0 : at, 0.0, top));
+    }
     key[i] = morton(c[0], c[1], c[2]);
   }
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key[a] < key[b]; });
