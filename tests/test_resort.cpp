@@ -87,6 +87,45 @@ TEST(Resort, NeighborListRenumberingKeepsEveryPairAndSortsTheRows) {
   EXPECT_GT(flipped, 50);  // the shuffled order flips many pairs: the negation is exercised
 }
 
+// The curve's halves are half-boxes: the engine's threads split the particles along
+// it, so two parts meet at a plane across the longest side (session 17: with cells of
+// one diameter counted from the lowest centre, dense10k's halves met at a staircase
+// with twice the particles across). Random centres in a box whose longest side is
+// `longest`, at any offset; the first half of the order lies below the mid-plane of
+// that side, up to the cells the half-box boundary cuts.
+TEST(Resort, TheSpatialOrdersHalvesAreHalfBoxesAcrossTheLongestSide) {
+  for (int longest = 0; longest < 3; ++longest) {
+    std::mt19937_64 rng(17 + longest);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Particles p;
+    const double r = 0.5e-5, offset[3] = {-3.2e-4, 1.7e-3, 5.0e-5};
+    for (int k = 0; k < 4000; ++k) {
+      double c[3];
+      for (int a = 0; a < 3; ++a) c[a] = offset[a] + (a == longest ? 4.0e-4 : 2.5e-4) * u(rng);
+      p.add(c[0], c[1], c[2], r * (0.9 + 0.2 * u(rng)), 2500.0, k + 1);
+    }
+    const std::vector<size_t> order = spatial_order(p);
+    const std::vector<double>& along = longest == 0 ? p.position.x : longest == 1 ? p.position.y : p.position.z;
+    double lo = 1e300, hi = -1e300;
+    for (double v : along) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    const double mid = 0.5 * (lo + hi);
+    long below_in_first = 0, below = 0;
+    for (size_t k = 0; k < order.size(); ++k) {
+      const bool is_below = along[order[k]] < mid;
+      below += is_below;
+      if (k < order.size() / 2) below_in_first += is_below;
+    }
+    // All the particles below the mid-plane come before all those above it.
+    for (size_t k = 0; k < order.size(); ++k)
+      ASSERT_EQ(along[order[k]] < mid, static_cast<long>(k) < below)
+          << "longest side " << longest << ": particle " << k << " of the order is on the wrong side";
+    EXPECT_NEAR(static_cast<double>(below_in_first), 2000.0, 100.0);
+  }
+}
+
 TEST(Resort, AReSortedRunIsTheSameRunUpToSummationRounding) {
   for (const int threads : {1, 2}) {
     SCOPED_TRACE(threads);

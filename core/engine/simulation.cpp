@@ -348,7 +348,14 @@ void Simulation::balance_threads() {
   // took 347 us against 369, and without that cost 355 against 357 (2.35e7
   // particle-steps/s against 2.31e7). The weights are the state's, not timings, so
   // that the split, and with it the results, stay reproducible.
-  constexpr std::int64_t kRowCost = 4, kContactCost = 8;
+  // And each ghost of a part (a particle beyond its rows that its pairs reach) 4: its
+  // state's lines come from the other core's cache and its sum row goes back (session
+  // 17, once the parts met at a plane, 428 ghosts on dense10k: with no ghost cost the
+  // first part's pairs took 3 us more than the second's on close cores and 12-14 us
+  // more on distant ones; labelled rounds of the two-thread speed-up at ghost costs
+  // 0 / 2 / 4 / 6: close cores 1.920 / 1.919 / 1.917 / 1.904 over 92 rounds, distant
+  // 1.781 / 1.802 / 1.813 / 1.761 over 9).
+  constexpr std::int64_t kRowCost = 4, kContactCost = 8, kGhostCost = 4;
   const size_t np = p_.size();
   std::vector<std::int64_t> cost(np + 1, 0);
   for (size_t i = 0; i < np; ++i) {
@@ -358,14 +365,27 @@ void Simulation::balance_threads() {
   }
   // The parts of rows [b, e) greedily under a cost bound: the splits, or none where
   // `threads_` parts do not cover the rows.
+  // A part's cost grows with its rows (a row adds kRowCost at least and turns one ghost
+  // at most into a row), so the bound's bisection below holds.
+  const auto& nb = nlist_.neighbors();
+  std::vector<size_t> reached_by(np, np);  // the first row of the part whose pairs reach j (np: none yet)
   auto split_under = [&](std::int64_t bound, std::vector<size_t>& split) {
     split.assign(static_cast<size_t>(threads_) + 1, np);
     split[0] = 0;
     size_t b = 0;
+    std::fill(reached_by.begin(), reached_by.end(), np);
     for (int t = 0; t < threads_ && b < np; ++t) {
+      const bool last = t + 1 == threads_;  // (its pairs stay within its rows)
       size_t e = b;
+      std::int64_t ghosts = 0;  // the particles >= e that rows [b, e) reach
       while (e < np) {
-        if (cost[e + 1] - cost[b] > bound && e > b) break;  // a part holds one row at least
+        // With row e: e is no ghost of the part, the particles its pairs reach may be.
+        std::int64_t g = ghosts - (reached_by[e] == b);
+        for (std::int64_t k = off[e]; k < off[e + 1]; ++k) g += reached_by[static_cast<size_t>(nb[k])] != b;
+        const std::int64_t part_cost = cost[e + 1] - cost[b] + (last ? 0 : kGhostCost * g);
+        if (part_cost > bound && e > b) break;  // a part holds one row at least
+        for (std::int64_t k = off[e]; k < off[e + 1]; ++k) reached_by[static_cast<size_t>(nb[k])] = b;
+        ghosts = g;
         ++e;
       }
       split[t + 1] = e;
@@ -375,7 +395,7 @@ void Simulation::balance_threads() {
   };
   // The least bound that `threads_` parts meet: bisection (the parts' costs grow with
   // their rows).
-  std::int64_t lo = 0, hi = cost[np];
+  std::int64_t lo = 0, hi = cost[np] + kGhostCost * static_cast<std::int64_t>(np);
   std::vector<size_t> split;
   while (lo < hi) {
     const std::int64_t mid = lo + (hi - lo) / 2;
