@@ -363,39 +363,65 @@ void Simulation::balance_threads() {
     for (std::int64_t e = off[i]; e < off[i + 1]; ++e) c += kContactCost * (touching_[e] == Touch::touching);
     cost[i + 1] = cost[i] + c;
   }
-  // The parts of rows [b, e) greedily under a cost bound: the splits, or none where
-  // `threads_` parts do not cover the rows.
   // A part's cost grows with its rows (a row adds kRowCost at least and turns one ghost
-  // at most into a row), so the bound's bisection below holds.
+  // at most into a row), so the bound's bisection below holds, and a part's end under
+  // a bound is the last row at which its cost is within it.
   const auto& nb = nlist_.neighbors();
   std::vector<size_t> reached_by(np, np);  // the first row of the part whose pairs reach j (np: none yet)
+  // Rows [b, e) from b on, one row at a time, with their ghosts (the particles >= e that
+  // they reach): at(e, cost of rows [b, e)) for each e, until it returns false.
+  auto scan_with_ghosts = [&](size_t b, auto&& at) {
+    std::int64_t ghosts = 0;
+    for (size_t e = b; e < np; ++e) {
+      // With row e: e is no ghost of the part, the particles its pairs reach may be.
+      std::int64_t g = ghosts - (reached_by[e] == b);
+      for (std::int64_t k = off[e]; k < off[e + 1]; ++k) g += reached_by[static_cast<size_t>(nb[k])] != b;
+      if (!at(e + 1, cost[e + 1] - cost[b] + kGhostCost * g)) return;
+      for (std::int64_t k = off[e]; k < off[e + 1]; ++k) reached_by[static_cast<size_t>(nb[k])] = b;
+      ghosts = g;
+    }
+  };
+  // The first part's cost for each end (its start is fixed: one scan, not one per
+  // bisection step; with two threads the only scan).
+  std::vector<std::int64_t> first_cost;
+  if (threads_ > 1) {
+    first_cost.assign(np + 1, 0);
+    scan_with_ghosts(0, [&](size_t e, std::int64_t c) {
+      first_cost[e] = c;
+      return true;
+    });
+  }
+  // The parts of rows [b, e) greedily under a cost bound, each of one row at least: the
+  // splits, or none where `threads_` parts do not cover the rows.
   auto split_under = [&](std::int64_t bound, std::vector<size_t>& split) {
     split.assign(static_cast<size_t>(threads_) + 1, np);
     split[0] = 0;
     size_t b = 0;
-    std::fill(reached_by.begin(), reached_by.end(), np);
     for (int t = 0; t < threads_ && b < np; ++t) {
-      const bool last = t + 1 == threads_;  // (its pairs stay within its rows)
-      size_t e = b;
-      std::int64_t ghosts = 0;  // the particles >= e that rows [b, e) reach
-      while (e < np) {
-        // With row e: e is no ghost of the part, the particles its pairs reach may be.
-        std::int64_t g = ghosts - (reached_by[e] == b);
-        for (std::int64_t k = off[e]; k < off[e + 1]; ++k) g += reached_by[static_cast<size_t>(nb[k])] != b;
-        const std::int64_t part_cost = cost[e + 1] - cost[b] + (last ? 0 : kGhostCost * g);
-        if (part_cost > bound && e > b) break;  // a part holds one row at least
-        for (std::int64_t k = off[e]; k < off[e + 1]; ++k) reached_by[static_cast<size_t>(nb[k])] = b;
-        ghosts = g;
-        ++e;
+      size_t e = b + 1;
+      if (t + 1 == threads_) {  // the last part's pairs stay within its rows: no ghosts
+        e = static_cast<size_t>(std::upper_bound(cost.begin() + static_cast<std::ptrdiff_t>(b) + 1, cost.end(),
+                                                 cost[b] + bound) - cost.begin()) - 1;
+      } else if (b == 0) {
+        e = static_cast<size_t>(std::upper_bound(first_cost.begin() + 1, first_cost.end(), bound) -
+                                first_cost.begin()) - 1;
+      } else {
+        std::fill(reached_by.begin() + static_cast<std::ptrdiff_t>(b), reached_by.end(), np);
+        scan_with_ghosts(b, [&](size_t end, std::int64_t c) {
+          if (c > bound) return false;
+          e = end;
+          return true;
+        });
       }
+      e = std::max(e, b + 1);
       split[t + 1] = e;
       b = e;
     }
     return b == np;
   };
-  // The least bound that `threads_` parts meet: bisection (the parts' costs grow with
-  // their rows).
-  std::int64_t lo = 0, hi = cost[np] + kGhostCost * static_cast<std::int64_t>(np);
+  // The least bound that `threads_` parts meet: bisection, from the mean part's cost
+  // without ghosts (no split does better).
+  std::int64_t lo = cost[np] / threads_, hi = cost[np] + kGhostCost * static_cast<std::int64_t>(np);
   std::vector<size_t> split;
   while (lo < hi) {
     const std::int64_t mid = lo + (hi - lo) / 2;
