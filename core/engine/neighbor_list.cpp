@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pendular/error.hpp"
+#include "pendular/thread_team.hpp"
 
 namespace pendular {
 
@@ -99,7 +100,7 @@ std::optional<size_t> first_non_finite(const Particles& p) {
   return std::nullopt;
 }
 
-std::vector<std::int64_t> NeighborList::build(const Particles& p, long step) {
+std::vector<std::int64_t> NeighborList::build(const Particles& p, long step, ThreadTeam* team) {
   const size_t n = p.size();
   ++builds_;
   // A position that is not a number has no cell; name it before anything indexes with it.
@@ -163,49 +164,77 @@ std::vector<std::int64_t> NeighborList::build(const Particles& p, long step) {
     std::vector<int> fill(count.begin(), count.end() - 1);
     for (size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<int>(i);
   }
-  // Rows: for each i, every j > i in the 27 neighbouring cells within the cutoff.
-  std::vector<std::int64_t> new_offsets(n + 1, 0);
-  std::vector<int> new_neighbors;
-  new_neighbors.reserve(neighbors_.size() + n);
-  std::vector<int> row;
-  for (size_t i = 0; i < n; ++i) {
-    row.clear();
-    const int ci = cell_of[i];
-    const int cx = ci % dims[0], cy = (ci / dims[0]) % dims[1], cz = ci / (dims[0] * dims[1]);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = cz + dz;
-      if (z < 0 || z >= dims[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = cy + dy;
-        if (y < 0 || y >= dims[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = cx + dx;
-          if (x < 0 || x >= dims[0]) continue;
-          const int c = (z * dims[1] + y) * dims[0] + x;
-          for (int k = count[c]; k < count[c + 1]; ++k) {
-            const int j = sorted[k];
-            if (j <= static_cast<int>(i)) continue;
-            const double cut = p.radius[i] + p.radius[j] + range_ + skin_;
-            const double ddx = pos[0][j] - pos[0][i], ddy = pos[1][j] - pos[1][i], ddz = pos[2][j] - pos[2][i];
-            if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) row.push_back(j);
+  // Rows: for each i, every j > i in the 27 neighbouring cells within the cutoff; on
+  // the team's threads, each its own range of rows into its own array, joined in row
+  // order (the list is the same whatever the threads).
+  const int parts = team ? team->size() : 1;
+  std::vector<std::vector<int>> part_neighbors(static_cast<size_t>(parts));
+  std::vector<std::int64_t> new_offsets(n + 1, 0);  // each row's length first, then the offsets
+  auto part_rows = [&](int t, size_t& b, size_t& e) {
+    b = n * static_cast<size_t>(t) / static_cast<size_t>(parts);
+    e = n * static_cast<size_t>(t + 1) / static_cast<size_t>(parts);
+  };
+  auto build_rows = [&](int t) {
+    size_t b, e;
+    part_rows(t, b, e);
+    std::vector<int>& out = part_neighbors[static_cast<size_t>(t)];
+    out.reserve(neighbors_.size() / static_cast<size_t>(parts) + (e - b) + 16);
+    std::vector<int> row;
+    for (size_t i = b; i < e; ++i) {
+      row.clear();
+      const int ci = cell_of[i];
+      const int cx = ci % dims[0], cy = (ci / dims[0]) % dims[1], cz = ci / (dims[0] * dims[1]);
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int z = cz + dz;
+        if (z < 0 || z >= dims[2]) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int y = cy + dy;
+          if (y < 0 || y >= dims[1]) continue;
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int x = cx + dx;
+            if (x < 0 || x >= dims[0]) continue;
+            const int c = (z * dims[1] + y) * dims[0] + x;
+            for (int k = count[c]; k < count[c + 1]; ++k) {
+              const int j = sorted[k];
+              if (j <= static_cast<int>(i)) continue;
+              const double cut = p.radius[i] + p.radius[j] + range_ + skin_;
+              const double ddx = pos[0][j] - pos[0][i], ddy = pos[1][j] - pos[1][i], ddz = pos[2][j] - pos[2][i];
+              if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) row.push_back(j);
+            }
           }
         }
       }
+      std::sort(row.begin(), row.end());
+      out.insert(out.end(), row.begin(), row.end());
+      new_offsets[i + 1] = static_cast<std::int64_t>(row.size());
     }
-    std::sort(row.begin(), row.end());
-    new_neighbors.insert(new_neighbors.end(), row.begin(), row.end());
-    new_offsets[i + 1] = static_cast<std::int64_t>(new_neighbors.size());
-  }
+  };
+  if (parts > 1)
+    team->run(build_rows);
+  else
+    build_rows(0);
+  for (size_t i = 0; i < n; ++i) new_offsets[i + 1] += new_offsets[i];
+  std::vector<int> new_neighbors;
+  new_neighbors.reserve(static_cast<size_t>(new_offsets[n]));
+  for (const auto& part : part_neighbors) new_neighbors.insert(new_neighbors.end(), part.begin(), part.end());
   // Map each new entry to the old entry of the same pair (rows are sorted: merge).
   std::vector<std::int64_t> old_index(new_neighbors.size(), -1);
   if (offsets_.size() == n + 1) {
-    for (size_t i = 0; i < n; ++i) {
-      std::int64_t a = offsets_[i], ae = offsets_[i + 1];
-      for (std::int64_t b = new_offsets[i]; b < new_offsets[i + 1]; ++b) {
-        while (a < ae && neighbors_[a] < new_neighbors[b]) ++a;
-        if (a < ae && neighbors_[a] == new_neighbors[b]) old_index[b] = a;
+    auto merge_rows = [&](int t) {
+      size_t b, e;
+      part_rows(t, b, e);
+      for (size_t i = b; i < e; ++i) {
+        std::int64_t a = offsets_[i], ae = offsets_[i + 1];
+        for (std::int64_t k = new_offsets[i]; k < new_offsets[i + 1]; ++k) {
+          while (a < ae && neighbors_[a] < new_neighbors[k]) ++a;
+          if (a < ae && neighbors_[a] == new_neighbors[k]) old_index[k] = a;
+        }
       }
-    }
+    };
+    if (parts > 1)
+      team->run(merge_rows);
+    else
+      merge_rows(0);
   }
   offsets_ = std::move(new_offsets);
   neighbors_ = std::move(new_neighbors);

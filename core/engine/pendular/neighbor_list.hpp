@@ -11,6 +11,8 @@
 
 namespace pendular {
 
+class ThreadTeam;
+
 // The first particle whose position or radius is not finite, if any: the check the
 // neighbour-list build makes, for a blow-up detector that wants it every step.
 std::optional<size_t> first_non_finite(const Particles& p);
@@ -35,8 +37,9 @@ class NeighborList {
   // Builds the list; returns for every new entry the index of the same pair in the
   // previous list, or -1 if the pair is new. Throws RunError naming the particle (and
   // `step`, when given) if a position or radius is not finite, and for a cutoff that is
-  // not finite; any finite positions and sizes are indexed without overflow.
-  std::vector<std::int64_t> build(const Particles& p, long step = -1);
+  // not finite; any finite positions and sizes are indexed without overflow. With a
+  // team, its threads build the rows (each a range of them): the same list.
+  std::vector<std::int64_t> build(const Particles& p, long step = -1, ThreadTeam* team = nullptr);
 
   // The particles were re-ordered (new index new_index[i] for old index i): the list
   // is renumbered in place, each row sorted again, so that the next build() maps its
