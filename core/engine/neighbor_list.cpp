@@ -56,15 +56,20 @@ NeighborList::Renumbering NeighborList::renumber(const std::vector<int>& new_ind
       }
   }
   std::vector<std::int64_t> idx;
+  // (one set of row buffers for all rows: three allocations per row were most of a
+  // re-sort's renumbering)
+  std::vector<int> row_nb;
+  std::vector<std::int64_t> row_from;
+  std::vector<unsigned char> row_flip;
   for (size_t i = 0; i < n; ++i) {
     const std::int64_t b = count[i], e = count[i + 1];
     if (e - b < 2) continue;
     idx.resize(static_cast<size_t>(e - b));
     for (std::int64_t k = b; k < e; ++k) idx[k - b] = k;
     std::sort(idx.begin(), idx.end(), [&](std::int64_t u, std::int64_t v) { return nb[u] < nb[v]; });
-    std::vector<int> row_nb(idx.size());
-    std::vector<std::int64_t> row_from(idx.size());
-    std::vector<unsigned char> row_flip(idx.size());
+    row_nb.resize(idx.size());
+    row_from.resize(idx.size());
+    row_flip.resize(idx.size());
     for (size_t k = 0; k < idx.size(); ++k) {
       row_nb[k] = nb[idx[k]];
       row_from[k] = r.from[idx[k]];

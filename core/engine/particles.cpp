@@ -70,19 +70,10 @@ std::uint64_t morton(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
 }  // namespace
 
 void Particles::permute(const std::vector<size_t>& order) {
-  for (Vec3Array* a : {&position, &velocity, &angular_velocity, &force, &torque}) {
-    apply(a->x, order);
-    apply(a->y, order);
-    apply(a->z, order);
-  }
-  apply(radius, order);
-  apply(mass, order);
-  apply(inv_mass, order);
-  apply(inertia, order);
-  apply(inv_inertia, order);
-  apply(id, order);
-  apply(type, order);
-  if (!full_radius.empty()) apply(full_radius, order);
+  Particles none;
+  each_array(*this, none, [&](auto& v, auto&) {
+    if (!v.empty()) apply(v, order);  // (full_radius may be empty)
+  });
 }
 
 std::vector<size_t> spatial_order(const Particles& p) {

@@ -528,7 +528,28 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   if (same) return false;
   std::vector<int> new_index(n);
   for (size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<int>(k);
-  p_.permute(order);
+  // [0, count) in even ranges on the engine's threads (a re-order at two threads spent
+  // most of its time taking the other core's half of every array into this one:
+  // dense10k, 1.2 ms for each of a re-sort's two re-orders against 0.15 at one thread).
+  auto on_ranges = [&](size_t count, auto&& body) {
+    if (threads_ < 2) {
+      body(size_t{0}, count);
+      return;
+    }
+    const size_t parts = static_cast<size_t>(threads_);
+    team_->run([&](int t) { body(count * static_cast<size_t>(t) / parts, count * static_cast<size_t>(t + 1) / parts); });
+  };
+  // The particles' arrays in the new order into the spare storage kept from the last
+  // re-order, each thread a range of new indices, then swapped: no allocation, and
+  // each core writes the lines its part will use.
+  Particles::each_array(p_, spare_particles_, [&](auto& live, auto& spare) { spare.resize(live.size()); });
+  on_ranges(n, [&](size_t b, size_t e) {
+    Particles::each_array(p_, spare_particles_, [&](auto& live, auto& spare) {
+      if (live.empty()) return;  // (full_radius of a scene read from a file)
+      for (size_t k = b; k < e; ++k) spare[k] = live[order[k]];
+    });
+  });
+  Particles::each_array(p_, spare_particles_, [](auto& live, auto& spare) { live.swap(spare); });
   const size_t h = static_cast<size_t>(history_size_);
   if (!wall_touching_.empty()) {
     // Frictional walls: six histories per particle move with it.
@@ -561,22 +582,24 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   std::vector<double>& bf = spare.contact_force;
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
-  for (size_t i = 0; i < n; ++i) {
-    for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
-      const size_t o = static_cast<size_t>(r.from[e]);
-      const bool flip = r.flipped[e];
-      const size_t ue = static_cast<size_t>(e);
-      if (flip)
-        models_.contact->write_pair_constants(p_.radius[i], p_.radius[nb[e]], p_.mass[i], p_.mass[nb[e]], &cc[ue * cs]);
-      else
-        std::copy_n(&contact_constants_[o * cs], cs, &cc[ue * cs]);
-      for (size_t k = 0; k < h; ++k) hist[ue * h + k] = flip ? -history_[o * h + k] : history_[o * h + k];
-      touch[ue] = touching_[o];
-      if (!bp.empty()) bp[ue] = bridge_pairs_[o];
-      if (!br.empty()) br[ue] = bridge_reach_[o];  // (r_i + r_j is r_j + r_i, bit for bit)
-      if (!bf.empty()) bf[ue] = bridge_contact_force_[o];
+  on_ranges(n, [&](size_t row_begin, size_t row_end) {
+    for (size_t i = row_begin; i < row_end; ++i) {
+      for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
+        const size_t o = static_cast<size_t>(r.from[e]);
+        const bool flip = r.flipped[e];
+        const size_t ue = static_cast<size_t>(e);
+        if (flip)
+          models_.contact->write_pair_constants(p_.radius[i], p_.radius[nb[e]], p_.mass[i], p_.mass[nb[e]], &cc[ue * cs]);
+        else
+          std::copy_n(&contact_constants_[o * cs], cs, &cc[ue * cs]);
+        for (size_t k = 0; k < h; ++k) hist[ue * h + k] = flip ? -history_[o * h + k] : history_[o * h + k];
+        touch[ue] = touching_[o];
+        if (!bp.empty()) bp[ue] = bridge_pairs_[o];
+        if (!br.empty()) br[ue] = bridge_reach_[o];  // (r_i + r_j is r_j + r_i, bit for bit)
+        if (!bf.empty()) bf[ue] = bridge_contact_force_[o];
+      }
     }
-  }
+  });
   contact_constants_.swap(cc);
   history_.swap(hist);
   touching_.swap(touch);

@@ -41,6 +41,25 @@ struct Particles {
   void resize(size_t n);
   // Reorders every array: new index k holds the particle that was at order[k].
   void permute(const std::vector<size_t>& order);
+  // f(a's array, b's same array) for every per-particle array (Vec3Array components one
+  // by one): the one list of them, for whatever works on all (permute, and the engine's
+  // re-order on its threads).
+  template <class F>
+  static void each_array(Particles& a, Particles& b, F&& f) {
+    Vec3Array Particles::*vec3[] = {&Particles::position, &Particles::velocity, &Particles::angular_velocity,
+                                    &Particles::force, &Particles::torque};
+    for (auto m : vec3) {
+      f((a.*m).x, (b.*m).x);
+      f((a.*m).y, (b.*m).y);
+      f((a.*m).z, (b.*m).z);
+    }
+    std::vector<double> Particles::*scalars[] = {&Particles::radius, &Particles::mass, &Particles::inv_mass,
+                                                 &Particles::inertia, &Particles::inv_inertia,
+                                                 &Particles::full_radius};
+    for (auto m : scalars) f(a.*m, b.*m);
+    f(a.id, b.id);
+    f(a.type, b.type);
+  }
 };
 
 // An order of the particles along a Morton (Z-order) curve of cells about one diameter

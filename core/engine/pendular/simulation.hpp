@@ -305,6 +305,9 @@ class Simulation {
   // The spare storage sized for `entries` neighbour entries (bridge arrays in a wet
   // scene only), for a rebuild or a re-sort to make its arrays in.
   EntryArrays& spare_entry_arrays(size_t entries);
+  // The particles' arrays before the last re-order (apply_particle_order writes the next
+  // order into them).
+  Particles spare_particles_;
   // What hangs on the particles' indices beyond the per-entry state: the wall
   // constants, the parts' ghosts (and the particle split), the near-wall list.
   void remake_index_state();
