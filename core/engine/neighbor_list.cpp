@@ -29,7 +29,7 @@ bool NeighborList::moved_beyond_skin(const Particles& p, size_t begin, size_t en
   return any;
 }
 
-NeighborList::Renumbering NeighborList::renumber(const std::vector<int>& new_index) {
+NeighborList::Renumbering NeighborList::renumber(const std::vector<int>& new_index, ThreadTeam* team) {
   Renumbering r;
   const size_t n = rows();
   if (n == 0 || new_index.size() != n) return r;
@@ -55,30 +55,40 @@ NeighborList::Renumbering NeighborList::renumber(const std::vector<int>& new_ind
         r.flipped[k] = a > b;
       }
   }
-  std::vector<std::int64_t> idx;
-  // (one set of row buffers for all rows: three allocations per row were most of a
-  // re-sort's renumbering)
-  std::vector<int> row_nb;
-  std::vector<std::int64_t> row_from;
-  std::vector<unsigned char> row_flip;
-  for (size_t i = 0; i < n; ++i) {
-    const std::int64_t b = count[i], e = count[i + 1];
-    if (e - b < 2) continue;
-    idx.resize(static_cast<size_t>(e - b));
-    for (std::int64_t k = b; k < e; ++k) idx[k - b] = k;
-    std::sort(idx.begin(), idx.end(), [&](std::int64_t u, std::int64_t v) { return nb[u] < nb[v]; });
-    row_nb.resize(idx.size());
-    row_from.resize(idx.size());
-    row_flip.resize(idx.size());
-    for (size_t k = 0; k < idx.size(); ++k) {
-      row_nb[k] = nb[idx[k]];
-      row_from[k] = r.from[idx[k]];
-      row_flip[k] = r.flipped[idx[k]];
+  // Each row sorted by its new higher index, on the team's threads (each a range of
+  // rows, with one set of row buffers: three allocations per row were most of a
+  // re-sort's renumbering).
+  auto sort_rows = [&](int t) {
+    const int parts = team ? team->size() : 1;
+    const size_t row_begin = n * static_cast<size_t>(t) / static_cast<size_t>(parts);
+    const size_t row_end = n * static_cast<size_t>(t + 1) / static_cast<size_t>(parts);
+    std::vector<std::int64_t> idx;
+    std::vector<int> row_nb;
+    std::vector<std::int64_t> row_from;
+    std::vector<unsigned char> row_flip;
+    for (size_t i = row_begin; i < row_end; ++i) {
+      const std::int64_t b = count[i], e = count[i + 1];
+      if (e - b < 2) continue;
+      idx.resize(static_cast<size_t>(e - b));
+      for (std::int64_t k = b; k < e; ++k) idx[k - b] = k;
+      std::sort(idx.begin(), idx.end(), [&](std::int64_t u, std::int64_t v) { return nb[u] < nb[v]; });
+      row_nb.resize(idx.size());
+      row_from.resize(idx.size());
+      row_flip.resize(idx.size());
+      for (size_t k = 0; k < idx.size(); ++k) {
+        row_nb[k] = nb[idx[k]];
+        row_from[k] = r.from[idx[k]];
+        row_flip[k] = r.flipped[idx[k]];
+      }
+      std::copy(row_nb.begin(), row_nb.end(), nb.begin() + b);
+      std::copy(row_from.begin(), row_from.end(), r.from.begin() + b);
+      std::copy(row_flip.begin(), row_flip.end(), r.flipped.begin() + b);
     }
-    std::copy(row_nb.begin(), row_nb.end(), nb.begin() + b);
-    std::copy(row_from.begin(), row_from.end(), r.from.begin() + b);
-    std::copy(row_flip.begin(), row_flip.end(), r.flipped.begin() + b);
-  }
+  };
+  if (team && team->size() > 1)
+    team->run(sort_rows);
+  else
+    sort_rows(0);
   offsets_ = std::move(count);
   neighbors_ = std::move(nb);
   // The reference positions follow their particles (the skin test stays as it was).

@@ -568,7 +568,7 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   // is now the higher index) has its constants written again for the new order and
   // its history negated: history is stored for (lower, higher) index as the tangential
   // spring of the lower relative to the higher (as checkpoints store it by id).
-  const NeighborList::Renumbering r = nlist_.renumber(new_index);
+  const NeighborList::Renumbering r = nlist_.renumber(new_index, team_.get());
   const size_t m = r.from.size();
   const size_t cs = static_cast<size_t>(constants_size_);
   // The new arrays in the spare storage (every entry is written), the old ones then

@@ -49,7 +49,8 @@ class NeighborList {
     std::vector<std::int64_t> from;
     std::vector<unsigned char> flipped;
   };
-  Renumbering renumber(const std::vector<int>& new_index);
+  // With a team, its threads sort the rows (each a range of them): the same result.
+  Renumbering renumber(const std::vector<int>& new_index, ThreadTeam* team = nullptr);
 
   size_t rows() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   size_t entries() const { return neighbors_.size(); }
