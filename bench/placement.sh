@@ -17,6 +17,13 @@
 # Pendular pair; its lines gain LIGGGHTS_ONE LIGGGHTS_TWO LIGGGHTS_SPEED_UP, and the
 # last line liggghts_close=A' liggghts_distant=B' (the speed-up of LIGGGHTS' own domain
 # decomposition on the same placements: a peer's view of the same host).
+# With OTHER=BUILD_DIR (another build of Pendular, e.g. an older commit's), each round
+# also runs that build's bench_dem_throughput at one thread and at two, after this
+# build's: the lines gain OTHER_ONE OTHER_TWO OTHER_SPEED_UP, and the last line
+# other_close=A'' other_distant=B'' two_over_other_close=R two_over_other_distant=S
+# (this build's two-thread throughput over the other's, median by placement): an A/B
+# of two builds that says which placement each comparison ran on (PEER and OTHER
+# exclude each other).
 #   bench/placement.sh [SECONDS] [STEPS]        (defaults 300, 1500)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,11 +34,22 @@ case "${PEER:-}" in
   "" | liggghts) ;;
   *) echo "placement.sh: PEER = '$PEER' is not a peer code; allowed: liggghts (or PEER unset)" >&2; exit 2 ;;
 esac
+if [ -n "${OTHER:-}" ]; then
+  if [ -n "${PEER:-}" ]; then
+    echo "placement.sh: PEER = '$PEER' and OTHER = '$OTHER' both set; allowed: one of them" >&2
+    exit 2
+  fi
+  if [ ! -x "$OTHER/bin/bench_dem_throughput" ]; then
+    echo "placement.sh: OTHER = '$OTHER' has no bin/bench_dem_throughput; allowed: a Pendular build directory (e.g. build/release of another checkout)" >&2
+    exit 2
+  fi
+fi
 . "$root/bench/lib.sh"
 dense10k_setup
 cfg=$root/bench/configs/dense10k_dry.yaml
+# run THREADS [BINARY]
 run() {
-  OMP_NUM_THREADS=$1 "$bin" "$cfg" --set threads="$1" --set particles.data_file="$data" --steps "$steps" --warmup 200 |
+  OMP_NUM_THREADS=$1 "${2:-$bin}" "$cfg" --set threads="$1" --set particles.data_file="$data" --steps "$steps" --warmup 200 |
     sed -n 's/^particle_steps_per_s=//p'
 }
 rounds=$(mktemp)
@@ -46,6 +64,10 @@ while [ "$(date +%s)" -lt "$end" ]; do
     l1=$(bash "$root/bench/run-liggghts.sh" "$steps" "$data" 2> /dev/null | sed -n 's/^liggghts_particle_steps_per_s=//p')
     l2=$(PROCS=2 bash "$root/bench/run-liggghts.sh" "$steps" "$data" 2> /dev/null | sed -n 's/^liggghts_particle_steps_per_s=//p')
     peer=" $l1 $l2 $(ratio "$l2" "$l1")"
+  elif [ -n "${OTHER:-}" ]; then
+    o1=$(run 1 "$OTHER/bin/bench_dem_throughput")
+    o2=$(run 2 "$OTHER/bin/bench_dem_throughput")
+    peer=" $o1 $o2 $(ratio "$o2" "$o1")"
   fi
   after=$(core_round_trip)
   line="$(date +%T) $before $after $one $two $(ratio "$two" "$one")$peer"
@@ -55,7 +77,7 @@ done
 # speed-up and LIGGGHTS' (where PEER ran).
 placed=$(awk -v t="$near_ns" '$2 != "n/a" && $3 != "n/a" {
   c = $6 < 1.4 ? "coscheduled" : ($2 < t && $3 < t ? "close" : ($2 >= t && $3 >= t ? "distant" : "mixed"))
-  print c, $6, (NF >= 9 ? $9 : "") }' "$rounds")
+  print c, $6, (NF >= 9 ? $9 : ""), (NF >= 9 && $8 > 0 ? $5 / $8 : "") }' "$rounds")
 # column N (2: Pendular, 3: LIGGGHTS) of the rounds of placement C
 of() { awk -v c="$1" -v k="$2" '$1 == c && $k != "" { print $k }' <<< "$placed"; }
 rounds_of() { of "$1" 2 | grep -c . || true; }
@@ -66,7 +88,10 @@ echo "changed within the round: $(rounds_of mixed) rounds, speed-up median $(of 
 last="speedup_close=$(of close 2 | median_or_na) speedup_distant=$(of distant 2 | median_or_na)"
 last+=" speedup_coscheduled=$(of coscheduled 2 | median_or_na) rounds_close=$(rounds_of close)"
 last+=" rounds_distant=$(rounds_of distant) rounds_coscheduled=$(rounds_of coscheduled)"
-if awk 'NF >= 3' <<< "$placed" | grep -q .; then
+if [ -n "${OTHER:-}" ]; then
+  last+=" other_close=$(of close 3 | median_or_na) other_distant=$(of distant 3 | median_or_na)"
+  last+=" two_over_other_close=$(of close 4 | median_or_na) two_over_other_distant=$(of distant 4 | median_or_na)"
+elif awk 'NF >= 3' <<< "$placed" | grep -q .; then
   last+=" liggghts_close=$(of close 3 | median_or_na) liggghts_distant=$(of distant 3 | median_or_na)"
 fi
 echo "$last"

@@ -62,9 +62,12 @@ struct Particles {
   }
 };
 
-// An order of the particles along a Morton (Z-order) curve of cells about one diameter
-// wide: neighbours in space become neighbours in memory, so the force loop's gathers of
-// x_j, v_j, w_j hit the cache (a data file's id order is typically random in space).
+// An order of the particles along a Morton (Z-order) curve of cubic cells at most one
+// largest diameter wide, a power of two of them across the longest extent, that axis in
+// each triple's highest bit: neighbours in space become neighbours in memory, so the
+// force loop's gathers of x_j, v_j, w_j hit the cache (a data file's id order is
+// typically random in space), and the curve's halves are half-boxes (its quarters boxes too),
+// so the engine's threads, which split the particles along it, meet at planes.
 std::vector<size_t> spatial_order(const Particles& p);
 
 }  // namespace pendular
