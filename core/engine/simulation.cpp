@@ -110,21 +110,6 @@ struct alignas(64) PairChunk {
   }
 };
 
-// What one part of the force pass hands back, on cache lines of its own, made once with
-// the team: each thread writes its part's at the end of a phase, just before the threads
-// meet, and two threads writing one line then take it from each other on their way to
-// the meeting (per-step vectors of counts, wall forces, sums and skin flags put both
-// parts' in one line each). Failures are written where they happen only, and cleared
-// only where set, so that their lines stay in every core's cache.
-struct alignas(64) PartResults {
-  StepCounts counts;
-  std::array<double, 18> wall{};  // 6 walls x 3 force components
-  ParticleSums sums;              // of the part's particles after its kick (kept sums)
-  unsigned char moved = 0;        // a particle of the part moved beyond half the skin
-  alignas(64) std::exception_ptr first_error, pair_error, kick_error;
-  std::vector<Interaction> records;  // (diagnostic evaluations)
-};
-
 // Neighbour entries per reach pass: whole rows (a longer row alone, in blocks). Measured
 // on the dense 10k scene against one row per pass: 32 entries 1.045x, 64 1.056x, 128 1.066x;
 // 256 against 128 (bench/engine-ab.sh, 9 x 1500 steps), once the wet blocks evaluated
@@ -195,9 +180,6 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
   auto chunks = std::make_shared<std::vector<std::unique_ptr<PairChunk>>>();
   for (int t = 0; t < threads_; ++t) chunks->push_back(std::make_unique<PairChunk>());
   pass_chunks_ = chunks;
-  auto results = std::make_shared<std::vector<std::unique_ptr<PartResults>>>();
-  for (int t = 0; t < threads_; ++t) results->push_back(std::make_unique<PartResults>());
-  pass_results_ = results;
   buffers_.assign(threads_, std::vector<double>(p_.size() * kBuf, 0.0));
   if (wet_) {
     bridge_buffers_.assign(threads_, std::vector<double>(p_.size() * kBridgeBuf + kBridgeBuf, 0.0));
@@ -678,22 +660,16 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     if (moved) build_near_wall_list();
   }
 
+  std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
+  std::vector<StepCounts> thread_counts(threads_);
+  std::vector<std::exception_ptr> thread_errors(threads_), kick_errors(kick ? threads_ : 0);
   const bool sums = kick && keep_sums_;
+  std::vector<ParticleSums> part_sums(sums ? threads_ : 0);
+  std::vector<std::array<double, 18>> thread_wall(threads_);  // 6 walls x 3 force components
+  std::vector<std::exception_ptr> first_errors(first_half ? threads_ : 0);
+  std::vector<unsigned char> part_moved(first_half ? threads_ : 0, 0);
   bool stopped = false;
   auto& chunks = *static_cast<std::vector<std::unique_ptr<PairChunk>>*>(pass_chunks_.get());
-  auto& results = *static_cast<std::vector<std::unique_ptr<PartResults>>*>(pass_results_.get());
-  for (auto& r : results) {  // (what the last pass left: its failures and records)
-    if (r->first_error) r->first_error = nullptr;
-    if (r->pair_error) r->pair_error = nullptr;
-    if (r->kick_error) r->kick_error = nullptr;
-    if (!r->records.empty()) r->records.clear();
-  }
-  // The failures of one kind in part order (the first rethrown after the pass).
-  auto failure = [&](std::exception_ptr PartResults::*kind) {
-    for (const auto& r : results)
-      if ((*r).*kind) return (*r).*kind;
-    return std::exception_ptr();
-  };
 
   // The work is split into threads_ parts, each with its own buffer, counts and
   // records, summed in part order (one part per thread of the engine's team; the loops
@@ -765,10 +741,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       for (int q = tid; q < threads_; q += team) {
         try {
           kick->first_half(p_, dt, particle_split_[q], particle_split_[q + 1]);
-          const unsigned char moved = nlist_.moved_beyond_skin(p_, particle_split_[q], particle_split_[q + 1]) ? 1 : 0;
-          if (results[q]->moved != moved) results[q]->moved = moved;
+          part_moved[q] = nlist_.moved_beyond_skin(p_, particle_split_[q], particle_split_[q + 1]) ? 1 : 0;
         } catch (...) {
-          results[q]->first_error = std::current_exception();
+          first_errors[q] = std::current_exception();
         }
       }
       if (timing) t_first = monotonic_us();
@@ -776,7 +751,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       if (timing) t_first_wait = monotonic_us();
     }
     bool stop = false;
-    for (int q = 0; first_half && q < threads_; ++q) stop = stop || results[q]->moved || results[q]->first_error;
+    for (int q = 0; first_half && q < threads_; ++q) stop = stop || part_moved[q] || first_errors[q];
     if (tid == 0) stopped = stop;
     if (!stop) {
       int part = tid;
@@ -951,14 +926,14 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       // out of the parallel region (std::terminate): the thread keeps its first failure,
       // drops the chunk, and the step ends with that error, in thread order.
       auto flush = [&]() {
-        if (results[part]->pair_error) {
+        if (thread_errors[part]) {
           ch.clear();
           return;
         }
         try {
           flush_chunk();
         } catch (...) {
-          results[part]->pair_error = std::current_exception();
+          thread_errors[part] = std::current_exception();
           ch.clear();
         }
       };
@@ -1019,7 +994,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         }
         cnt = StepCounts{};
         wall_f = {};
-        rec = records ? &results[part]->records : nullptr;
+        rec = records ? &thread_records[part] : nullptr;
         // The part's rows in batches of whole rows, at most kRowBlock entries (a longer
         // row alone, a block at a time): first the reach test over a block's entries,
         // then the pairs in reach. Neither pass jumps on a pair's outcome (an entry in
@@ -1139,7 +1114,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               ch.nc = c + 1;
               if (ch.nc == kChunk) flush();
             }
-            if (noq > 0 && !results[part]->pair_error) {
+            if (noq > 0 && !thread_errors[part]) {
               // The bridges without a contact, where the reach test put them: their
               // normals and gaps in place, their forces, a register of pairs at a time,
               // and their sums (Eq. (1): along the line of centres, no torque). The
@@ -1173,7 +1148,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 }
                 cnt.bridges += noq;
               } catch (...) {
-                results[part]->pair_error = std::current_exception();
+                thread_errors[part] = std::current_exception();
               }
             }
           }
@@ -1243,8 +1218,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         if (rec)
           std::sort(rec->begin(), rec->end(),
                     [](const Interaction& a, const Interaction& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
-        results[part]->counts = cnt;
-        results[part]->wall = wall_f;
+        thread_counts[part] = cnt;
+        thread_wall[part] = wall_f;
       }
       if (timing) t_pairs = monotonic_us();
 
@@ -1255,7 +1230,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       if (timing) t_pairs_wait = monotonic_us();
       bool failed = false;
       const bool wet_pass = bridge != nullptr;  // the bridges without a contact have sums of their own
-      for (const auto& r : results) failed = failed || r->pair_error;
+      for (const auto& e : thread_errors) failed = failed || e;
       std::vector<const int*> ghost(static_cast<size_t>(threads_)), ghost_end(static_cast<size_t>(threads_));
       const double* mass = p_.mass.data();
       double* fx = p_.force.x.data();
@@ -1330,9 +1305,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         if (kick && !failed) {
           try {
             kick->second_half(p_, dt, lo, hi);
-            if (sums) results[q]->sums = sum_particles(lo, hi);  // the step's final velocities, in cache
+            if (sums) part_sums[q] = sum_particles(lo, hi);  // the step's final velocities, in cache
           } catch (...) {
-            results[q]->kick_error = std::current_exception();
+            kick_errors[q] = std::current_exception();
           }
         }
       }
@@ -1348,32 +1323,35 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     }
   });
 
-  if (const auto e = failure(&PartResults::first_error)) std::rethrow_exception(e);
+  for (const auto& e : first_errors)
+    if (e) std::rethrow_exception(e);
   if (stopped) return false;
-  if (const auto e = failure(&PartResults::pair_error)) std::rethrow_exception(e);
-  if (const auto e = failure(&PartResults::kick_error)) std::rethrow_exception(e);
+  for (const auto& e : thread_errors)
+    if (e) std::rethrow_exception(e);
+  for (const auto& e : kick_errors)
+    if (e) std::rethrow_exception(e);
   if (sums) {
     // In part order: the same sums for a fixed thread count.
     sums_ = ParticleSums{};
-    for (const auto& r : results) {
-      sums_.kinetic_energy += r->sums.kinetic_energy;
-      sums_.net_force += r->sums.net_force;
-      sums_.solid_volume += r->sums.solid_volume;
+    for (const ParticleSums& s : part_sums) {
+      sums_.kinetic_energy += s.kinetic_energy;
+      sums_.net_force += s.net_force;
+      sums_.solid_volume += s.solid_volume;
     }
   }
   counts_ = StepCounts{};
   for (auto& w : walls_.walls) w.force[0] = w.force[1] = w.force[2] = 0.0;
-  for (const auto& r : results) {
-    counts_.contacts += r->counts.contacts;
-    counts_.bridges += r->counts.bridges;
-    counts_.wall_contacts += r->counts.wall_contacts;
-    counts_.contact_force_sum += r->counts.contact_force_sum;
+  for (int t = 0; t < threads_; ++t) {
+    counts_.contacts += thread_counts[t].contacts;
+    counts_.bridges += thread_counts[t].bridges;
+    counts_.wall_contacts += thread_counts[t].wall_contacts;
+    counts_.contact_force_sum += thread_counts[t].contact_force_sum;
     for (int w = 0; w < 6; ++w)
-      for (int c = 0; c < 3; ++c) walls_.walls[w].force[c] += r->wall[3 * w + c];
+      for (int c = 0; c < 3; ++c) walls_.walls[w].force[c] += thread_wall[t][3 * w + c];
   }
   interactions_.clear();
   if (records) {
-    for (const auto& r : results) interactions_.insert(interactions_.end(), r->records.begin(), r->records.end());
+    for (auto& r : thread_records) interactions_.insert(interactions_.end(), r.begin(), r.end());
     want_interactions_ = false;
   }
   forces_valid_ = true;

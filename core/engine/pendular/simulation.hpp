@@ -241,8 +241,6 @@ class Simulation {
   // The force pass's pair chunk per thread (simulation.cpp's PairChunk), made with the
   // team.
   std::shared_ptr<void> pass_chunks_;
-  // ... and each part's results (simulation.cpp's PartResults), made with the team.
-  std::shared_ptr<void> pass_results_;
   int health_interval_ = 100;
   long resort_interval_ = 0;
   SimdMode simd_ = SimdMode::automatic;
