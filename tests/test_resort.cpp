@@ -14,6 +14,7 @@
 #include "pendular/neighbor_list.hpp"
 #include "pendular/particles.hpp"
 #include "pendular/simulation.hpp"
+#include "pendular/thread_team.hpp"
 #include "cluster_scene.hpp"
 #include "sim_helpers.hpp"
 
@@ -123,6 +124,45 @@ TEST(Resort, TheSpatialOrdersHalvesAreHalfBoxesAcrossTheLongestSide) {
       ASSERT_EQ(along[order[k]] < mid, static_cast<long>(k) < below)
           << "longest side " << longest << ": particle " << k << " of the order is on the wrong side";
     EXPECT_NEAR(static_cast<double>(below_in_first), 2000.0, 100.0);
+  }
+}
+
+// The list built and renumbered on a team of threads (each a range of rows) is the one
+// built and renumbered alone, entry for entry, with the same map to the old entries.
+TEST(Resort, TheNeighborListOnATeamIsTheListAlone) {
+  Particles p = shuffled_cluster();
+  for (int threads : {2, 3}) {
+    ThreadTeam team(threads, WaitPolicy::passive);
+    NeighborList alone, on_team;
+    alone.configure(0.0, 0.05 * R);
+    on_team.configure(0.0, 0.05 * R);
+    alone.build(p);
+    on_team.build(p, -1, &team);
+    ASSERT_GT(alone.entries(), 500u);
+    EXPECT_EQ(alone.offsets(), on_team.offsets());
+    EXPECT_EQ(alone.neighbors(), on_team.neighbors());
+    // A second build at moved positions: the map to the first list's entries.
+    Particles moved = p;
+    for (size_t i = 0; i < moved.size(); ++i) {
+      moved.position.x[i] += (i % 7 == 0 ? 0.8 : 0.0) * R;
+      moved.position.y[i] -= (i % 5 == 0 ? 0.6 : 0.0) * R;
+    }
+    const auto from_alone = alone.build(moved);
+    const auto from_team = on_team.build(moved, -1, &team);
+    EXPECT_EQ(from_alone, from_team);
+    EXPECT_EQ(alone.neighbors(), on_team.neighbors());
+    EXPECT_GT(std::count(from_alone.begin(), from_alone.end(), -1), 0);  // new pairs: some
+    EXPECT_GT(std::count_if(from_alone.begin(), from_alone.end(), [](std::int64_t o) { return o >= 0; }), 200);  // kept: many
+    // Renumbered along the curve.
+    const std::vector<size_t> order = spatial_order(moved);
+    std::vector<int> new_index(order.size());
+    for (size_t k = 0; k < order.size(); ++k) new_index[order[k]] = static_cast<int>(k);
+    const auto r_alone = alone.renumber(new_index);
+    const auto r_team = on_team.renumber(new_index, &team);
+    EXPECT_EQ(r_alone.from, r_team.from);
+    EXPECT_EQ(r_alone.flipped, r_team.flipped);
+    EXPECT_EQ(alone.offsets(), on_team.offsets());
+    EXPECT_EQ(alone.neighbors(), on_team.neighbors());
   }
 }
 

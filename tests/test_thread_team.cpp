@@ -143,3 +143,33 @@ TEST(ThreadTeam, TheWaitPolicyComesFromTheEnvironmentOrIsRefused) {
   else
     ::unsetenv("PENDULAR_WAIT_POLICY");
 }
+
+// run_ranges: every index of [0, count) once, each thread its even range, in order;
+// without a team (or with one thread) the caller alone.
+TEST(ThreadTeam, RunRangesCoversEveryIndexOnceInEvenRanges) {
+  for (int threads : {1, 2, 3}) {
+    ThreadTeam team(threads, pendular::WaitPolicy::passive);
+    for (size_t count : {size_t{0}, size_t{1}, size_t{2}, size_t{10}, size_t{1001}}) {
+      std::vector<int> seen(count, 0), by(count, -1);
+      pendular::run_ranges(&team, count, [&](int t, size_t b, size_t e) {
+        for (size_t k = b; k < e; ++k) {
+          ++seen[k];
+          by[k] = t;
+        }
+      });
+      for (size_t k = 0; k < count; ++k) {
+        EXPECT_EQ(seen[k], 1) << threads << " threads, " << count << " items, item " << k;
+        size_t b, e;
+        pendular::even_range(count, threads, by[k], b, e);
+        EXPECT_TRUE(k >= b && k < e);
+      }
+      for (size_t k = 1; k < count; ++k) EXPECT_LE(by[k - 1], by[k]);
+    }
+  }
+  std::vector<int> seen(5, 0);
+  pendular::run_ranges(nullptr, 5, [&](int t, size_t b, size_t e) {
+    EXPECT_EQ(t, 0);
+    for (size_t k = b; k < e; ++k) ++seen[k];
+  });
+  EXPECT_EQ(seen, std::vector<int>(5, 1));
+}

@@ -58,10 +58,7 @@ NeighborList::Renumbering NeighborList::renumber(const std::vector<int>& new_ind
   // Each row sorted by its new higher index, on the team's threads (each a range of
   // rows, with one set of row buffers: three allocations per row were most of a
   // re-sort's renumbering).
-  auto sort_rows = [&](int t) {
-    const int parts = team ? team->size() : 1;
-    const size_t row_begin = n * static_cast<size_t>(t) / static_cast<size_t>(parts);
-    const size_t row_end = n * static_cast<size_t>(t + 1) / static_cast<size_t>(parts);
+  run_ranges(team, n, [&](int, size_t row_begin, size_t row_end) {
     std::vector<std::int64_t> idx;
     std::vector<int> row_nb;
     std::vector<std::int64_t> row_from;
@@ -84,11 +81,7 @@ NeighborList::Renumbering NeighborList::renumber(const std::vector<int>& new_ind
       std::copy(row_from.begin(), row_from.end(), r.from.begin() + b);
       std::copy(row_flip.begin(), row_flip.end(), r.flipped.begin() + b);
     }
-  };
-  if (team && team->size() > 1)
-    team->run(sort_rows);
-  else
-    sort_rows(0);
+  });
   offsets_ = std::move(count);
   neighbors_ = std::move(nb);
   // The reference positions follow their particles (the skin test stays as it was).
@@ -185,13 +178,7 @@ std::vector<std::int64_t> NeighborList::build(const Particles& p, long step, Thr
   const int parts = team ? team->size() : 1;
   std::vector<std::vector<int>> part_neighbors(static_cast<size_t>(parts));
   std::vector<std::int64_t> new_offsets(n + 1, 0);  // each row's length first, then the offsets
-  auto part_rows = [&](int t, size_t& b, size_t& e) {
-    b = n * static_cast<size_t>(t) / static_cast<size_t>(parts);
-    e = n * static_cast<size_t>(t + 1) / static_cast<size_t>(parts);
-  };
-  auto build_rows = [&](int t) {
-    size_t b, e;
-    part_rows(t, b, e);
+  run_ranges(team, n, [&](int t, size_t b, size_t e) {
     std::vector<int>& out = part_neighbors[static_cast<size_t>(t)];
     out.reserve(neighbors_.size() / static_cast<size_t>(parts) + (e - b) + 16);
     std::vector<int> row;
@@ -223,11 +210,7 @@ std::vector<std::int64_t> NeighborList::build(const Particles& p, long step, Thr
       out.insert(out.end(), row.begin(), row.end());
       new_offsets[i + 1] = static_cast<std::int64_t>(row.size());
     }
-  };
-  if (parts > 1)
-    team->run(build_rows);
-  else
-    build_rows(0);
+  });
   for (size_t i = 0; i < n; ++i) new_offsets[i + 1] += new_offsets[i];
   std::vector<int> new_neighbors;
   new_neighbors.reserve(static_cast<size_t>(new_offsets[n]));
@@ -235,9 +218,7 @@ std::vector<std::int64_t> NeighborList::build(const Particles& p, long step, Thr
   // Map each new entry to the old entry of the same pair (rows are sorted: merge).
   std::vector<std::int64_t> old_index(new_neighbors.size(), -1);
   if (offsets_.size() == n + 1) {
-    auto merge_rows = [&](int t) {
-      size_t b, e;
-      part_rows(t, b, e);
+    run_ranges(team, n, [&](int, size_t b, size_t e) {
       for (size_t i = b; i < e; ++i) {
         std::int64_t a = offsets_[i], ae = offsets_[i + 1];
         for (std::int64_t k = new_offsets[i]; k < new_offsets[i + 1]; ++k) {
@@ -245,11 +226,7 @@ std::vector<std::int64_t> NeighborList::build(const Particles& p, long step, Thr
           if (a < ae && neighbors_[a] == new_neighbors[k]) old_index[k] = a;
         }
       }
-    };
-    if (parts > 1)
-      team->run(merge_rows);
-    else
-      merge_rows(0);
+    });
   }
   offsets_ = std::move(new_offsets);
   neighbors_ = std::move(new_neighbors);

@@ -24,12 +24,6 @@
 namespace pendular {
 namespace {
 
-// Part t of n items split into `parts` contiguous, nearly equal ranges [b, e).
-inline void even_range(size_t n, int parts, int t, size_t& b, size_t& e) {
-  b = n * static_cast<size_t>(t) / static_cast<size_t>(parts);
-  e = n * static_cast<size_t>(t + 1) / static_cast<size_t>(parts);
-}
-
 // out[k]: the bridge force of pair k at gap k, in vector registers where the model has
 // a kernel and `simd` allows it, else by its scalar batch.
 inline void bridge_forces(const BridgeModel& model, const BridgePair* const* pairs, const double* gaps, double* out,
@@ -528,22 +522,13 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   if (same) return false;
   std::vector<int> new_index(n);
   for (size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<int>(k);
-  // [0, count) in even ranges on the engine's threads (a re-order at two threads spent
-  // most of its time taking the other core's half of every array into this one:
-  // dense10k, 1.2 ms for each of a re-sort's two re-orders against 0.15 at one thread).
-  auto on_ranges = [&](size_t count, auto&& body) {
-    if (threads_ < 2) {
-      body(size_t{0}, count);
-      return;
-    }
-    const size_t parts = static_cast<size_t>(threads_);
-    team_->run([&](int t) { body(count * static_cast<size_t>(t) / parts, count * static_cast<size_t>(t + 1) / parts); });
-  };
   // The particles' arrays in the new order into the spare storage kept from the last
   // re-order, each thread a range of new indices, then swapped: no allocation, and
-  // each core writes the lines its part will use.
+  // each core writes the lines its part will use (a re-order at two threads spent most
+  // of its time taking the other core's half of every array into this one: dense10k,
+  // 1.2 ms for each of a re-sort's two re-orders against 0.15 at one thread).
   Particles::each_array(p_, spare_particles_, [&](auto& live, auto& spare) { spare.resize(live.size()); });
-  on_ranges(n, [&](size_t b, size_t e) {
+  run_ranges(team_.get(), n, [&](int, size_t b, size_t e) {
     Particles::each_array(p_, spare_particles_, [&](auto& live, auto& spare) {
       if (live.empty()) return;  // (full_radius of a scene read from a file)
       for (size_t k = b; k < e; ++k) spare[k] = live[order[k]];
@@ -582,7 +567,7 @@ bool Simulation::apply_particle_order(const std::vector<size_t>& order) {
   std::vector<double>& bf = spare.contact_force;
   const auto& off = nlist_.offsets();
   const auto& nb = nlist_.neighbors();
-  on_ranges(n, [&](size_t row_begin, size_t row_end) {
+  run_ranges(team_.get(), n, [&](int, size_t row_begin, size_t row_end) {
     for (size_t i = row_begin; i < row_end; ++i) {
       for (std::int64_t e = off[i]; e < off[i + 1]; ++e) {
         const size_t o = static_cast<size_t>(r.from[e]);

@@ -117,6 +117,19 @@ void ThreadTeam::stop_workers() {
   workers_.clear();
 }
 
+void run_ranges(ThreadTeam* team, size_t count, const std::function<void(int, size_t, size_t)>& body) {
+  if (!team || team->size() < 2) {
+    body(0, 0, count);
+    return;
+  }
+  const int parts = team->size();
+  team->run([&](int t) {
+    size_t b, e;
+    even_range(count, parts, t, b, e);
+    body(t, b, e);
+  });
+}
+
 void ThreadTeam::run(const std::function<void(int)>& body) {
   if (size_ == 1) {
     body(0);

@@ -12,6 +12,7 @@
 // by the spin; where another program holds the partner's core, the waits grow long,
 // the spin shrinks and the thread sleeps, leaving the core to the other work.
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <functional>
@@ -34,6 +35,19 @@ WaitPolicy wait_policy_from_environment();
 const char* to_string(WaitPolicy policy);
 // A sentence's worth: the policy's name, what it does, and the variable that sets it.
 std::string describe(WaitPolicy policy);
+
+// Part t of n items split into `parts` contiguous, nearly equal ranges [b, e).
+inline void even_range(size_t n, int parts, int t, size_t& b, size_t& e) {
+  b = n * static_cast<size_t>(t) / static_cast<size_t>(parts);
+  e = n * static_cast<size_t>(t + 1) / static_cast<size_t>(parts);
+}
+
+class ThreadTeam;
+// body(t, b, e) for each thread t of `team` with its even range [b, e) of [0, count),
+// on the team's threads; body(0, 0, count) on the caller without a team (null, or of
+// one thread). For work whose items are independent (a neighbour list's rows, a
+// re-order's indices): each core writes the range it will use.
+void run_ranges(ThreadTeam* team, size_t count, const std::function<void(int, size_t, size_t)>& body);
 
 class ThreadTeam {
  public:
