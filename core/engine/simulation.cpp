@@ -350,6 +350,7 @@ void Simulation::balance_threads() {
   // 0 / 2 / 4 / 6: close cores 1.920 / 1.919 / 1.917 / 1.904 over 92 rounds, distant
   // 1.781 / 1.802 / 1.813 / 1.761 over 9).
   constexpr std::int64_t kRowCost = 4, kContactCost = 8, kGhostCost = 4;
+  static_assert(kRowCost >= kGhostCost, "a row must add at least the ghost it stops being: the bisection needs costs that grow");
   const size_t np = p_.size();
   std::vector<std::int64_t> cost(np + 1, 0);
   for (size_t i = 0; i < np; ++i) {
