@@ -74,11 +74,13 @@ while [ "$(date +%s)" -lt "$end" ]; do
   echo "$line" | tee -a "$rounds"
 done
 # Each round's placement (co-scheduled: two threads no faster than 1.4 x one), its
-# speed-up and LIGGGHTS' (where PEER ran).
-placed=$(awk -v t="$near_ns" '$2 != "n/a" && $3 != "n/a" {
+# speed-up, LIGGGHTS' or the other build's (where PEER or OTHER ran), and with OTHER
+# this build's two-thread throughput over the other's.
+placed=$(awk -v t="$near_ns" -v other="${OTHER:+1}" '$2 != "n/a" && $3 != "n/a" {
   c = $6 < 1.4 ? "coscheduled" : ($2 < t && $3 < t ? "close" : ($2 >= t && $3 >= t ? "distant" : "mixed"))
-  print c, $6, (NF >= 9 ? $9 : ""), (NF >= 9 && $8 > 0 ? $5 / $8 : "") }' "$rounds")
-# column N (2: Pendular, 3: LIGGGHTS) of the rounds of placement C
+  print c, $6, (NF >= 9 ? $9 : ""), (other && NF >= 9 && $8 > 0 ? $5 / $8 : "") }' "$rounds")
+# column N (2: Pendular, 3: LIGGGHTS or the other build, 4: two threads over the other's)
+# of the rounds of placement C
 of() { awk -v c="$1" -v k="$2" '$1 == c && $k != "" { print $k }' <<< "$placed"; }
 rounds_of() { of "$1" 2 | grep -c . || true; }
 echo "close cores (round trip < $near_ns ns): $(rounds_of close) rounds, speed-up median $(of close 2 | median_or_na)" >&2

@@ -105,7 +105,7 @@ std::vector<size_t> spatial_order(const Particles& p) {
   int levels = 0;  // 2^levels cells across the longest extent (the code keeps 21 bits)
   while (levels < 21 && std::ldexp(largest_cell, levels) < extent) ++levels;
   const double cell = levels > 0 ? extent / std::ldexp(1.0, levels) : largest_cell;
-  const double top = std::ldexp(1.0, levels > 0 ? levels : 21) - 1.0;
+  const double top = std::ldexp(1.0, levels) - 1.0;  // the last cell's index
   std::vector<std::uint64_t> key(n);
   for (size_t i = 0; i < n; ++i) {
     std::uint64_t c[3];

@@ -362,7 +362,8 @@ void Simulation::balance_threads() {
   // at most into a row), so the bound's bisection below holds, and a part's end under
   // a bound is the last row at which its cost is within it.
   const auto& nb = nlist_.neighbors();
-  std::vector<size_t> reached_by(np, np);  // the first row of the part whose pairs reach j (np: none yet)
+  // The first row of the part whose pairs reach j (np: none yet); one part has no ghosts.
+  std::vector<size_t> reached_by(threads_ > 1 ? np : 0, np);
   // Rows [b, e) from b on, one row at a time, with their ghosts (the particles >= e that
   // they reach): at(e, cost of rows [b, e)) for each e, until it returns false.
   auto scan_with_ghosts = [&](size_t b, auto&& at) {
