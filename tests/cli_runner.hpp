@@ -4,7 +4,10 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+
+#include "file_helpers.hpp"
 
 namespace test_support {
 
@@ -17,7 +20,8 @@ struct CommandResult {
 // `prefix` goes before the program (for example "timeout 60 ").
 inline CommandResult run_pendular(const std::string& args, const std::string& prefix = "") {
   static int counter = 0;
-  const std::string err_file = "/tmp/pendular_test_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  static const std::filesystem::path dir = fresh_temp_dir("pendular_test_stderr");
+  const std::string err_file = (dir / ("stderr_" + std::to_string(counter++))).string();
   const std::string cmd = prefix + std::string(PENDULAR_BIN) + " " + args + " 2>" + err_file;
   CommandResult r;
   FILE* p = popen(cmd.c_str(), "r");

@@ -1,11 +1,42 @@
 #pragma once
 // Files the tests write and read back: one copy for every test that needs them.
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace test_support {
+
+// A new, empty folder under the system's temp directory, PREFIX_XXXXXX made by mkdtemp,
+// removed when the process that made it exits normally. Not PREFIX_<pid>: pids repeat
+// (a fresh machine boots into the same sequence), and a folder an earlier run left in
+// /tmp under the same pid held a finished run that a test then found (CI, stop 26).
+inline std::filesystem::path fresh_temp_dir(const std::string& prefix) {
+  struct Made {
+    pid_t owner = ::getpid();
+    std::vector<std::filesystem::path> dirs;
+    ~Made() {
+      if (::getpid() != owner) return;  // a forked child leaves its parent's folders alone
+      for (const auto& d : dirs) {
+        std::error_code ec;
+        std::filesystem::remove_all(d, ec);
+      }
+    }
+  };
+  static Made made;
+  std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "_XXXXXX")).string();
+  if (::mkdtemp(pattern.data()) == nullptr)
+    throw std::runtime_error("cannot make a temp folder " + pattern + ": " + std::strerror(errno));
+  made.dirs.emplace_back(pattern);
+  return pattern;
+}
 
 // The whole file as text ("" if it cannot be read).
 inline std::string slurp(const std::filesystem::path& p) {

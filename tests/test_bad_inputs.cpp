@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "file_helpers.hpp"
 
 namespace fs = std::filesystem;
 
@@ -118,9 +119,7 @@ class BadInput : public ::testing::TestWithParam<Case> {};
 TEST_P(BadInput, Case) {
   const Case& c = GetParam();
   ASSERT_NE(c.exit_code, -1000) << c.origin << ": malformed case: " << c.needle;
-  const fs::path tmp = fs::temp_directory_path() / ("pendular_bad_input_" + std::to_string(::getpid()) + "_" + c.name);
-  fs::remove_all(tmp);
-  fs::create_directories(tmp);
+  const fs::path tmp = test_support::fresh_temp_dir("pendular_bad_input_" + c.name);
   auto expand = [&](std::string s) {
     s = replace_all(s, "{dir}", corpus_dir().string());
     s = replace_all(s, "{tmp}", tmp.string());

@@ -20,6 +20,7 @@
 #include "pendular/checkpoint.hpp"
 #include "pendular/error.hpp"
 #include "sim_helpers.hpp"
+#include "file_helpers.hpp"
 
 using namespace pendular;
 using namespace test_support;
@@ -31,10 +32,7 @@ constexpr double R = 1e-5, RHO = 2500.0;
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
 fs::path scratch_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pendular_test_checkpoint_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test_support::fresh_temp_dir("pendular_test_checkpoint_" + name);
 }
 
 // 27 slightly overlapping spheres of scattered radii, moving and spinning, in a box

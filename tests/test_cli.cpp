@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "file_helpers.hpp"
 
 using test_support::run_pendular;
 
@@ -89,7 +90,7 @@ TEST(Cli, PluginsListsEveryKindAndParameter) {
 TEST(Cli, EveryShippedConfigPassesCheckAndCheckWritesNothing) {
   namespace fs = std::filesystem;
   const fs::path configs = fs::path(PENDULAR_SOURCE_DIR) / "configs";
-  const fs::path out = fs::temp_directory_path() / ("pendular_check_" + std::to_string(::getpid()));
+  const fs::path out = test_support::fresh_temp_dir("pendular_check") / "out";
   int checked = 0;
   for (const auto& entry : fs::recursive_directory_iterator(configs)) {
     if (entry.path().extension() != ".yaml") continue;

@@ -15,6 +15,7 @@
 #include "pendular/neighbor_list.hpp"
 #include "pendular/parameters.hpp"
 #include "pendular/scene_file.hpp"
+#include "file_helpers.hpp"
 
 using namespace pendular;
 
@@ -94,7 +95,7 @@ TEST(ParameterHardening, AValueMadeByDashDashSetIsNamedAsTheFlag) {
 }
 
 TEST(SceneFileHardening, DuplicateKeysAreRefusedWithBothLines) {
-  const auto path = std::filesystem::temp_directory_path() / ("pendular_dup_" + std::to_string(::getpid()) + ".yaml");
+  const auto path = test_support::fresh_temp_dir("pendular_dup") / "dup.yaml";
   std::ofstream(path) << "bridge:\n  model: toroidal\ncapillary:\n  suction: 1 kPa\n  suction: 2 kPa\n";
   try {
     SceneFile::load(path.string());

@@ -22,8 +22,7 @@ using namespace pendular;
 namespace {
 
 std::filesystem::path test_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("pendular_lammps_data_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  static const auto dir = test_support::fresh_temp_dir("pendular_lammps_data_test");
   return dir;
 }
 

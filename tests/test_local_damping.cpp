@@ -134,7 +134,7 @@ TEST(LocalDamping, DampingOutsideZeroToOneIsRefused) {
 
 namespace {
 
-const fs::path dir = fs::temp_directory_path() / ("pendular_local_damping_" + std::to_string(::getpid()));
+const fs::path dir = test_support::fresh_temp_dir("pendular_local_damping");
 
 std::string scene(const std::string& first_stage_extra, const std::string& shear_extra = "") {
   return "particles:\n  generate: {count: 200, solid_fraction: 0.45, initial_scale: 0.6, seed: 5}\n"

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path dir = fs::temp_directory_path() / ("pendular_run_folder_" + std::to_string(::getpid()));
+const fs::path dir = test_support::fresh_temp_dir("pendular_run_folder");
 
 // A dry scene of a few thousand steps (under a second).
 std::string tiny(long relax_steps = 500) {

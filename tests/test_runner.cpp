@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path dir = fs::temp_directory_path() / ("pendular_runner_" + std::to_string(::getpid()));
+const fs::path dir = test_support::fresh_temp_dir("pendular_runner");
 
 std::string scene(const std::string& bridge) {
   return "particles:\n  generate: {count: 300, solid_fraction: 0.45, initial_scale: 0.6, seed: 3}\n"

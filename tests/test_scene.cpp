@@ -11,12 +11,13 @@
 #include "pendular/lammps_data.hpp"
 #include "pendular/runner.hpp"
 #include "pendular/scene.hpp"
+#include "file_helpers.hpp"
 
 using namespace pendular;
 
 namespace {
 
-const auto dir = std::filesystem::temp_directory_path() / ("pendular_scene_builder_" + std::to_string(::getpid()));
+const auto dir = test_support::fresh_temp_dir("pendular_scene_builder");
 
 std::string write(const std::string& name, const std::string& text) {
   std::filesystem::create_directories(dir);

@@ -8,14 +8,14 @@
 #include "pendular/error.hpp"
 #include "pendular/registry.hpp"
 #include "pendular/scene_file.hpp"
+#include "file_helpers.hpp"
 
 using namespace pendular;
 
 namespace {
 
 std::string write(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / ("pendular_scene_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  static const auto dir = test_support::fresh_temp_dir("pendular_scene_test");
   const auto p = dir / name;
   std::ofstream(p) << text;
   return p.string();
@@ -112,7 +112,7 @@ TEST(SceneFile, CommandLineOverridesIndexLists) {
 
 // Composition: base chains, cycles, model slots, null removal, set:, relative paths.
 TEST(SceneFileComposition, BaseChainDeepMergesRelativeToEachFile) {
-  const auto dir = std::filesystem::temp_directory_path() / ("pendular_compose_" + std::to_string(::getpid()));
+  const auto dir = test_support::fresh_temp_dir("pendular_compose");
   std::filesystem::create_directories(dir / "sub" / "deeper");
   std::ofstream(dir / "sub" / "deeper" / "root.yaml")
       << "particles:\n  data_file: packing.data\nmaterial:\n  density: 2500 kg/m^3\n  friction: 0.5\nthreads: 2\n"

@@ -18,13 +18,14 @@
 #include "pendular/runner.hpp"
 #include "pendular/statistics_set.hpp"
 #include "statistics/directional_statistics.hpp"
+#include "file_helpers.hpp"
 
 using namespace pendular;
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path dir = fs::temp_directory_path() / ("pendular_statistics_" + std::to_string(::getpid()));
+const fs::path dir = test_support::fresh_temp_dir("pendular_statistics");
 
 InteractionRecord pair_record(long i, long j, Vec3 xi, Vec3 xj, double r, Vec3 fc, Vec3 fw, bool contact) {
   InteractionRecord rec;

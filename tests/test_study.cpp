@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path dir = fs::temp_directory_path() / ("pendular_study_test_" + std::to_string(::getpid()));
+const fs::path dir = test_support::fresh_temp_dir("pendular_study_test");
 const std::string tiny = (fs::path(PENDULAR_SOURCE_DIR) / "tests" / "data" / "study" / "tiny.yaml").string();
 
 std::string write(const std::string& name, const std::string& text) {

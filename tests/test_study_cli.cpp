@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path data = fs::path(PENDULAR_SOURCE_DIR) / "tests" / "data" / "study";
-const fs::path tmp = fs::temp_directory_path() / ("pendular_study_cli_" + std::to_string(::getpid()));
+const fs::path tmp = test_support::fresh_temp_dir("pendular_study_cli");
 
 using test_support::slurp;
 

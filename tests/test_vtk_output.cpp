@@ -28,10 +28,7 @@ namespace {
 constexpr double R = 1e-5, RHO = 2500.0;
 
 fs::path scratch_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pendular_test_vtk_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test_support::fresh_temp_dir("pendular_test_vtk_" + name);
 }
 
 using test_support::slurp;

@@ -12,6 +12,7 @@
 #include "pendular/error.hpp"
 #include "pendular/plugin_loader.hpp"
 #include "pendular/registry.hpp"
+#include "../file_helpers.hpp"
 
 namespace {
 
@@ -30,7 +31,7 @@ std::string refusal(const std::string& path) {
 
 class TempDir {
  public:
-  TempDir() : path_(fs::temp_directory_path() / ("pendular_plugin_test_" + std::to_string(::getpid()))) {
+  TempDir() : path_(test_support::fresh_temp_dir("pendular_plugin_test")) {
     fs::create_directories(path_);
   }
   ~TempDir() {
