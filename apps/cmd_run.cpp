@@ -18,6 +18,7 @@
 #include <iterator>
 
 #include "commands.hpp"
+#include "out_folder.hpp"
 #include "pendular/logging.hpp"
 #include "pendular/run_signals.hpp"
 #include "pendular/error.hpp"
@@ -66,25 +67,6 @@ std::string resume_command() {
   return has_resume ? cmd : cmd + " --resume";
 }
 
-// --out must name a folder that exists or can be made: refuse a file, or a path whose
-// nearest existing ancestor is not a writable folder, with a sentence (exit 2) before
-// anything runs, instead of a raw "filesystem error" later. Nothing is created here,
-// so that --check still writes nothing.
-void refuse_unusable_out(const std::string& out) {
-  namespace fs = std::filesystem;
-  const std::string allowed = "; allowed: a folder path that exists or can be created and written.";
-  if (out.empty()) throw InputError("--out '' is refused (it is empty)" + allowed);
-  std::error_code ec;
-  fs::path p = fs::absolute(out, ec);
-  if (ec) throw InputError("--out '" + out + "' is refused (" + ec.message() + ")" + allowed);
-  if (fs::exists(p, ec) && !fs::is_directory(p, ec)) throw InputError("--out '" + out + "' is a file" + allowed);
-  while (!fs::exists(p, ec) && p.has_parent_path() && p.parent_path() != p) p = p.parent_path();
-  if (!fs::is_directory(p, ec))
-    throw InputError("--out '" + out + "' is refused: '" + p.string() + "' is not a folder" + allowed);
-  if (::access(p.c_str(), W_OK | X_OK) != 0)
-    throw InputError("--out '" + out + "' is refused: '" + p.string() + "' cannot be written (" + std::strerror(errno) +
-                     ")" + allowed);
-}
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 // `pendular study STUDY.yaml --out DIR [--jobs N] [--threads T] [--list] [--check] [--force] [--mpi]`
 #include "commands.hpp"
+#include "out_folder.hpp"
 #include "pendular/study_runner.hpp"
 
 namespace pendular::app {
@@ -15,7 +16,10 @@ Command add_study_command(CLI::App& app) {
   cmd->add_flag("--check", o->check, "check every case's config (run --check) and what the study would do; write nothing");
   cmd->add_flag("--force", o->force, "run again, from scratch, the cases whose resolved config changed");
   cmd->add_flag("--mpi", o->mpi, "under mpirun: rank 0 deals the cases to the other ranks");
-  return [o]() { return run_study(*o); };
+  return [o]() {
+    if (!o->out_dir.empty()) refuse_unusable_out(o->out_dir);
+    return run_study(*o);
+  };
 }
 
 }  // namespace pendular::app

@@ -1,5 +1,6 @@
-// `pendular verify`: placeholder wiring; the suite lives in verification/.
+// `pendular verify [--quick] [--only PREFIX] [--out DIR]`: the wiring; the suite lives in verification/.
 #include "commands.hpp"
+#include "out_folder.hpp"
 #include "pendular/verification.hpp"
 
 namespace pendular::app {
@@ -12,7 +13,10 @@ Command add_verify_command(CLI::App& app) {
   cmd->add_option("--out", *out, "output folder");
   cmd->add_flag("--quick", *quick, "every check at reduced resolution (a few minutes)");
   cmd->add_option("--only", *filter, "run only the checks whose id starts with this");
-  return [out, quick, filter]() { return verification::run_suite(*out, *quick, *filter); };
+  return [out, quick, filter]() {
+    refuse_unusable_out(*out);
+    return verification::run_suite(*out, *quick, *filter);
+  };
 }
 
 }  // namespace pendular::app

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -283,4 +284,22 @@ TEST(RunFolder, ADrySceneWritesNoCapillaryColumnsAndNoNan) {
   for (const char* c : {"stress_contact_xx", "p_contact", "omega_s", "n_contacts", "D_s_aniso", "zeta_cont", "sff_p_cont"})
     EXPECT_NE(header.find(c), std::string::npos) << c;
   EXPECT_EQ(csv.find("nan"), std::string::npos);
+}
+
+// A run that blows up stops at the first row or checkpoint it would write of the
+// blown-up state (not at the engine's next periodic check, 100 steps on: 75 rows of
+// energies up to 1e307 J were written before), names the step, and its log ends with
+// the error. A stiff linear spring at half the Rayleigh step explodes in one step.
+TEST(RunFolder, ABlownUpRunWritesNoRowOfItAndItsLogSaysWhy) {
+  std::string text = tiny() + "contact: {model: linear, kn: 1e9}\ntime_step: {rayleigh_fraction: 0.5}\n";
+  text.replace(text.find("sample_interval: 250"), 20, "sample_interval: 1");
+  const std::string cfg = config("explodes.yaml", text);
+  const fs::path out = dir / "explodes";
+  const auto r = run_pendular("run " + q(cfg) + " --out " + q(out));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("the run blew up at step 1 "), std::string::npos) << r.err;
+  const std::string csv = slurp(out / "timeseries.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1) << "rows of a blown-up state were written:\n" << csv.substr(0, 2000);
+  const std::string log = slurp(out / "log.txt");
+  EXPECT_NE(log.find("[error] the run blew up at step 1 "), std::string::npos) << log;
 }

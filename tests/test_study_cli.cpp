@@ -97,6 +97,15 @@ TEST(StudyCli, RunsSkipsResumesRefusesChangedAndForces) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(fs::last_write_time(summary), before);
   EXPECT_NE(r.err.find("study: 4 done, 0 running, 0 left, 0 failed"), std::string::npos) << r.err;
+  // --jobs alone keeps one thread per case (the help's default): still nothing to run.
+  r = run_pendular("study " + study + " --out " + out.string() + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(fs::last_write_time(summary), before);
+  // Another thread count sums in another order, another realisation: refused unless --force.
+  r = run_pendular("study " + study + " --out " + out.string() + " --jobs 1 --threads 2");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("(it ran at threads = 1, this study runs 2)"), std::string::npos) << r.err;
+  EXPECT_EQ(fs::last_write_time(summary), before);
 
   // An interrupted case (no summary, its checkpoint kept) resumes from the checkpoint.
   fs::remove(summary);

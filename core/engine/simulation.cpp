@@ -234,7 +234,7 @@ void Simulation::compute_bridge_pair(size_t e, int i, int j) {
 }
 
 void Simulation::rebuild_neighbors() {
-  const std::vector<std::int64_t> old = nlist_.build(p_, -1, team_.get());
+  const std::vector<std::int64_t> old = nlist_.build(p_, step_, team_.get());
   const size_t n = nlist_.entries();
   const int h = history_size_;
   const int cs = constants_size_;

@@ -70,6 +70,13 @@ std::vector<ParameterSpec> output_parameters() {
   };
 }
 
+// The error that ends a run, into the run's log file (main prints it on stderr; the
+// file would otherwise end at the last progress line).
+void log_failure(spdlog::sinks::sink& sink, const std::string& what) {
+  sink.log(spdlog::details::log_msg(spdlog::default_logger()->name(), spdlog::level::err, what));
+  sink.flush();
+}
+
 // Removes a sink from the default logger when it goes out of scope.
 struct SinkGuard {
   std::shared_ptr<spdlog::sinks::sink> sink;
@@ -318,6 +325,7 @@ RunResult run_scene(const RunOptions& opt) {
   int stages_this_invocation = 0;
 
   auto write_checkpoint_now = [&]() {
+    sim.check_health();  // a blown-up state does not replace the last good checkpoint
     csv->sync();
     Checkpoint cp = capture_checkpoint(sim);
     cp.stage_index = stage_index;
@@ -340,6 +348,9 @@ RunResult run_scene(const RunOptions& opt) {
   };
   // A row for the state now (ctx.now); the interactions must have been evaluated for it.
   auto write_row = [&](const Stage& stage, const std::string& sname) {
+    // A state that has blown up is not written: the run stops here, naming the step
+    // and the particle (between rows the engine checks only every health_interval steps).
+    sim.check_health();
     const StateMeasures& m = ctx.now;
     // One copy of the interactions serves Eq. (4) and the statistics modules.
     const InteractionState state = interaction_state(sim);
@@ -382,92 +393,98 @@ RunResult run_scene(const RunOptions& opt) {
     return {end, sig, sim.step_count()};
   };
 
-  for (; stage_index < static_cast<int>(stages.size()); ++stage_index) {
-    Stage& stage = *stages[static_cast<size_t>(stage_index)];
-    const std::string& sname = stage_names[static_cast<size_t>(stage_index)];
-    if (!begun) begin_stage(stage_index);
-    begun = false;
-    sim.set_bridges_active(stage.bridges());
-    sim.use_integrator(stage_integrators[static_cast<size_t>(stage_index)].get());
-    if (stage_integrators[static_cast<size_t>(stage_index)])
-      spdlog::info("stage {} integrates with {} (stages[{}].integrator)", sname, sim.integrator().description(),
-                   stage_index);
-    if (stage.is_shearing() && !sim.integrator().physical())
-      spdlog::warn("stage {} shears with {}, which is not the equations of motion: its stresses and its fabric "
-                   "carry the integrator's damping; use it for preparation and consolidation, and the scene's "
-                   "velocity-verlet for shearing",
-                   sname, sim.integrator().description());
-    stage_fraction = 0.0;
-    while (!stage.done(ctx)) {
-      // ctx.now describes the state after the last step (measured once per step).
-      stage.control(ctx);
-      const bool sample = schedule.due(sim.step_count() + 1, stage_start_step, stage.is_shearing());
-      if (sample) sim.request_interactions();
-      sim.step();
-      ++steps_this_invocation;
-      ++steps_since_report;
-      ctx.now = measure_state(sim);
-      if (sample) write_row(stage, sname);
-      if (snapshot_interval > 0 && sim.step_count() % snapshot_interval == 0) snapshots.write(sim, "step");
-      if (checkpoint_policy.due(sim.step_count())) write_checkpoint_now();
-      const auto now = std::chrono::steady_clock::now();
-      stage_fraction = std::max(stage_fraction, std::clamp(stage.progress(ctx), 0.0, 1.0));
-      if (opt.progress && now - last_progress > std::chrono::milliseconds(200)) {
-        const double secs = std::chrono::duration<double>(now - report_clock).count();
-        ProgressInfo pi;
-        pi.stage = sname;
-        pi.stage_index = stage_index;
-        pi.stage_count = static_cast<int>(stages.size());
-        pi.stage_fraction = stage_fraction;
-        pi.overall_fraction = (stage_index + stage_fraction) / static_cast<double>(stages.size());
-        pi.stage_fraction_exact = stage.progress_is_exact();
-        pi.stage_steps_left = stage.steps_left_at_most(ctx);
-        pi.axial_strain = stage.axial_strain(ctx);
-        pi.steps_per_s = secs > 0 ? steps_since_report / secs : 0.0;
-        pi.step = sim.step_count();
-        opt.progress(pi);
-        last_progress = now;
-        if (secs > 5) {
-          report_clock = now;
-          steps_since_report = 0;
+  // The error that ends the run goes into log.txt too (main prints it on stderr).
+  try {
+    for (; stage_index < static_cast<int>(stages.size()); ++stage_index) {
+      Stage& stage = *stages[static_cast<size_t>(stage_index)];
+      const std::string& sname = stage_names[static_cast<size_t>(stage_index)];
+      if (!begun) begin_stage(stage_index);
+      begun = false;
+      sim.set_bridges_active(stage.bridges());
+      sim.use_integrator(stage_integrators[static_cast<size_t>(stage_index)].get());
+      if (stage_integrators[static_cast<size_t>(stage_index)])
+        spdlog::info("stage {} integrates with {} (stages[{}].integrator)", sname, sim.integrator().description(),
+                     stage_index);
+      if (stage.is_shearing() && !sim.integrator().physical())
+        spdlog::warn("stage {} shears with {}, which is not the equations of motion: its stresses and its fabric "
+                     "carry the integrator's damping; use it for preparation and consolidation, and the scene's "
+                     "velocity-verlet for shearing",
+                     sname, sim.integrator().description());
+      stage_fraction = 0.0;
+      while (!stage.done(ctx)) {
+        // ctx.now describes the state after the last step (measured once per step).
+        stage.control(ctx);
+        const bool sample = schedule.due(sim.step_count() + 1, stage_start_step, stage.is_shearing());
+        if (sample) sim.request_interactions();
+        sim.step();
+        ++steps_this_invocation;
+        ++steps_since_report;
+        ctx.now = measure_state(sim);
+        if (sample) write_row(stage, sname);
+        if (snapshot_interval > 0 && sim.step_count() % snapshot_interval == 0) snapshots.write(sim, "step");
+        if (checkpoint_policy.due(sim.step_count())) write_checkpoint_now();
+        const auto now = std::chrono::steady_clock::now();
+        stage_fraction = std::max(stage_fraction, std::clamp(stage.progress(ctx), 0.0, 1.0));
+        if (opt.progress && now - last_progress > std::chrono::milliseconds(200)) {
+          const double secs = std::chrono::duration<double>(now - report_clock).count();
+          ProgressInfo pi;
+          pi.stage = sname;
+          pi.stage_index = stage_index;
+          pi.stage_count = static_cast<int>(stages.size());
+          pi.stage_fraction = stage_fraction;
+          pi.overall_fraction = (stage_index + stage_fraction) / static_cast<double>(stages.size());
+          pi.stage_fraction_exact = stage.progress_is_exact();
+          pi.stage_steps_left = stage.steps_left_at_most(ctx);
+          pi.axial_strain = stage.axial_strain(ctx);
+          pi.steps_per_s = secs > 0 ? steps_since_report / secs : 0.0;
+          pi.step = sim.step_count();
+          opt.progress(pi);
+          last_progress = now;
+          if (secs > 5) {
+            report_clock = now;
+            steps_since_report = 0;
+          }
         }
+        // A signal or the test hook: the state after this step is what a resume continues.
+        if (stop_signal() != 0) return stop_here(RunEnd::interrupted, stop_signal());
+        if (opt.stop_after_steps > 0 && steps_this_invocation >= opt.stop_after_steps) return stop_here(RunEnd::stopped, 0);
       }
-      // A signal or the test hook: the state after this step is what a resume continues.
-      if (stop_signal() != 0) return stop_here(RunEnd::interrupted, stop_signal());
-      if (opt.stop_after_steps > 0 && steps_this_invocation >= opt.stop_after_steps) return stop_here(RunEnd::stopped, 0);
+      // ctx.now: the state after the stage's last step (restored with a checkpoint).
+      stage_ends.push_back(stage_end_record(sname, sim, ctx.now, stage.axial_strain(ctx)));
+      // The stage's own steps and the run's cost at its end (over every invocation when
+      // the checkpoint knew it): what a stage's knobs cost, e.g. its integrator.
+      stage_ends.back()["steps"] = sim.step_count() - stage_start_step;
+      if (prior_times_known) {
+        stage_ends.back()["elapsed_wall_s"] = elapsed_wall_s();
+        stage_ends.back()["elapsed_cpu_s"] = elapsed_cpu_s();
+      }
+      spdlog::info("stage {} ends at step {}: e = {:.4f}, p = {:.4g} Pa, q = {:.4g} Pa", sname, sim.step_count(),
+                   ctx.now.void_ratio, ctx.now.p, ctx.now.q);
+      snapshots.write(sim, sname);
+      {
+        // The state as a LAMMPS/LIGGGHTS data file, so the same packing can be run in
+        // those codes (or read back by `particles: {data_file: ...}`).
+        const WallBox& w = sim.walls();
+        const double lo[3] = {w.lower(0).position, w.lower(1).position, w.lower(2).position};
+        const double hi[3] = {w.upper(0).position, w.upper(1).position, w.upper(2).position};
+        write_lammps_data((out / (sname + ".data")).string(), sim.particles(), lo, hi, density, true);
+      }
+      ++stages_this_invocation;
+      if (stage_index + 1 < static_cast<int>(stages.size())) {
+        // The next stage starts from here on resume.
+        ++stage_index;
+        begin_stage(stage_index);
+        write_checkpoint_now();
+        begun = true;
+        if (stop_signal() != 0) return stop_here(RunEnd::interrupted, stop_signal());
+        if (opt.stop_after_stages > 0 && stages_this_invocation >= opt.stop_after_stages)
+          return stop_here(RunEnd::stopped, 0);
+        --stage_index;
+      }
     }
-    // ctx.now: the state after the stage's last step (restored with a checkpoint).
-    stage_ends.push_back(stage_end_record(sname, sim, ctx.now, stage.axial_strain(ctx)));
-    // The stage's own steps and the run's cost at its end (over every invocation when
-    // the checkpoint knew it): what a stage's knobs cost, e.g. its integrator.
-    stage_ends.back()["steps"] = sim.step_count() - stage_start_step;
-    if (prior_times_known) {
-      stage_ends.back()["elapsed_wall_s"] = elapsed_wall_s();
-      stage_ends.back()["elapsed_cpu_s"] = elapsed_cpu_s();
-    }
-    spdlog::info("stage {} ends at step {}: e = {:.4f}, p = {:.4g} Pa, q = {:.4g} Pa", sname, sim.step_count(),
-                 ctx.now.void_ratio, ctx.now.p, ctx.now.q);
-    snapshots.write(sim, sname);
-    {
-      // The state as a LAMMPS/LIGGGHTS data file, so the same packing can be run in
-      // those codes (or read back by `particles: {data_file: ...}`).
-      const WallBox& w = sim.walls();
-      const double lo[3] = {w.lower(0).position, w.lower(1).position, w.lower(2).position};
-      const double hi[3] = {w.upper(0).position, w.upper(1).position, w.upper(2).position};
-      write_lammps_data((out / (sname + ".data")).string(), sim.particles(), lo, hi, density, true);
-    }
-    ++stages_this_invocation;
-    if (stage_index + 1 < static_cast<int>(stages.size())) {
-      // The next stage starts from here on resume.
-      ++stage_index;
-      begin_stage(stage_index);
-      write_checkpoint_now();
-      begun = true;
-      if (stop_signal() != 0) return stop_here(RunEnd::interrupted, stop_signal());
-      if (opt.stop_after_stages > 0 && stages_this_invocation >= opt.stop_after_stages)
-        return stop_here(RunEnd::stopped, 0);
-      --stage_index;
-    }
+  } catch (const std::exception& e) {
+    log_failure(*log_file.sink, e.what());
+    throw;
   }
 
   // Everything written and logged before summary.json marks the run finished.

@@ -105,28 +105,18 @@ int wait_child(pid_t pid) {
 
 bool succeeded(int status) { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
 
-// The resolved config without `threads`: a thread count changes no input (only the
-// summation order), so a case run with another one is the same case.
-std::string without_threads(const std::string& text) {
+// The resolved config as YAML emits it (the same text for the same config, whichever
+// program wrote it; a file that does not parse is its own text).
+std::string normalised(const std::string& text) {
   try {
-    YAML::Node n = YAML::Load(text);
-    if (n.IsMap()) n.remove("threads");
     YAML::Emitter e;
-    e << n;
+    e << YAML::Load(text);
     return e.c_str();
   } catch (const YAML::Exception&) {
     return text;
   }
 }
 
-int threads_of(const std::string& resolved_text, int fallback) {
-  try {
-    const YAML::Node n = YAML::Load(resolved_text);
-    if (n["threads"]) return std::max(1, n["threads"].as<int>());
-  } catch (const YAML::Exception&) {
-  }
-  return fallback;
-}
 
 // The expected cost of a case in particle-steps, from its resolved config: particles x
 // (fixed-length stages' steps + strain / (strain rate x time step)). Consolidation
@@ -213,16 +203,26 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
     const fs::path old = dir / "config.resolved.yaml";
     if (!fs::exists(old)) continue;  // never started (or nothing kept): a fresh run
     const std::string old_text = read_text(old);
-    if (without_threads(old_text) != without_threads(resolved)) {
+    // `threads` included: another thread count sums every force in another order, and
+    // the dynamics amplify the last bit (200 particles, one case at one and at two
+    // threads: peak q 9,685 against 14,194 Pa), so a case finished at another count is
+    // another realisation, not this study's case.
+    if (normalised(old_text) != normalised(resolved)) {
       p.state = State::Changed;
       p.reason = "its resolved config differs from " + old.string();
+      std::string ran_at;
+      try {
+        ran_at = YAML::Load(old_text)["threads"].as<std::string>("");
+      } catch (const YAML::Exception&) {
+      }
+      if (!ran_at.empty() && ran_at != std::to_string(threads))
+        p.reason += " (it ran at threads = " + ran_at + ", this study runs " + std::to_string(threads) + ")";
       continue;
     }
     if (fs::exists(dir / "summary.json")) {
       p.state = State::Done;
     } else if (fs::exists(dir / "checkpoint.bin")) {
       p.state = State::Resume;
-      p.threads = threads_of(old_text, threads);  // the checkpoint's fingerprint has its thread count
     }
   }
   fs::remove_all(scratch);
@@ -349,7 +349,9 @@ int run_study(const StudyOptions& o) {
     } else if (jobs == 0) {
       jobs = std::max(1, cpus / std::max(threads, 1));
     } else if (threads == 0) {
-      threads = std::max(1, cpus / std::max(jobs, 1));
+      // One thread per case whatever --jobs says (the help's default): a case's result
+      // depends on its thread count, and must not on how many cases ran beside it.
+      threads = 1;
     }
     validate_split(jobs, threads, cpus);
   }
@@ -442,10 +444,15 @@ int run_study(const StudyOptions& o) {
   }
   if (!changed.empty() && !o.force) {
     stop_workers();
-    std::string list;
+    std::string list, threads_note;
     for (const auto& n : changed) list += (list.empty() ? "" : ", ") + n;
+    for (size_t i = 0; i < st.cases.size() && threads_note.empty(); ++i)
+      if (plans[i].state == State::Changed) {
+        const auto k = plans[i].reason.find(" (it ran at threads = ");
+        if (k != std::string::npos) threads_note = "; the first" + plans[i].reason.substr(k);
+      }
     throw InputError(o.study + ": " + std::to_string(changed.size()) + " case(s) in " + L.cases.string() +
-                     " ran with another resolved config (" + list +
+                     " ran with another resolved config (" + list + threads_note +
                      "); refused: give --force to run them again from scratch, or another --out.");
   }
 

@@ -145,6 +145,11 @@ class Simulation {
   void evaluate_forces();
 
   double kinetic_energy() const;  // translational + rotational [J]
+  // Throws RunError naming the step, the time and the particle where a position or a
+  // velocity is not finite, or a particle moves more than half its radius in a step
+  // (the engine itself checks every health_interval steps; the runner before each row
+  // and checkpoint it writes).
+  void check_health() const;
   // The sums of the state after the last step(), taken only while asked for
   // (keep_particle_sums: the run driver, which measures every step, asks; a bench does
   // not); their `step` is step_count() when they describe the current state (not after
@@ -225,7 +230,6 @@ class Simulation {
   // Entry e's bridge pair, its reach and its force in contact (the arrays kept together).
   void compute_bridge_pair(size_t e, int i, int j);
   void compute_wall_constants();
-  void check_health() const;
 
   Particles p_;
   WallBox walls_;
