@@ -303,3 +303,31 @@ TEST(RunFolder, ABlownUpRunWritesNoRowOfItAndItsLogSaysWhy) {
   const std::string log = slurp(out / "log.txt");
   EXPECT_NE(log.find("[error] the run blew up at step 1 "), std::string::npos) << log;
 }
+
+// A shearing stage that would shear at another friction than material.friction (a
+// dense preparation's 0 kept because no stage set friction_after) is warned about
+// when the scene is checked, naming the stage and what set its friction; with
+// friction_after it is not.
+TEST(RunFolder, AShearingStageAtAnotherFrictionThanTheMaterialsIsWarnedAbout) {
+  const std::string stages =
+      "stages:\n  - {type: radius-expansion, growth_steps: 1000, relax_steps: 500}\n"
+      "  - {type: isotropic-compression, max_steps: 1000FA}\n  - {type: triaxial-compression}\n";
+  std::string base = tiny();
+  base.erase(base.find("stages:"), base.find("output:") - base.find("stages:"));
+  auto with = [&](const std::string& after) {
+    std::string s = stages;
+    s.replace(s.find("FA"), 2, after);
+    return base + s;
+  };
+  const auto warned = run_pendular("run " + q(config("frictionless_shear.yaml", with(""))) + " --check --out " +
+                                   q(dir / "never"));
+  EXPECT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_NE(warned.err.find("stages[2] (triaxial-compression) shears at friction 0 (set by stages[0].friction, "
+                            "radius-expansion's default), not at material.friction = 0.5"),
+            std::string::npos)
+      << warned.err;
+  const auto fine = run_pendular("run " + q(config("frictional_shear.yaml", with(", friction_after: 0.5"))) +
+                                 " --check --out " + q(dir / "never"));
+  EXPECT_EQ(fine.exit_code, 0) << fine.err;
+  EXPECT_EQ(fine.err.find("shears at friction"), std::string::npos) << fine.err;
+}

@@ -141,6 +141,8 @@ RunResult run_scene(const RunOptions& opt) {
   }
   std::vector<std::unique_ptr<Stage>> stages;
   std::vector<std::string> stage_names;
+  std::vector<ParameterSet> stage_params;
+  stage_params.reserve(file.section("stages").size());  // (references into it are kept while it fills)
   // A stage may integrate with its own integrator (`integrator:` in the stage, any
   // stage type): e.g. local damping for preparation and consolidation, the scene's
   // integrator for shearing. Null: the scene's.
@@ -154,7 +156,7 @@ RunResult run_scene(const RunOptions& opt) {
   const YAML::Node list = file.section("stages");
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string at = "stages[" + std::to_string(i) + "]";
-    ParameterSet params;
+    ParameterSet& params = stage_params.emplace_back();
     stages.push_back(Registry::global().create_from_yaml<Stage>(list[i], file.path(), at, "type", &params, {"integrator"}));
     stage_names.push_back(list[i]["type"].as<std::string>());
     for (const char* key : {"friction", "friction_after"})
@@ -180,6 +182,33 @@ RunResult run_scene(const RunOptions& opt) {
       n["integrator"] = r;
     }
     stages_resolved.push_back(n);
+  }
+  // The friction each stage leaves, in order (a stage's `friction` while it runs, its
+  // `friction_after` once it is applied; a key left out keeps the friction), and a loud
+  // warning where a shearing stage would shear at another friction than
+  // material.friction, the scene's friction for shearing (the paper's Table 1): a
+  // dense preparation's friction 0 (radius-expansion's default) is kept unless a later
+  // stage sets one, and the test then shears a frictionless sample.
+  {
+    double friction = sim.material().friction;
+    std::string set_by = "material.friction";
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string at = "stages[" + std::to_string(i) + "]";
+      const ParameterSet& params = stage_params[i];
+      if (params.has("friction")) {
+        friction = params.real("friction");
+        set_by = at + ".friction" + (list[i]["friction"] ? "" : ", " + stage_names[i] + "'s default");
+      }
+      if (stages[i]->is_shearing() && friction != sim.material().friction)
+        spdlog::warn("{} ({}) shears at friction {} (set by {}), not at material.friction = {}: give the friction to "
+                     "shear at as friction_after of the consolidation stage (the paper's procedure) or as its own "
+                     "friction, or set material.friction to the one meant",
+                     at, stage_names[i], friction, set_by, sim.material().friction);
+      if (params.has("friction_after")) {
+        friction = params.real("friction_after");
+        set_by = at + ".friction_after";
+      }
+    }
   }
   for (size_t i = 0; i < list.size(); ++i) {
     const Integrator& integ = stage_integrators[i] ? *stage_integrators[i] : sim.integrator();
