@@ -331,3 +331,21 @@ TEST(RunFolder, AShearingStageAtAnotherFrictionThanTheMaterialsIsWarnedAbout) {
   EXPECT_EQ(fine.exit_code, 0) << fine.err;
   EXPECT_EQ(fine.err.find("shears at friction"), std::string::npos) << fine.err;
 }
+
+// A consolidation stopped by its step budget before equilibrium says so in its entry
+// of summary.json (the stage's help promises it); a stage that reached its target too.
+TEST(RunFolder, AConsolidationWithoutEquilibriumSaysSoInTheSummary) {
+  std::string text = tiny();
+  text.replace(text.find("output:"), 0, "  - {type: isotropic-compression, max_steps: 100}\n");
+  const std::string cfg = config("short_consolidation.yaml", text);
+  const fs::path out = dir / "short_consolidation";
+  const auto r = run_pendular("run " + q(cfg) + " --out " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(summary["stages"].size(), 2u);
+  EXPECT_EQ(summary["stages"][0]["target_reached"], true);
+  EXPECT_FALSE(summary["stages"][0].contains("why_not"));
+  EXPECT_EQ(summary["stages"][1]["target_reached"], false);
+  EXPECT_NE(summary["stages"][1]["why_not"].get<std::string>().find("no equilibrium after 100 steps"), std::string::npos)
+      << summary["stages"][1];
+}

@@ -274,3 +274,22 @@ TEST(StudyCli, WetAfterADryConsolidation) {
   EXPECT_GT(std::stod(rows[1].at("stages.2.omega_w")), 1.0);  // wetted at 10 kPa
   fs::remove_all(out);
 }
+
+// A case whose consolidation stopped before equilibrium is done, and its reason names
+// the stage and why: its metrics are of an unconsolidated sample.
+TEST(StudyCli, ACaseWhoseStageMissedItsTargetSaysSoInItsReason) {
+  const fs::path out = tmp / "missed";
+  fs::remove_all(out);
+  const std::string study =
+      study_file("missed.yaml", "vary:\n  grid:\n    stages.1.max_steps: [100]\nmetrics: [peak_q]\n");
+  const auto r = run_pendular("study " + study + " --out " + out.string() + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = table(out / "study.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].at("status"), "done");
+  EXPECT_NE(rows[0].at("reason").find("stages.1 (isotropic-compression) did not reach its target: no equilibrium after "
+                                      "100 steps"),
+            std::string::npos)
+      << rows[0].at("reason");
+  fs::remove_all(out);
+}

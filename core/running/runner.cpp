@@ -483,6 +483,9 @@ RunResult run_scene(const RunOptions& opt) {
       // The stage's own steps and the run's cost at its end (over every invocation when
       // the checkpoint knew it): what a stage's knobs cost, e.g. its integrator.
       stage_ends.back()["steps"] = sim.step_count() - stage_start_step;
+      const StageOutcome outcome = stage.outcome(ctx);
+      stage_ends.back()["target_reached"] = outcome.target_reached;
+      if (!outcome.target_reached) stage_ends.back()["why_not"] = outcome.why_not;
       if (prior_times_known) {
         stage_ends.back()["elapsed_wall_s"] = elapsed_wall_s();
         stage_ends.back()["elapsed_cpu_s"] = elapsed_cpu_s();

@@ -202,6 +202,15 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
       try {
         const nlohmann::json summary = nlohmann::json::parse(std::ifstream(summary_path));
         const Timeseries ts = read_timeseries((dir / "timeseries.csv").string());
+        // A stage that stopped short of its target (a consolidation without equilibrium):
+        // the metrics are of that state, and the reason says so.
+        if (summary.contains("stages") && summary["stages"].is_array())
+          for (size_t k = 0; k < summary["stages"].size(); ++k) {
+            const auto& stage = summary["stages"][k];
+            if (stage.value("target_reached", true)) continue;
+            reasons.push_back("stages." + std::to_string(k) + " (" + stage.value("stage", std::string("?")) +
+                              ") did not reach its target: " + stage.value("why_not", std::string("?")));
+          }
         for (size_t k = 0; k < st.metrics.size(); ++k) {
           row.metrics[k] = case_metric(st.metrics[k], summary, ts);
           if (!row.metrics[k].value) reasons.push_back(row.metrics[k].reason);

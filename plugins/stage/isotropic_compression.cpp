@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "pendular/registry.hpp"
 
@@ -143,6 +144,14 @@ double IsotropicCompression::progress(const StageContext& ctx) const {
 
 long IsotropicCompression::steps_left_at_most(const StageContext& ctx) const {
   return std::max(0L, max_steps_ - (ctx.sim.step_count() - start_step_));
+}
+
+StageOutcome IsotropicCompression::outcome(const StageContext&) const {
+  if (phase_ == 2) return {};
+  char why[200];
+  std::snprintf(why, sizeof why, "no equilibrium after %ld steps%s (largest stress error %.3g at the last check)",
+                max_steps_, phase_ == 1 ? " (the second, after friction_after)" : "", best_error_);
+  return {false, why};
 }
 
 std::string IsotropicCompression::save_state() const {

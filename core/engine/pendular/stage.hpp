@@ -12,6 +12,14 @@
 
 namespace pendular {
 
+// How a stage ended, for its entry in summary.json ("target_reached", and "why_not"
+// where it was not): e.g. a consolidation that its step budget stopped before
+// equilibrium. A study names such a case's stage in its reason.
+struct StageOutcome {
+  bool target_reached = true;
+  std::string why_not;
+};
+
 struct StageContext {
   Simulation& sim;  // generated packings: sim.particles().full_radius, the radii to grow to
   double density = 0.0;
@@ -44,6 +52,8 @@ class Stage : public Plugin {
   virtual double volumetric_strain(const StageContext&) const { return 0.0; }
   // The axial strain rate the stage imposes, for the inertial number [1/s].
   virtual double strain_rate() const { return 0.0; }
+  // How the stage ended (called once done() is true). Default: as it meant to.
+  virtual StageOutcome outcome(const StageContext&) const { return {}; }
   // The controller's state, for checkpoints (text, the stage's own format).
   virtual std::string save_state() const = 0;
   virtual void load_state(const std::string& state) = 0;
