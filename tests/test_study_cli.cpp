@@ -141,17 +141,38 @@ TEST(StudyCli, RunsSkipsResumesRefusesChangedAndForces) {
 TEST(StudyCli, AFailingCaseIsReportedAndTheOthersRun) {
   const fs::path out = tmp / "failing";
   fs::remove_all(out);
-  const std::string study = study_file("failing.yaml", "vary:\n  grid:\n    stages.2.strain_rate: [1000, -5]\nmetrics: [peak_q]\n");
+  // A stiff linear spring at half the Rayleigh step blows up while it runs (its config
+  // is valid).
+  const std::string study = study_file(
+      "failing.yaml",
+      "set: {time_step.rayleigh_fraction: 0.5}\nvary:\n  grid:\n    contact: [{model: hertz-mindlin}, {model: linear, kn: 1e9}]\n"
+      "metrics: [peak_q]\n");
   const auto r = run_pendular("study " + study + " --out " + out.string() + " --jobs 1");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto rows = table(out / "study.csv");
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0].at("status"), "done");
-  EXPECT_EQ(rows[1].at("case"), "strain_rate=-5");
+  EXPECT_EQ(rows[0].at("status"), "done") << rows[0].at("reason");
   EXPECT_EQ(rows[1].at("status"), "failed");
-  EXPECT_NE(rows[1].at("reason").find("strain_rate"), std::string::npos) << rows[1].at("reason");
+  EXPECT_NE(rows[1].at("reason").find("blew up"), std::string::npos) << rows[1].at("reason");
   EXPECT_TRUE(rows[1].at("peak_q").empty());
   fs::remove_all(out);
+}
+
+// A case whose config cannot start (a value no scene takes, a key no scene has) is a
+// bad study file: exit 2 before anything runs, naming the case and its error.
+TEST(StudyCli, ACaseThatCannotStartRefusesTheStudyBeforeAnythingRuns) {
+  for (const std::string& vary : {std::string("stages.2.strain_rate: [1000, -5]"), std::string("time_step.nokey: [0.2]")}) {
+    const fs::path out = tmp / "invalid";
+    fs::remove_all(out);
+    const std::string study = study_file("invalid.yaml", "vary:\n  grid:\n    " + vary + "\nmetrics: [peak_q]\n");
+    const auto r = run_pendular("study " + study + " --out " + out.string() + " --jobs 1");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("have a config that"), std::string::npos) << r.err;
+    const std::string key = vary.substr(0, vary.find(':'));
+    EXPECT_NE(r.err.find(key.substr(key.rfind('.') + 1)), std::string::npos) << r.err;
+    EXPECT_TRUE(!fs::exists(out / "cases") || fs::is_empty(out / "cases")) << vary;
+    fs::remove_all(out);
+  }
 }
 
 TEST(StudyCli, ListAndCheckWriteNothing) {

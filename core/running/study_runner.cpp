@@ -442,6 +442,23 @@ int run_study(const StudyOptions& o) {
     stop_workers();
     return invalid > 0 || (!changed.empty() && !o.force) ? 2 : 0;
   }
+  if (invalid > 0) {
+    // A case that cannot start is a bad study (or base scene), found before anything
+    // runs (as --check finds it): not a failed case hours into the study. A case that
+    // fails while it runs is `failed`, and the others run.
+    stop_workers();
+    std::string list, first;
+    for (size_t i = 0; i < st.cases.size(); ++i)
+      if (plans[i].state == State::Invalid) {
+        list += (list.empty() ? "" : ", ") + st.cases[i].name;
+        if (first.empty()) {
+          first = st.cases[i].name + ": " + plans[i].reason;
+          while (!first.empty() && (first.back() == '.' || first.back() == '\n')) first.pop_back();
+        }
+      }
+    throw InputError(o.study + ": " + std::to_string(invalid) + " case(s) have a config that `pendular run --check` refuses (" + list + "; the first: " + first +
+                     "); nothing ran: fix the study file's values (or its base scene); --check lists every case");
+  }
   if (!changed.empty() && !o.force) {
     stop_workers();
     std::string list, threads_note;
