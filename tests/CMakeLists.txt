@@ -68,7 +68,12 @@ endif()
 
 # The verification suite at reduced resolution, as a user runs it: every check must pass.
 add_test(NAME verify.quick COMMAND pendular_app verify --quick --out ${CMAKE_CURRENT_BINARY_DIR}/verify-quick)
-set_tests_properties(verify.quick PROPERTIES LABELS "verify;nosan" TIMEOUT 1200)
+set_tests_properties(verify.quick PROPERTIES LABELS "verify;nosan" TIMEOUT 1200 FIXTURES_SETUP verify_quick_json)
+# Its verification.json as a tool reads it (the fields, the counts, passed = the rule).
+add_executable(verification_json_test verification_json_test.cpp)
+target_link_libraries(verification_json_test PRIVATE nlohmann_json::nlohmann_json)
+add_test(NAME verify.quick.json COMMAND verification_json_test ${CMAKE_CURRENT_BINARY_DIR}/verify-quick/verification.json)
+set_tests_properties(verify.quick.json PROPERTIES LABELS "verify;nosan" FIXTURES_REQUIRED verify_quick_json)
 
 # The quickstart pair end to end (about 4 minutes on 2 cores): label long, not in the
 # default suite. ctest --preset release -L long

@@ -23,8 +23,8 @@ void Suite::check_close(const std::string& id, double measured, double reference
 
 void Suite::check_below(const std::string& id, double measured, double bound, const std::string& unit,
                         const std::string& note) {
-  const bool ok = std::isfinite(measured) && measured <= bound;
-  checks_.push_back({id, ok, measured, bound, 0.0, unit, note});
+  const bool ok = std::isfinite(measured) && std::fabs(measured) <= bound;
+  checks_.push_back({id, ok, measured, 0.0, bound, unit, note});
   spdlog::log(ok ? spdlog::level::info : spdlog::level::err, "{} {}: measured {:.6g}, bound {:.6g} {}", ok ? "PASS" : "FAIL", id, measured,
                                       bound, unit);
 }

@@ -27,7 +27,10 @@ class Suite {
   // Records a check: passed when |measured - reference| <= tolerance.
   void check_close(const std::string& id, double measured, double reference, double tolerance,
                    const std::string& unit, const std::string& note);
-  // Records a check: passed when measured <= bound (reference shows the bound).
+  // Records a check of an error or a count against its bound: passed when |measured|
+  // <= bound, written as reference 0 and tolerance `bound`, so that every check of
+  // verification.json passes exactly when |measured - reference| <= tolerance (the
+  // bound as the reference with tolerance 0 read as failed to such a rule: CLI audit).
   void check_below(const std::string& id, double measured, double bound, const std::string& unit,
                    const std::string& note);
   void check_true(const std::string& id, bool ok, const std::string& note);
