@@ -54,11 +54,13 @@ nlohmann::json point_json(const BridgeState& s, double gap) {
   j["gap"] = gap;
   j["bridge"] = s.exists;
   j["force"] = s.exists ? s.force : 0.0;
-  j["r_int"] = s.exists ? s.r_int : 0.0;
-  j["r_ext"] = s.exists ? s.r_ext : 0.0;
-  j["volume"] = s.exists ? s.volume : 0.0;
-  j["filling_angle_1"] = s.exists ? s.filling_angle_1 : 0.0;
-  j["filling_angle_2"] = s.exists ? s.filling_angle_2 : 0.0;
+  // A model of forces only (tabulated) has no shape to give: null, not 0.
+  auto shape = [&](double v) { return !s.has_geometry && s.exists ? nlohmann::json() : nlohmann::json(s.exists ? v : 0.0); };
+  j["r_int"] = shape(s.r_int);
+  j["r_ext"] = shape(s.r_ext);
+  j["volume"] = shape(s.volume);
+  j["filling_angle_1"] = shape(s.filling_angle_1);
+  j["filling_angle_2"] = shape(s.filling_angle_2);
   j["iterations"] = s.iterations;
   j["converged"] = s.converged;
   return j;
@@ -167,6 +169,12 @@ Command add_bridge_command(CLI::App& app) {
     nlohmann::json points = nlohmann::json::array();
     for (double g : gaps) points.push_back(point_json(model->evaluate(pair, g), g));
     out["points"] = points;
+    for (const auto& p : points)
+      if (p["r_int"].is_null()) {
+        out["note"] = "model '" + a->model + "' holds forces only: r_int, r_ext, volume and the filling angles are null "
+                      "(its source model gives them)";
+        break;
+      }
     if (a->json) {
       std::cout << std::setprecision(17) << out.dump(2) << "\n";
       return 0;
@@ -174,12 +182,20 @@ Command add_bridge_command(CLI::App& app) {
     std::cout << "model " << a->model << ", rupture distance " << pair.rupture_distance << " m\n";
     std::cout << std::setw(14) << "gap [m]" << std::setw(14) << "force [N]" << std::setw(14) << "r_int [m]"
               << std::setw(14) << "r_ext [m]" << std::setw(14) << "volume [m3]" << "\n";
+    auto cell = [](const nlohmann::json& v) {
+      std::ostringstream os;
+      if (v.is_null())
+        os << "-";
+      else
+        os << v.get<double>();
+      return os.str();
+    };
     for (const auto& p : points) {
       std::cout << std::setw(14) << p["gap"].get<double>() << std::setw(14) << p["force"].get<double>()
-                << std::setw(14) << p["r_int"].get<double>() << std::setw(14) << p["r_ext"].get<double>()
-                << std::setw(14) << p["volume"].get<double>() << (p["bridge"].get<bool>() ? "" : "  (no bridge)")
-                << "\n";
+                << std::setw(14) << cell(p["r_int"]) << std::setw(14) << cell(p["r_ext"]) << std::setw(14)
+                << cell(p["volume"]) << (p["bridge"].get<bool>() ? "" : "  (no bridge)") << "\n";
     }
+    if (out.contains("note")) std::cout << out["note"].get<std::string>() << "\n";
     return 0;
   };
 }

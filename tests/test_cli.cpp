@@ -42,6 +42,23 @@ TEST(Cli, BridgeJsonFollowsTheContract) {
   }
 }
 
+// A model of forces only (tabulated) gives its force and says it has no shape: null
+// geometry and a note, not a bridge of zero volume (the CLI audit); the toroidal model
+// at the same point has its neck, meridian and volume.
+TEST(Cli, ATableOfForcesGivesNullGeometryAndSaysSo) {
+  const auto tab = run_pendular("bridge --model tabulated " + pair_args + " --gap 0 --json");
+  ASSERT_EQ(tab.exit_code, 0) << tab.err;
+  const auto t = nlohmann::json::parse(tab.out);
+  const auto& p = t["points"][0];
+  EXPECT_TRUE(p["bridge"].get<bool>());
+  for (const char* k : {"r_int", "r_ext", "volume", "filling_angle_1", "filling_angle_2"}) EXPECT_TRUE(p[k].is_null()) << k;
+  EXPECT_NE(t.value("note", std::string()).find("holds forces only"), std::string::npos) << t.dump();
+  const auto tor = nlohmann::json::parse(run_pendular("bridge --model toroidal " + pair_args + " --gap 0 --json").out);
+  EXPECT_GT(tor["points"][0]["volume"].get<double>(), 0.0);
+  EXPECT_NEAR(p["force"].get<double>() / tor["points"][0]["force"].get<double>(), 1.0, 1e-6);
+  EXPECT_FALSE(tor.contains("note"));
+}
+
 TEST(Cli, SetPassesModelParameters) {
   const auto r = run_pendular("bridge --model toroidal " + pair_args + " --gap 0 --set solver=paper --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -450,7 +450,9 @@ BridgeState TabulatedBridge::evaluate(const BridgePair& p, double gap) const {
   s.gap = std::max(gap, 0.0);
   s.force = force(p, gap);
   s.exists = s.gap <= p.rupture_distance;
-  // The table holds forces only; the geometry is the source's business.
+  // The table holds forces only; the geometry is the source's business (said so, not
+  // left at zero: a bridge with a force and no volume is no bridge).
+  s.has_geometry = false;
   s.iterations = 0;
   return s;
 }

@@ -34,6 +34,9 @@ struct BridgeState {
   double filling_angle_2 = 0.0;  // half-filling angle on sphere 2 [rad]
   int iterations = 0;      // solver iterations (function evaluations for root finders)
   bool converged = true;   // false if an iterative solver stopped at its iteration cap
+  // false: the model gives the force only (a table of forces); r_int, r_ext, volume
+  // and the filling angles are not set (`pendular bridge` writes them as null).
+  bool has_geometry = true;
 };
 
 // Constants of one pair, computed once per pair (not per step): the rupture distance
