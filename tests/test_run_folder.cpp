@@ -348,4 +348,10 @@ TEST(RunFolder, AConsolidationWithoutEquilibriumSaysSoInTheSummary) {
   EXPECT_EQ(summary["stages"][1]["target_reached"], false);
   EXPECT_NE(summary["stages"][1]["why_not"].get<std::string>().find("no equilibrium after 100 steps"), std::string::npos)
       << summary["stages"][1];
+  // No shearing stage: the contract's keys are there, null.
+  for (const char* k : {"peak_q", "axial_strain_at_peak", "critical_q", "critical_e", "critical_window"}) {
+    ASSERT_TRUE(summary.contains(k)) << k;
+    EXPECT_TRUE(summary[k].is_null()) << k;
+  }
+  EXPECT_EQ(summary["critical_state_reached"], false);
 }

@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include <nlohmann/json.hpp>
+
 #include "file_helpers.hpp"
 #include "pendular/study_file.hpp"
 
@@ -312,5 +314,10 @@ TEST(StudyCli, ACaseWhoseStageMissedItsTargetSaysSoInItsReason) {
                                       "100 steps"),
             std::string::npos)
       << rows[0].at("reason");
+  // Sheared to 2 %, less than the critical window: the window starts at the shearing's
+  // start, not at a negative strain.
+  const auto summary = nlohmann::json::parse(slurp(out / "cases" / rows[0].at("case") / "summary.json"));
+  EXPECT_GE(summary["critical_window"]["axial_strain_from"].get<double>(), 0.0) << summary["critical_window"];
+  EXPECT_EQ(summary["critical_state_reached"], false);
   fs::remove_all(out);
 }

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 namespace pendular {
 
 nlohmann::json stage_end_record(const std::string& stage, const Simulation& sim, const StateMeasures& m,
@@ -31,15 +33,25 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
   summary["cpu_time_s"] = in.cpu_time_s;
   if (!in.times_cover_whole_run) summary["times_cover"] = "the last invocation only";
   const auto& curve = in.curve;
-  if (curve.empty()) return summary;
+  if (curve.empty()) {
+    // No shearing stage: the contract's keys stay, with nothing computed in them (a
+    // tool reads null, not a missing key or a 0).
+    for (const char* k : {"peak_q", "axial_strain_at_peak", "peak_window", "critical_q", "critical_e", "critical_window"})
+      summary[k] = nullptr;
+    summary["critical_state_reached"] = false;
+    return summary;
+  }
   size_t ip = 0;
   for (size_t k = 0; k < curve.size(); ++k)
     if (curve[k].q > curve[ip].q) ip = k;
   const double max_strain = curve.back().axial_strain;
+  // The last critical_window of axial strain, from the shearing's start at most (a test
+  // shorter than the window averages all of it, and says where it starts).
+  const double critical_from = std::max(curve.front().axial_strain, max_strain - in.critical_window);
   double qs = 0, es = 0;
   int n = 0;
   for (const auto& r : curve)
-    if (r.axial_strain >= max_strain - in.critical_window) {
+    if (r.axial_strain >= critical_from) {
       qs += r.q;
       es += r.void_ratio;
       ++n;
@@ -61,7 +73,7 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
   }
   summary["critical_q"] = n ? qs / n : 0.0;
   summary["critical_e"] = n ? es / n : 0.0;
-  summary["critical_window"] = {{"axial_strain_from", max_strain - in.critical_window},
+  summary["critical_window"] = {{"axial_strain_from", critical_from},
                                 {"axial_strain_to", max_strain},
                                 {"samples", n}};
   summary["critical_state_reached"] = max_strain >= 0.3;
