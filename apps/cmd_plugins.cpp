@@ -8,8 +8,20 @@
 #include "pendular/registry.hpp"
 #include "pendular/runner.hpp"
 #include "pendular/scene.hpp"
+#include "pendular/statistics_set.hpp"
 
 namespace pendular::app {
+namespace {
+
+// A plugin's parameters as a scene takes them: a statistics entry also takes `every`
+// (the schedule's key, not the module's).
+std::vector<ParameterSpec> parameters_of(const PluginInfo& info) {
+  std::vector<ParameterSpec> params = info.parameters;
+  if (info.kind == "statistics") params.push_back(statistics_every_parameter());
+  return params;
+}
+
+}  // namespace
 
 Command add_plugins_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("plugins", "list every registered plugin and its parameters");
@@ -46,7 +58,7 @@ Command add_plugins_command(CLI::App& app) {
       }
       for (const auto& info : r.list(*kind)) {
         nlohmann::json params = nlohmann::json::array();
-        for (const auto& p : info.parameters)
+        for (const auto& p : parameters_of(info))
           params.push_back({{"name", p.name}, {"unit", p.unit}, {"default", p.default_text ? *p.default_text : ""},
                             {"required", !p.default_text && !p.optional}, {"optional", p.optional}, {"allowed", p.allowed()}, {"help", p.help}});
         out.push_back({{"kind", info.kind}, {"name", info.name}, {"summary", info.summary},
@@ -73,7 +85,7 @@ Command add_plugins_command(CLI::App& app) {
         std::cout << "  " << info.name << " - " << info.summary;
         if (info.origin != "built-in") std::cout << " [" << info.origin << "]";
         std::cout << "\n";
-        for (const auto& p : info.parameters) {
+        for (const auto& p : parameters_of(info)) {
           std::cout << "      " << p.name << " (" << (p.unit == "1" ? "-" : p.unit) << ", "
                     << p.default_description() << "): "
                     << p.help << "; allowed: " << p.allowed() << "\n";

@@ -99,6 +99,14 @@ TEST(Cli, PluginsListsEveryKindAndParameter) {
   bool found = false;
   for (const auto& p : j) found = found || p["name"] == "toroidal";
   EXPECT_TRUE(found);
+  // Every statistics module lists `every`, which each entry takes (the schedule's key).
+  const auto stats = nlohmann::json::parse(run_pendular("plugins --kind statistics --json").out);
+  ASSERT_FALSE(stats.empty());
+  for (const auto& m : stats) {
+    bool every = false;
+    for (const auto& p : m["parameters"]) every = every || p["name"] == "every";
+    EXPECT_TRUE(every) << m["name"];
+  }
 }
 
 // Every config the project ships (the quickstart and the paper's 14 runs) is valid:

@@ -108,7 +108,7 @@ StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& fil
       YAML::Node item = list[i];
       if (item.IsScalar()) {
         YAML::Node m(YAML::NodeType::Map);
-        m["type"] = item.Scalar();
+        m["type"] = item;  // the node itself, with its place in the file (a copy of its text was blamed on --set)
         item = m;
       }
       // `every` belongs to the schedule, not to the module's own table.
@@ -118,8 +118,8 @@ StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& fil
         char* end = nullptr;
         every = std::strtol(text.c_str(), &end, 10);
         if (text.empty() || *end != '\0' || every < 1)
-          throw InputError(file + ":" + std::to_string(item["every"].Mark().line + 1) + ": " + path + ".every = '" +
-                           text + "' is refused; allowed: a whole number of rows >= 1.");
+          throw InputError(locate(file, item["every"], path + ".every").describe() + " = '" + text +
+                           "' is refused; allowed: a whole number of rows >= 1.");
         YAML::Node copy(YAML::NodeType::Map);
         for (const auto& kv : item)
           if (kv.first.Scalar() != "every") copy[kv.first.Scalar()] = kv.second;
@@ -142,6 +142,13 @@ StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& fil
   }
   if (resolved) *resolved = res;
   return set;
+}
+
+ParameterSpec statistics_every_parameter() {
+  return ParameterSpec::integer("every")
+      .defaults_to(1.0)
+      .at_least(1)
+      .described("the module computes every Nth row of timeseries.csv (its cells empty in the rows between)");
 }
 
 StatisticsSet all_statistics_modules() {

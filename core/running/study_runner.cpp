@@ -293,11 +293,13 @@ void validate_split(int jobs, int threads, int cpus) {
 int list_cases(const Study& st, const Layout& L) {
   std::cout << st.cases.size() << " cases of " << st.path << " (base " << st.base_path << ")";
   if (st.reference >= 0) std::cout << "; reference: " << st.cases[st.reference].name;
-  std::cout << "\n";
+  std::cout << "; [state] is what each case's folder holds (--check says whether it is still this study's case)\n";
   for (size_t i = 0; i < st.cases.size(); ++i) {
     const StudyCase& c = st.cases[i];
     const fs::path dir = L.cases / c.name;
-    const char* state = fs::exists(dir / "summary.json")      ? "done"
+    // What the case's folder holds, not whether it is still this study's case (a
+    // changed config or thread count): --list runs no check; --check says that.
+    const char* state = fs::exists(dir / "summary.json")      ? "finished"
                         : fs::exists(dir / "checkpoint.bin")  ? "interrupted"
                         : fs::exists(dir / "config.resolved.yaml") ? "started"
                                                               : "pending";

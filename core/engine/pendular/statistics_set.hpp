@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "pendular/parameters.hpp"
 #include "pendular/statistics_module.hpp"
 
 namespace YAML {
@@ -49,5 +50,8 @@ struct StatisticsSet {
 StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& file, YAML::Node* resolved);
 // Every registered module with its defaults (for `pendular sff`).
 StatisticsSet all_statistics_modules();
+// `every`, the key every statistics entry takes besides its module's own parameters
+// (for `pendular plugins`): the module computes every Nth row of timeseries.csv.
+ParameterSpec statistics_every_parameter();
 
 }  // namespace pendular
