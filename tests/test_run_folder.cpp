@@ -289,11 +289,15 @@ TEST(RunFolder, ADrySceneWritesNoCapillaryColumnsAndNoNan) {
 // A run that blows up stops at the first row or checkpoint it would write of the
 // blown-up state (not at the engine's next periodic check, 100 steps on: 75 rows of
 // energies up to 1e307 J were written before), names the step, and its log ends with
-// the error. A stiff linear spring at half the Rayleigh step explodes in one step.
+// the error. A particle given 1e6 m/s moves more than half its radius in its first step.
 TEST(RunFolder, ABlownUpRunWritesNoRowOfItAndItsLogSaysWhy) {
-  std::string text = tiny() + "contact: {model: linear, kn: 1e9}\ntime_step: {rayleigh_fraction: 0.5}\n";
-  text.replace(text.find("sample_interval: 250"), 20, "sample_interval: 1");
-  const std::string cfg = config("explodes.yaml", text);
+  test_support::write_file_in(dir, "fast.data",
+                              "LAMMPS data file\n\n1 atoms\n1 atom types\n\n0 1e-4 xlo xhi\n0 1e-4 ylo yhi\n0 1e-4 zlo zhi\n\n"
+                              "Atoms # sphere\n\n1 1 2e-05 2500 5e-05 5e-05 5e-05 0 0 0\n\nVelocities\n\n1 1e6 0 0 0 0 0\n");
+  const std::string cfg = config("explodes.yaml",
+                                 "particles: {data_file: fast.data}\nbridge: none\nthreads: 1\nstages:\n"
+                                 "  - {type: isotropic-compression, stress: 10 kPa, max_steps: 100}\n"
+                                 "output: {sample_interval: 1, checkpoint_seconds: 0}\n");
   const fs::path out = dir / "explodes";
   const auto r = run_pendular("run " + q(cfg) + " --out " + q(out));
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -302,6 +306,24 @@ TEST(RunFolder, ABlownUpRunWritesNoRowOfItAndItsLogSaysWhy) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1) << "rows of a blown-up state were written:\n" << csv.substr(0, 2000);
   const std::string log = slurp(out / "log.txt");
   EXPECT_NE(log.find("[error] the run blew up at step 1 "), std::string::npos) << log;
+}
+
+// A linear spring stiffer than the time step can integrate is refused when the scene
+// is built (above velocity Verlet's stability limit 2 / omega it blew up in one step);
+// one the step resolves in fewer than 20 steps per contact is warned about.
+TEST(RunFolder, ALinearSpringTooStiffForTheTimeStepIsRefused) {
+  auto with_kn = [&](const std::string& kn) {
+    return config("kn" + kn + ".yaml", tiny() + "contact: {model: linear, kn: " + kn + "}\n");
+  };
+  const auto stiff = run_pendular("run " + q(with_kn("1e9")) + " --check --out " + q(dir / "never"));
+  EXPECT_EQ(stiff.exit_code, 2) << stiff.err;
+  EXPECT_NE(stiff.err.find("above the stability limit 2 / omega"), std::string::npos) << stiff.err;
+  const auto coarse = run_pendular("run " + q(with_kn("1e5")) + " --check --out " + q(dir / "never"));
+  EXPECT_EQ(coarse.exit_code, 0) << coarse.err;
+  EXPECT_NE(coarse.err.find("a smaller time step is advised"), std::string::npos) << coarse.err;
+  const auto fine = run_pendular("run " + q(with_kn("1e3")) + " --check --out " + q(dir / "never"));
+  EXPECT_EQ(fine.exit_code, 0) << fine.err;
+  EXPECT_EQ(fine.err.find("time step is advised"), std::string::npos) << fine.err;
 }
 
 // A shearing stage that would shear at another friction than material.friction (a

@@ -143,20 +143,28 @@ TEST(StudyCli, RunsSkipsResumesRefusesChangedAndForces) {
 TEST(StudyCli, AFailingCaseIsReportedAndTheOthersRun) {
   const fs::path out = tmp / "failing";
   fs::remove_all(out);
-  // A stiff linear spring at half the Rayleigh step blows up while it runs (its config
-  // is valid).
-  const std::string study = study_file(
-      "failing.yaml",
-      "set: {time_step.rayleigh_fraction: 0.5}\nvary:\n  grid:\n    contact: [{model: hertz-mindlin}, {model: linear, kn: 1e9}]\n"
-      "metrics: [peak_q]\n");
-  const auto r = run_pendular("study " + study + " --out " + out.string() + " --jobs 1");
+  // One particle at rest and one at 1e6 m/s, which blows up in its first step (a valid
+  // config: the run fails, not the check).
+  for (const std::string& v : {std::string("0"), std::string("1e6")})
+    test_support::write_file_in(tmp, "v" + v + ".data",
+                                "LAMMPS data file\n\n1 atoms\n1 atom types\n\n0 1e-4 xlo xhi\n0 1e-4 ylo yhi\n0 1e-4 zlo zhi\n\n"
+                                "Atoms # sphere\n\n1 1 2e-05 2500 5e-05 5e-05 5e-05 0 0 0\n\nVelocities\n\n1 " +
+                                    v + " 0 0 0 0 0\n");
+  const std::string base = test_support::write_file_in(
+      tmp, "one.yaml",
+      "particles: {data_file: v0.data}\nbridge: none\nthreads: 1\nstages:\n"
+      "  - {type: isotropic-compression, stress: 10 kPa, max_steps: 50}\noutput: {sample_interval: 10, checkpoint_seconds: 0}\n");
+  const fs::path study = tmp / "failing.yaml";
+  std::ofstream(study) << "base: " << base << "\nvary:\n  grid:\n    particles.data_file: [" << (tmp / "v0.data").string()
+                       << ", " << (tmp / "v1e6.data").string() << "]\nmetrics: [stages.0.p]\n";
+  const auto r = run_pendular("study " + study.string() + " --out " + out.string() + " --jobs 1");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto rows = table(out / "study.csv");
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].at("status"), "done") << rows[0].at("reason");
   EXPECT_EQ(rows[1].at("status"), "failed");
   EXPECT_NE(rows[1].at("reason").find("blew up"), std::string::npos) << rows[1].at("reason");
-  EXPECT_TRUE(rows[1].at("peak_q").empty());
+  EXPECT_TRUE(rows[1].at("stages.0.p").empty());
   fs::remove_all(out);
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <filesystem>
 
 #include "pendular/error.hpp"
@@ -321,6 +322,25 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   spdlog::info("scene {}: {} particles, contact {}, bridge {}, time step {:.4g} s ({:.3g} x Rayleigh)", f.path(),
                df.particles.size(), out.contact_model, out.bridge_model, dt, dt / out.rayleigh_time_step);
   out.simulation = std::make_unique<Simulation>(std::move(df.particles), walls, material, std::move(models), cap, opt);
+  // A law with a stiffness of its own (a linear spring of given kn) against the step,
+  // for the smallest (lightest, most rapid) particles: above 2 / omega velocity Verlet
+  // is unstable (the run blows up: kn = 1e9 N/m at half the Rayleigh step did in one
+  // step), above pi / (20 omega) a contact lasts fewer than 20 steps.
+  const double r_small = std::min(r_min, r_now);  // (a generated packing starts smaller)
+  const double m_small = material.density * 4.0 / 3.0 * std::numbers::pi * r_small * r_small * r_small;
+  const double omega = out.simulation->contact_law().contact_frequency(r_small, m_small);
+  if (omega > 0.0 && std::isfinite(omega)) {
+    if (dt > 2.0 / omega)
+      throw InputError(f.path() + ": time_step gives " + number_text(dt) + " s, above the stability limit 2 / omega = " +
+                       number_text(2.0 / omega) + " s of contact '" + out.contact_model +
+                       "' for the smallest particles (omega = sqrt(kn / m*) = " + number_text(omega) +
+                       " rad/s); allowed: a time_step below it (time_step.value, or a smaller rayleigh_fraction) or a "
+                       "softer contact");
+    if (dt > std::numbers::pi / (20.0 * omega))
+      spdlog::warn("{}: time step {:.4g} s resolves contact '{}' of the smallest particles in {:.3g} steps (pi / omega "
+                   "= {:.4g} s; 20 or more keep the restitution within a few per cent): a smaller time step is advised",
+                   f.path(), dt, out.contact_model, std::numbers::pi / omega / dt, std::numbers::pi / omega);
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@
 // pair, the secant stiffness of the Hertz law at the reference overlap delta_ref =
 // reference_overlap x R*:  kn = (4/3) E* sqrt(R* delta_ref) (same E*, R* as hertz-mindlin),
 // so that both laws give the same force at delta_ref. kt = kt_ratio x kn (2/7 default).
+#include <cmath>
 #include <vector>
 
 #include "elastic_contact_law.hpp"
@@ -36,6 +37,12 @@ class LinearSpringDashpot final
   void compute(const ElasticPairConstants& pc, const ContactKinematics& k, double* history,
                ContactForce& out) const override {
     force(pc, k, history, out);
+  }
+  // sqrt(kn / m*) of two like particles (kn given, or Hertz-equivalent at the
+  // reference overlap): the scene's check of its time step against this spring.
+  double contact_frequency(double r, double m) const override {
+    const ElasticPairConstants pc = make_pair(r, r, m, m);
+    return std::sqrt(normal_stiffness(pc) / pc.m_eff);
   }
   // The damped contact duration pi / omega_d over 20 (independent of the velocity).
   double critical_time_step(const ElasticPairConstants& pc, double typical_velocity) const override;

@@ -72,6 +72,13 @@ class ContactLaw : public Plugin {
   // A rigid plane against a particle of radius ri, mass mi, with Coulomb coefficient
   // `friction` (0: a smooth wall, the paper's).
   virtual void write_wall_constants(double ri, double mi, double friction, double* out) const = 0;
+  // The angular frequency sqrt(k_n / m*) of this law's normal contact between two
+  // particles of radius r and mass m, where the law fixes one (a linear spring of a
+  // given stiffness); 0 where it has none of its own (Hertz: the stiffness grows with
+  // the overlap, and the Rayleigh time step bounds the step). The scene refuses a time
+  // step above the velocity-Verlet stability limit 2 / omega and warns above
+  // pi / (20 omega) (fewer than 20 steps per contact).
+  virtual double contact_frequency(double /*r*/, double /*m*/) const { return 0.0; }
   // Force of one contact; updates `history` (e.g. the tangential spring).
   virtual void compute_pair(const double* constants, const ContactKinematics& k, double* history,
                             ContactForce& out) const = 0;
