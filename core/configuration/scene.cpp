@@ -189,10 +189,19 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
     }
     const ParameterSet gp = parse_parameters(generator_parameters(), psec["generate"], f.path(), "particles.generate");
     if (gp.real("diameter_max") < gp.real("diameter_min")) {
-      const YAML::Node at = psec["generate"]["diameter_max"] ? psec["generate"]["diameter_max"] : psec["generate"];
-      throw InputError(locate(f.path(), at, "particles.generate.diameter_max").describe() + " = " +
-                       gp.to_text("diameter_max") + " m is below diameter_min = " + gp.to_text("diameter_min") +
-                       " m; allowed: diameter_max >= diameter_min.");
+      // Named by the one the user gave (a --set one before a file's): a diameter_min
+      // given alone above the default diameter_max is the diameter_min's fault.
+      const YAML::Node g = psec["generate"], given_min = g["diameter_min"], given_max = g["diameter_max"];
+      const InputLocation min_at = locate(f.path(), given_min ? given_min : g, "particles.generate.diameter_min");
+      const InputLocation max_at = locate(f.path(), given_max ? given_max : g, "particles.generate.diameter_max");
+      const bool blame_min = given_min && (!given_max || (min_at.file.empty() && !max_at.file.empty()));
+      if (blame_min)
+        throw InputError(min_at.describe() + " = " + gp.to_text("diameter_min") + " m is above diameter_max = " +
+                         gp.to_text("diameter_max") + " m" + (given_max ? "" : " (its default)") +
+                         "; allowed: diameter_min <= diameter_max.");
+      throw InputError(max_at.describe() + " = " + gp.to_text("diameter_max") + " m is below diameter_min = " +
+                       gp.to_text("diameter_min") + " m" + (given_min ? "" : " (its default)") +
+                       "; allowed: diameter_max >= diameter_min.");
     }
     refuse_unaffordable_count(gp.integer("count"), locate(f.path(), psec["generate"]["count"] ? psec["generate"]["count"]
                                                                                          : psec["generate"],

@@ -101,8 +101,14 @@ std::string ParameterSpec::allowed() const {
       }
       return s;
     }
-    case ParameterType::integer:
-      return "an integer in " + range_text();
+    case ParameterType::integer: {
+      // An unbounded end is the largest integer a value may hold (9e15: beyond it a
+      // double no longer holds every integer), not "inf", which no integer reaches.
+      ParameterSpec bounded = *this;
+      if (bounded.max > 9.0e15) bounded.max = 9.0e15, bounded.max_open = false;
+      if (bounded.min < -9.0e15) bounded.min = -9.0e15, bounded.min_open = false;
+      return "an integer in " + bounded.range_text();
+    }
     case ParameterType::choice: {
       std::string s = "one of ";
       for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];
