@@ -120,6 +120,13 @@ TEST(RunFolder, AFinishedRunIsRefusedUnlessForcedAndForceKeepsTheInputs) {
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("is finished"), std::string::npos) << resumed.err;
   EXPECT_EQ(slurp(out / "summary.json"), summary);
+  // ... but of another configuration's finished run: refused, exit 2, nothing changed;
+  // the output settings aside (as a checkpoint's fingerprint has them).
+  const auto other = run_pendular("run " + q(cfg) + " --out " + q(out) + " --resume --set material.friction=0.3");
+  EXPECT_EQ(other.exit_code, 2) << other.err;
+  EXPECT_NE(other.err.find("is finished, with another configuration"), std::string::npos) << other.err;
+  EXPECT_EQ(run_pendular("run " + q(cfg) + " --out " + q(out) + " --resume --set output.sample_interval=500").exit_code, 0);
+  EXPECT_EQ(slurp(out / "summary.json"), summary);
   // --force and --resume together: refused.
   EXPECT_EQ(run_pendular("run " + q(cfg) + " --out " + q(out) + " --force --resume").exit_code, 2);
 

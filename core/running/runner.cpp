@@ -120,10 +120,9 @@ RunResult run_scene(const RunOptions& opt) {
   // One process per output folder; the folder's run is never replaced unasked.
   std::unique_ptr<RunFolderLock> lock;
   if (!opt.check_only) lock = std::make_unique<RunFolderLock>(opt.out_dir);
-  if (refuse_run_folder(opt.out_dir, inspect_run_folder(opt.out_dir), mode)) {
-    spdlog::info("--resume: the run in {} is finished (summary.json); nothing to do (--force runs it again)", opt.out_dir);
-    return {RunEnd::already_finished, 0, 0};
-  }
+  // A finished run and --resume: nothing to do if it is this configuration's run (told
+  // once the configuration is resolved, below), refused if it is another's.
+  const bool finished_before = refuse_run_folder(opt.out_dir, inspect_run_folder(opt.out_dir), mode);
   // What the scene logs while it is built goes to log.txt too, once that is opened
   // (after --force has cleared the old run: a bad config must not cost the old run).
   SinkGuard early{opt.check_only ? nullptr : std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(2000)};
@@ -243,6 +242,28 @@ RunResult run_scene(const RunOptions& opt) {
   YAML::Emitter resolved_emitter;
   resolved_emitter << resolved;
   const std::string resolved_text = std::string(resolved_emitter.c_str()) + "\n";
+  if (finished_before) {
+    // The finished run's inputs against these (the output settings aside, as for a
+    // checkpoint's fingerprint): "nothing to do" only for the same run.
+    const std::string old_path = (fs::path(opt.out_dir) / "config.resolved.yaml").string();
+    bool same = false;
+    try {
+      YAML::Node old = YAML::LoadFile(old_path);
+      if (old.IsMap()) old.remove("output");
+      YAML::Emitter old_e, new_e;
+      old_e << old;
+      new_e << YAML::Load(fp_emitter.c_str());
+      same = std::string(old_e.c_str()) == new_e.c_str();
+    } catch (const YAML::Exception&) {
+    }
+    if (!same)
+      throw InputError("--resume: the run in " + opt.out_dir + " is finished, with another configuration than " +
+                       opt.config + " with these --set values (" + old_path +
+                       " differs); allowed: the same configuration (nothing to do), --force to run this one there "
+                       "from scratch, or another --out.");
+    spdlog::info("--resume: the run in {} is finished (summary.json); nothing to do (--force runs it again)", opt.out_dir);
+    return {RunEnd::already_finished, 0, 0};
+  }
 
   {
     // How the engine's idle threads wait (PENDULAR_WAIT_POLICY, thread_team.hpp).
