@@ -1,6 +1,7 @@
 // `pendular study STUDY.yaml --out DIR [--jobs N] [--threads T] [--list] [--check] [--force] [--mpi]`
 #include "commands.hpp"
 #include "out_folder.hpp"
+#include "pendular/error.hpp"
 #include "pendular/study_runner.hpp"
 
 namespace pendular::app {
@@ -10,13 +11,19 @@ Command add_study_command(CLI::App& app) {
   auto o = std::make_shared<StudyOptions>();
   cmd->add_option("study", o->study, "study YAML file")->required();
   cmd->add_option("--out", o->out_dir, "the study's folder: cases/, configs/, logs/, study.csv, study.json, report.md");
-  cmd->add_option("--jobs", o->jobs, "cases run at once (default: the usable CPUs / threads)");
-  cmd->add_option("--threads", o->threads, "engine threads per case (default 1); jobs x threads <= the usable CPUs");
+  auto* jobs = cmd->add_option("--jobs", o->jobs, "cases run at once (default: the usable CPUs / threads)");
+  auto* threads =
+      cmd->add_option("--threads", o->threads, "engine threads per case (default 1); jobs x threads <= the usable CPUs");
   cmd->add_flag("--list", o->list, "list the cases and their state; run nothing");
   cmd->add_flag("--check", o->check, "check every case's config (run --check) and what the study would do; write nothing");
   cmd->add_flag("--force", o->force, "run again, from scratch, the cases whose resolved config changed");
   cmd->add_flag("--mpi", o->mpi, "under mpirun: rank 0 deals the cases to the other ranks");
-  return [o]() {
+  return [o, jobs, threads]() {
+    // 0 is the options' "not given" inside (the default split); given, it is refused.
+    for (const auto& [opt, value] : {std::pair{jobs, o->jobs}, std::pair{threads, o->threads}})
+      if (opt->count() > 0 && value < 1)
+        throw InputError(opt->get_name() + " " + std::to_string(value) +
+                         " is refused; allowed: 1 or more (left out: the default split).");
     if (!o->out_dir.empty()) refuse_unusable_out(o->out_dir);
     return run_study(*o);
   };
