@@ -318,6 +318,7 @@ TEST(StudyCli, ACaseWhoseStageMissedItsTargetSaysSoInItsReason) {
   const auto rows = table(out / "study.csv");
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].at("status"), "done");
+  EXPECT_EQ(rows[0].at("seed"), "3");  // no seeds in the study: the base scene's own
   EXPECT_NE(rows[0].at("reason").find("stages.1 (isotropic-compression) did not reach its target: no equilibrium after "
                                       "100 steps"),
             std::string::npos)

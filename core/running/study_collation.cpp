@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "pendular/atomic_file.hpp"
 #include "pendular/checkpoint.hpp"
 #include "pendular/error.hpp"
@@ -182,6 +184,7 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     std::string status, reason;
     std::vector<MetricValue> metrics;
     std::optional<double> wall, cpu, rate;
+    std::optional<long long> seed;  // the case's seed: the study's, or its scene's own
   };
   std::vector<Row> rows(st.cases.size());
   int done = 0;
@@ -190,6 +193,17 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     const fs::path dir = fs::path(out_dir) / "cases" / st.cases[i].name;
     const fs::path summary_path = dir / "summary.json";
     row.metrics.assign(st.metrics.size(), {});
+    // A study without seeds: the seed its base scene gave the case (a generated
+    // packing's), from the case's resolved config, so that the column says it.
+    if (st.cases[i].seed) {
+      row.seed = *st.cases[i].seed;
+    } else if (fs::exists(dir / "config.resolved.yaml")) {
+      try {
+        const YAML::Node seed = YAML::LoadFile((dir / "config.resolved.yaml").string())["particles"]["generate"]["seed"];
+        if (seed && seed.IsScalar()) row.seed = seed.as<long long>();
+      } catch (const YAML::Exception&) {
+      }
+    }
     if (i < outcomes.size() && !outcomes[i].failure.empty()) {
       row.status = "failed";
       row.reason = outcomes[i].failure;
@@ -263,7 +277,7 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
       line += csv_cell(value_text(c.values[a]));
       values[st.axes[a]] = value_text(c.values[a]);
     }
-    line += "," + (c.seed ? std::to_string(*c.seed) : std::string()) + "," + row.status + "," + csv_cell(row.reason);
+    line += "," + (row.seed ? std::to_string(*row.seed) : std::string()) + "," + row.status + "," + csv_cell(row.reason);
     nlohmann::json metrics = nlohmann::json::object(), errs = nlohmann::json::object();
     for (size_t k = 0; k < st.metrics.size(); ++k) {
       line += ',';
@@ -280,7 +294,7 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     csv += line + "\n";
     cases.push_back({{"case", c.name},
                      {"values", values},
-                     {"seed", c.seed ? nlohmann::json(*c.seed) : nlohmann::json()},
+                     {"seed", row.seed ? nlohmann::json(*row.seed) : nlohmann::json()},
                      {"status", row.status},
                      {"reason", row.reason},
                      {"reference", static_cast<int>(i) == st.reference},
