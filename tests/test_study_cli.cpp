@@ -13,6 +13,10 @@
 #include "cli_runner.hpp"
 #include <nlohmann/json.hpp>
 
+#include <functional>
+
+#include "pendular/run_summary.hpp"
+
 #include "file_helpers.hpp"
 #include "pendular/study_file.hpp"
 
@@ -327,6 +331,18 @@ TEST(StudyCli, ACaseWhoseStageMissedItsTargetSaysSoInItsReason) {
   // start, not at a negative strain.
   const auto summary = nlohmann::json::parse(slurp(out / "cases" / rows[0].at("case") / "summary.json"));
   EXPECT_GE(summary["critical_window"]["axial_strain_from"].get<double>(), 0.0) << summary["critical_window"];
+  // Every number this summary holds is one a study may name as a metric (the list the
+  // study's check of its metrics reads).
+  std::function<void(const nlohmann::json&, const std::string&)> walk = [&](const nlohmann::json& j, const std::string& at) {
+    if (j.is_number()) {
+      EXPECT_TRUE(pendular::summary_may_hold_number(at)) << at;
+    }
+    if (j.is_object())
+      for (const auto& [k, v] : j.items()) walk(v, at.empty() ? k : at + "." + k);
+    if (j.is_array())
+      for (size_t k = 0; k < j.size(); ++k) walk(j[k], at + "." + std::to_string(k));
+  };
+  walk(summary, "");
   EXPECT_EQ(summary["critical_state_reached"], false);
   fs::remove_all(out);
 }

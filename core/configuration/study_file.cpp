@@ -1,11 +1,17 @@
 #include "pendular/study_file.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 
 #include "pendular/error.hpp"
+#include "pendular/run_summary.hpp"
+#include "pendular/statistics_set.hpp"
+#include "pendular/timeseries_writer.hpp"
 #include "pendular/scene_file.hpp"
 
 namespace fs = std::filesystem;
@@ -130,6 +136,13 @@ StudyMetric parse_metric(const std::string& text, const std::string& where) {
       "peak (omega_w@peak) or over the critical window (D_s_aniso@critical).";
   if (at == std::string::npos) {
     if (text.empty()) throw InputError(where + " = '' is refused" + allowed);
+    // A number summary.json never holds is a misspelling, found now, not as an empty
+    // column after the whole study ran.
+    if (!summary_may_hold_number(text))
+      throw InputError(where + " = '" + text + "' is no number of summary.json; allowed: one of " +
+                       summary_numbers_described() +
+                       ", or a timeseries column at an axial strain (q@0.05), at the peak (omega_w@peak) or over the "
+                       "critical window (D_s_aniso@critical).");
     m.column = text;
     return m;
   }
@@ -152,6 +165,17 @@ StudyMetric parse_metric(const std::string& text, const std::string& where) {
     m.at = StudyMetric::At::Strain;
     m.strain = s;
   }
+  // A column no built-in output has: loud now (a module loaded from a plugin library
+  // may give it, so not refused).
+  static const std::vector<std::string> known = [] {
+    std::vector<std::string> names;
+    for (std::string c : timeseries_columns(true, all_statistics_modules())) names.push_back(c.substr(0, c.find(" [")));
+    return names;
+  }();
+  if (std::find(known.begin(), known.end(), m.column) == known.end())
+    spdlog::warn("{} = {}: no built-in timeseries column is named {} (a plugin's statistics module may give it; "
+                 "otherwise the metric stays empty in every case)",
+                 where, text, m.column);
   return m;
 }
 

@@ -80,4 +80,49 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
   return summary;
 }
 
+namespace {
+
+// The keys above that hold numbers (kept beside the code that writes them).
+const std::vector<std::string> kTopNumbers = {"particles",  "steps",      "time_s", "wall_time_s", "cpu_time_s",
+                                              "peak_q",     "axial_strain_at_peak", "critical_q",  "critical_e"};
+const std::vector<std::string> kWindowNumbers = {"axial_strain_from", "axial_strain_to", "samples"};
+const std::vector<std::string> kStageNumbers = {"end_step", "end_time", "void_ratio", "p", "q", "omega_s", "omega_w",
+                                                "unbalanced_force_ratio", "friction", "axial_strain", "steps",
+                                                "elapsed_wall_s", "elapsed_cpu_s"};
+
+bool one_of(const std::string& s, const std::vector<std::string>& list) {
+  return std::find(list.begin(), list.end(), s) != list.end();
+}
+
+bool is_index(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
+
+std::string joined(const std::vector<std::string>& list) {
+  std::string s;
+  for (const auto& k : list) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+}  // namespace
+
+bool summary_may_hold_number(const std::string& path) {
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (parts.size() == 1) return one_of(parts[0], kTopNumbers);
+  if (parts.size() == 2 && (parts[0] == "critical_window" || parts[0] == "peak_window"))
+    return one_of(parts[1], kWindowNumbers) && (parts[0] == "critical_window" || parts[1] != "samples");
+  if (parts[0] != "stages" || !is_index(parts[1])) return false;
+  if (parts.size() == 3) return one_of(parts[2], kStageNumbers);
+  return parts.size() == 4 && parts[2] == "sigma" && (parts[3] == "0" || parts[3] == "1" || parts[3] == "2");
+}
+
+std::string summary_numbers_described() {
+  return joined(kTopNumbers) + ", critical_window." + joined(kWindowNumbers) + " (peak_window the same but samples), " +
+         "stages.N.(" + joined(kStageNumbers) + "), stages.N.sigma.0-2";
+}
+
 }  // namespace pendular

@@ -36,4 +36,11 @@ struct RunSummaryInputs {
 // critical_window of axial strain), with the windows they were taken over.
 nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in);
 
+// Whether a dotted path (peak_q, stages.1.void_ratio, critical_window.samples) names a
+// number that run_summary() and stage_end_record() may write: a study's metrics are
+// checked against it when the study is read, not after every case has run.
+bool summary_may_hold_number(const std::string& dotted_path);
+// The numbers a summary may hold, for the refusal's sentence.
+std::string summary_numbers_described();
+
 }  // namespace pendular
