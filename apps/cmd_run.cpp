@@ -91,7 +91,22 @@ Command add_run_command(CLI::App& app) {
     RunOptions opt = *o;
     opt.progress = [reporter](const ProgressInfo& p) { reporter->update(p); };
     if (!opt.check_only) install_stop_signal_handlers();
-    const RunResult r = run_scene(opt);
+    // A run refused for its input leaves no folder it made itself (the lock is taken,
+    // and the folder made, before the scene is read): it held nothing but the lock.
+    namespace fs = std::filesystem;
+    const bool out_existed = fs::exists(opt.out_dir);
+    RunResult r;
+    try {
+      r = run_scene(opt);
+    } catch (const InputError&) {
+      std::error_code ec;
+      if (!out_existed && fs::is_directory(opt.out_dir, ec)) {
+        bool only_lock = true;
+        for (const auto& e : fs::directory_iterator(opt.out_dir, ec)) only_lock = only_lock && e.path().filename() == "pendular.lock";
+        if (only_lock) fs::remove_all(opt.out_dir, ec);
+      }
+      throw;
+    }
     reporter->finish();
     check_log_files();
     switch (r.end) {

@@ -384,3 +384,16 @@ TEST(RunFolder, AConsolidationWithoutEquilibriumSaysSoInTheSummary) {
   }
   EXPECT_EQ(summary["critical_state_reached"], false);
 }
+
+// A run refused for its input leaves no folder of its own making (it held only the
+// lock); a folder that was there stays.
+TEST(RunFolder, ARefusedRunLeavesNoFolderItMade) {
+  const std::string cfg = config("tiny.yaml", tiny());
+  const fs::path fresh = dir / "refused_fresh";
+  EXPECT_EQ(run_pendular("run " + q(cfg) + " --out " + q(fresh) + " --set material.friction=-1").exit_code, 2);
+  EXPECT_FALSE(fs::exists(fresh));
+  const fs::path kept = dir / "refused_kept";
+  fs::create_directories(kept);
+  EXPECT_EQ(run_pendular("run " + q(cfg) + " --out " + q(kept) + " --set material.friction=-1").exit_code, 2);
+  EXPECT_TRUE(fs::is_directory(kept));
+}
