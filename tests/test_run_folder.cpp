@@ -397,3 +397,52 @@ TEST(RunFolder, ARefusedRunLeavesNoFolderItMade) {
   EXPECT_EQ(run_pendular("run " + q(cfg) + " --out " + q(kept) + " --set material.friction=-1").exit_code, 2);
   EXPECT_TRUE(fs::is_directory(kept));
 }
+
+// A snapshot at a step that took records holds that step's own interactions (the
+// forces the run applied, with velocity Verlet's damping at the half-step velocity):
+// its statistics equal the timeseries row of the step. Through a damped head-on
+// impact, where a re-evaluation at the end-of-step velocity differed by up to 6 %.
+TEST(RunFolder, ASnapshotHoldsTheForcesOfItsStepAsTheRowDoes) {
+  test_support::write_file_in(dir, "two.data",
+                              "LAMMPS data file\n\n2 atoms\n1 atom types\n\n0 1e-3 xlo xhi\n0 1e-3 ylo yhi\n0 1e-3 zlo zhi\n\n"
+                              "Atoms # sphere\n\n1 1 2e-05 2500 4.9e-4 5e-4 5e-4 0 0 0\n2 1 2e-05 2500 5.1e-4 5e-4 5e-4 0 0 0\n\n"
+                              "Velocities\n\n1 1.0 0 0 0 0 0\n2 -1.0 0 0 0 0 0\n");
+  const std::string cfg = config("impact.yaml",
+                                 "particles: {data_file: two.data}\nbridge: none\nthreads: 1\nmaterial: {restitution: 0.2}\n"
+                                 "statistics: [stress-decomposition]\nstages:\n"
+                                 "  - {type: isotropic-compression, stress: 10 kPa, max_steps: 400, max_strain_rate: 0.001}\n"
+                                 "output: {sample_interval: 1, snapshot_interval: 1, checkpoint_seconds: 0}\n");
+  const fs::path out = dir / "impact";
+  const auto r = run_pendular("run " + q(cfg) + " --out " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(slurp(out / "timeseries.csv"));
+  std::string line;
+  std::getline(csv, line);
+  auto cells = [](const std::string& l) {
+    std::vector<std::string> c;
+    std::string cell;
+    std::istringstream in(l);
+    while (std::getline(in, cell, ',')) c.push_back(cell);
+    return c;
+  };
+  const auto header = cells(line);
+  const auto at = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const size_t step_col = at("step"), p_col = at("p_contact [Pa]");
+  ASSERT_LT(p_col, header.size());
+  int compared = 0;
+  while (std::getline(csv, line)) {
+    const auto row = cells(line);
+    const long step = std::stol(row[step_col]);
+    const double p_row = std::stod(row[p_col]);
+    char name[64];
+    std::snprintf(name, sizeof name, "step_%010ld_statistics.json", step);
+    const fs::path snap = out / "snapshots" / name;
+    if (!fs::exists(snap) || p_row == 0.0) continue;
+    const double p_snap = nlohmann::json::parse(slurp(snap))["p_contact"].get<double>();
+    EXPECT_NEAR(p_snap / p_row, 1.0, 1e-8) << "step " << step;
+    ++compared;
+  }
+  EXPECT_GT(compared, 10);  // the impact lasts tens of steps
+}

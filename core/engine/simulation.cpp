@@ -1346,19 +1346,41 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
 }
 
 void Simulation::evaluate_forces() {
+  with_evaluated_forces([] {});
+}
+
+void Simulation::with_evaluated_forces(const std::function<void()>& use) {
   const Vec3Array f = p_.force, t = p_.torque;
   const WallBox w = walls_;
   const StepCounts c = counts_;
   const bool valid = forces_valid_;
-  compute_forces(false);
-  p_.force = f;
-  p_.torque = t;
-  walls_ = w;
-  counts_ = c;
-  forces_valid_ = valid;  // the forces put back are as (in)valid as before
+  const bool recording = want_interactions_;
+  auto restore = [&] {
+    p_.force = f;
+    p_.torque = t;
+    walls_ = w;
+    counts_ = c;
+    forces_valid_ = valid;  // the forces put back are as (in)valid as before
+  };
+  try {
+    compute_forces(false);
+    if (recording) interactions_step_ = -1;  // a diagnostic evaluation's records
+    use();
+  } catch (...) {
+    restore();
+    throw;
+  }
+  restore();
 }
 
 void Simulation::step() {
+  const bool recording = want_interactions_;
+  step_body();
+  // The records, if asked for, came from this step's own evaluation.
+  if (recording && !want_interactions_) interactions_step_ = step_;
+}
+
+void Simulation::step_body() {
   if (!forces_valid_) {
     // Keep a pending request for interaction records for the step's own evaluation.
     const bool want = want_interactions_;

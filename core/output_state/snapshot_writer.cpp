@@ -20,8 +20,21 @@ SnapshotWriter::SnapshotWriter(const std::string& out_dir, const StatisticsSet& 
 }
 
 void SnapshotWriter::write(Simulation& sim, const std::string& tag) {
-  sim.request_interactions();
-  sim.evaluate_forces();
+  // One evaluation for everything a snapshot holds (its records, the statistics made
+  // from them and the particles' forces): the step's own where it took records (the
+  // forces the run applied, and the timeseries row of that step), else one evaluation
+  // of the state now, whose forces the particles carry while it is written (a
+  // re-evaluation's records beside the step's forces differed by 3 % in an impact:
+  // velocity Verlet's damping uses the half-step velocity, the state the end-of-step one).
+  if (sim.interactions_step() == sim.step_count()) {
+    write_evaluated(sim, tag);
+  } else {
+    sim.request_interactions();
+    sim.with_evaluated_forces([&] { write_evaluated(sim, tag); });
+  }
+}
+
+void SnapshotWriter::write_evaluated(Simulation& sim, const std::string& tag) {
   const auto& recs = sim.interactions();
   char name[64];
   std::snprintf(name, sizeof name, "%s_%010ld", tag.c_str(), sim.step_count());

@@ -465,13 +465,15 @@ RunResult run_scene(const RunOptions& opt) {
         // ctx.now describes the state after the last step (measured once per step).
         stage.control(ctx);
         const bool sample = schedule.due(sim.step_count() + 1, stage_start_step, stage.is_shearing());
-        if (sample) sim.request_interactions();
+        // A scheduled snapshot takes the step's own records, as a row does.
+        const bool snapshot = snapshot_interval > 0 && (sim.step_count() + 1) % snapshot_interval == 0;
+        if (sample || snapshot) sim.request_interactions();
         sim.step();
         ++steps_this_invocation;
         ++steps_since_report;
         ctx.now = measure_state(sim);
         if (sample) write_row(stage, sname);
-        if (snapshot_interval > 0 && sim.step_count() % snapshot_interval == 0) snapshots.write(sim, "step");
+        if (snapshot) snapshots.write(sim, "step");
         if (checkpoint_policy.due(sim.step_count())) write_checkpoint_now();
         const auto now = std::chrono::steady_clock::now();
         stage_fraction = std::max(stage_fraction, std::clamp(stage.progress(ctx), 0.0, 1.0));

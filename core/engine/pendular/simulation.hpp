@@ -16,6 +16,7 @@
 // run for a fixed thread count.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -143,6 +144,14 @@ class Simulation {
   // The particles' forces and torques, the wall forces and the counts are left as
   // they were, so a diagnostic evaluation never changes the trajectory.
   void evaluate_forces();
+  // The same evaluation, with `use` called while its forces, torques, wall forces and
+  // counts are the simulation's (a snapshot that writes them beside its records), then
+  // put back as they were.
+  void with_evaluated_forces(const std::function<void()>& use);
+  // The step whose own force evaluation took interactions(): its forces are the ones
+  // the run applied (velocity Verlet's damping at the half-step velocity); -1 where
+  // the records are of a diagnostic evaluation, at the end-of-step state.
+  long interactions_step() const { return interactions_step_; }
 
   double kinetic_energy() const;  // translational + rotational [J]
   // Throws RunError naming the step, the time and the particle where a position or a
@@ -199,6 +208,7 @@ class Simulation {
   bool adopt_force_split(const std::vector<size_t>& split);
 
  private:
+  void step_body();  // step() but for the bookkeeping of its records
   void rebuild_neighbors();
   // Re-orders the particles along the space-filling curve, with every per-particle and
   // per-pair state, and renumbers the neighbour list to match (rebuild_neighbors next).
@@ -268,6 +278,7 @@ class Simulation {
   bool wet_ = false;
   bool bridges_active_ = true;
   bool want_interactions_ = false;
+  long interactions_step_ = -1;
   bool forces_valid_ = false;
 
   NeighborList nlist_;

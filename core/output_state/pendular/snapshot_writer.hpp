@@ -14,11 +14,13 @@ class SnapshotWriter {
  public:
   // `resume_time`: a resumed run keeps the collection's entries up to this time.
   SnapshotWriter(const std::string& out_dir, const StatisticsSet& statistics, bool resume, double resume_time);
-  // Files TAG_STEP_*: the state now (its interactions evaluated afresh, without
-  // changing the trajectory).
+  // Files TAG_STEP_*: the state now, from the step's own records where it took them
+  // (request_interactions() before the step), else from one evaluation of the state
+  // now, without changing the trajectory.
   void write(Simulation& sim, const std::string& tag);
 
  private:
+  void write_evaluated(Simulation& sim, const std::string& tag);
   std::string out_dir_;
   const StatisticsSet& statistics_;
   PvdCollection pvd_;
