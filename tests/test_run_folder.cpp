@@ -446,3 +446,26 @@ TEST(RunFolder, ASnapshotHoldsTheForcesOfItsStepAsTheRowDoes) {
   }
   EXPECT_GT(compared, 10);  // the impact lasts tens of steps
 }
+
+// A radius expansion whose particles cannot fit at full size (a solid fraction of 0.7
+// in a walled box of 200: random close packing is ~0.64) ends with deep overlaps; its
+// entry in summary.json says so, and the log warns. The same scene at 0.45 does not.
+TEST(RunFolder, ARadiusExpansionThatCannotFitItsParticlesSaysSo) {
+  for (const char* fraction : {"0.7", "0.45"}) {
+    std::string text = tiny();
+    text.replace(text.find("solid_fraction: 0.45"), 20, std::string("solid_fraction: ") + fraction);
+    const std::string cfg = config(std::string("expansion_") + fraction + ".yaml", text);
+    const fs::path out = dir / (std::string("expansion_") + fraction);
+    const auto r = run_pendular("run " + q(cfg) + " --out " + q(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto stage = nlohmann::json::parse(slurp(out / "summary.json"))["stages"][0];
+    const bool crowded = std::string(fraction) == "0.7";
+    EXPECT_EQ(stage["target_reached"], !crowded) << stage;
+    if (crowded) {
+      EXPECT_NE(stage["why_not"].get<std::string>().find("overlap by more than 5 % of the smaller radius"),
+                std::string::npos)
+          << stage;
+      EXPECT_NE(r.err.find("radius-expansion: at full size"), std::string::npos) << r.err;
+    }
+  }
+}

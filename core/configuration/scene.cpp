@@ -88,6 +88,12 @@ void warn_about_overlaps(const Particles& p, const std::string& path) {
       const size_t j = static_cast<size_t>(nb[k]);
       const double dx = p.position.x[j] - p.position.x[i], dy = p.position.y[j] - p.position.y[i],
                    dz = p.position.z[j] - p.position.z[i];
+      // Two spheres at one centre have no line of centres, hence no contact normal: no
+      // force can be computed for them (such a file ran into a blow-up).
+      if (dx == 0.0 && dy == 0.0 && dz == 0.0)
+        throw InputError(path + ": atoms " + std::to_string(p.id[i]) + " and " + std::to_string(p.id[j]) +
+                         " have the same centre (" + number_text(p.position.x[i]) + ", " + number_text(p.position.y[i]) +
+                         ", " + number_text(p.position.z[i]) + ") m; allowed: distinct centres.");
       const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
       const double rel = overlap / std::min(p.radius[i], p.radius[j]);
       if (rel <= kDeep) continue;

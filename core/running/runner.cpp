@@ -182,6 +182,13 @@ RunResult run_scene(const RunOptions& opt) {
     }
     stages_resolved.push_back(n);
   }
+  // A servo without walls moves planes that push nothing: the box it measures shrinks
+  // through the particles (e fell to -0.996 while the strains stayed 0).
+  for (size_t i = 0; i < stages.size(); ++i)
+    if (stages[i]->moves_walls() && !sim.walls().enabled)
+      throw InputError(file.path() + ": stages[" + std::to_string(i) + "] (" + stage_names[i] +
+                       ") drives the walls, but walls.enabled = false; allowed: walls enabled (the default) for a "
+                       "stage that loads the sample, or stages that do not move walls (radius-expansion).");
   // The friction each stage leaves, in order (a stage's `friction` while it runs, its
   // `friction_after` once it is applied; a key left out keeps the friction), and a loud
   // warning where a shearing stage would shear at another friction than

@@ -25,6 +25,7 @@ class IsotropicCompression : public Stage {
   bool progress_is_exact() const override { return false; }
   long steps_left_at_most(const StageContext& ctx) const override;
   bool bridges() const override { return bridges_; }
+  bool moves_walls() const override { return true; }
   StageOutcome outcome(const StageContext& ctx) const override;
   std::string save_state() const override;
   void load_state(const std::string& s) override;

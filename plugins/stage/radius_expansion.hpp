@@ -19,6 +19,10 @@ class RadiusExpansion : public Stage {
   bool done(const StageContext& ctx) const override;
   double progress(const StageContext& ctx) const override;
   long steps_left_at_most(const StageContext& ctx) const override;
+  // Not reached where the particles at full size overlap deeply (more than 5 % of the
+  // smaller radius): a box too small for them at this solid fraction, a growth too
+  // fast or undamped; the next stage would start from forces Hertz-Mindlin is not for.
+  StageOutcome outcome(const StageContext& ctx) const override;
   bool bridges() const override { return bridges_; }
   std::string save_state() const override;
   void load_state(const std::string& s) override;

@@ -22,6 +22,7 @@ class TriaxialCompression : public Stage {
   bool done(const StageContext& ctx) const override;
   double progress(const StageContext& ctx) const override;
   bool bridges() const override { return bridges_; }
+  bool moves_walls() const override { return true; }
   double axial_strain(const StageContext& ctx) const override;
   double volumetric_strain(const StageContext& ctx) const override;
   double strain_rate() const override { return rate_; }

@@ -45,6 +45,8 @@ class Stage : public Plugin {
   // Whether the stage shears the sample: its rows make the stress-strain curve of
   // summary.json (peak and critical state), and its start is sampled finer.
   virtual bool is_shearing() const { return false; }
+  // Whether the stage moves the walls (a servo): it needs them enabled.
+  virtual bool moves_walls() const { return false; }
   // Whether capillary bridges act during this stage.
   virtual bool bridges() const = 0;
   // Strains relative to the stage's start (0 where a stage does not load axially).
