@@ -114,6 +114,30 @@ void warn_about_overlaps(const Particles& p, const std::string& path) {
                100 * worst, p.id[wi], p.id[wj]);
 }
 
+// The same for the walls, the faces of the data file's box: a particle sunk into a wall
+// was fired out at hundreds of m/s, one wider than its box ran at e < 0, without a word.
+void warn_about_wall_overlaps(const Particles& p, const double lo[3], const double hi[3], const std::string& path) {
+  constexpr double kDeep = 0.05;
+  long deep = 0;
+  double worst = 0.0;
+  size_t wi = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const double pos[3] = {p.position.x[i], p.position.y[i], p.position.z[i]};
+    for (int a = 0; a < 3; ++a) {
+      const double sunk = p.radius[i] - std::min(pos[a] - lo[a], hi[a] - pos[a]);
+      const double rel = sunk / p.radius[i];
+      if (rel <= kDeep) continue;
+      ++deep;
+      if (rel > worst) worst = rel, wi = i;
+    }
+  }
+  if (deep == 0) return;
+  spdlog::warn("{}: {} particle-wall overlaps of more than {:g} % of the radius (deepest {:.3g} %, id {}): the walls are "
+               "the box's faces, and the first steps will push these particles out violently; check the box and the "
+               "diameters",
+               path, deep, 100 * kDeep, 100 * worst, p.id[wi]);
+}
+
 YAML::Node to_yaml(const ParameterSet& p, const std::string& model = "") {
   YAML::Node n(YAML::NodeType::Map);
   if (!model.empty()) n["model"] = model;
@@ -185,6 +209,7 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
 
   // Particles: a data file, or generated at reduced size for radius expansion.
   DataFile df;
+  std::string data_path;  // the data file read, if the particles come from one
   RadiusRange bridge_radii;
   const YAML::Node psec = section_or_empty(f, "particles");
   if (psec.IsMap() && psec["generate"]) {
@@ -232,6 +257,7 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
                        "particles.generate with its parameters.");
     std::filesystem::path data = pp.text("data_file");
     if (data.is_relative()) data = std::filesystem::path(f.path()).parent_path() / data;
+    data_path = data.string();
     df = read_lammps_data(data.string());
     // The same physical range as particles.generate (1 nm to 10 m): a diameter of 1e300
     // gives an infinite mass, one of 1e-300 a time step that never ends a stage.
@@ -274,6 +300,7 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   WallBox walls = WallBox::cube(df.lo, df.hi);
   walls.enabled = wp.boolean("enabled");
   out.resolved["walls"] = to_yaml(wp);
+  if (walls.enabled && !data_path.empty()) warn_about_wall_overlaps(df.particles, df.lo, df.hi, data_path);
 
   // The time step of the run follows the full-size particles; a generated packing is
   // grown from smaller radii, whose own Rayleigh step must not be exceeded either.
