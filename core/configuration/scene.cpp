@@ -300,7 +300,26 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   WallBox walls = WallBox::cube(df.lo, df.hi);
   walls.enabled = wp.boolean("enabled");
   out.resolved["walls"] = to_yaml(wp);
-  if (walls.enabled && !data_path.empty()) warn_about_wall_overlaps(df.particles, df.lo, df.hi, data_path);
+  if (walls.enabled && !data_path.empty()) {
+    // A sphere wider than the box, or more solid than box, is no state (e < 0 from the
+    // first row: 17.6 GPa for one sphere twice the box's side, the physics audit).
+    double solid = 0.0;
+    for (size_t i = 0; i < df.particles.size(); ++i) {
+      const double r = df.particles.radius[i];
+      solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+      for (int a = 0; a < 3; ++a)
+        if (2.0 * r > df.hi[a] - df.lo[a])
+          throw InputError(data_path + ": atom id " + std::to_string(df.particles.id[i]) + " has the diameter " +
+                           number_text(2.0 * r) + " m, wider than the box (" + number_text(df.hi[a] - df.lo[a]) +
+                           " m along " + "xyz"[a] + "), whose faces are the walls; allowed: spheres that fit the box.");
+    }
+    const double box = (df.hi[0] - df.lo[0]) * (df.hi[1] - df.lo[1]) * (df.hi[2] - df.lo[2]);
+    if (solid >= box)
+      throw InputError(data_path + ": the spheres' volume " + number_text(solid) + " m^3 is not below the box's " +
+                       number_text(box) + " m^3 (a void ratio of " + number_text(box / solid - 1.0) +
+                       "); allowed: a box that holds its spheres.");
+    warn_about_wall_overlaps(df.particles, df.lo, df.hi, data_path);
+  }
 
   // The time step of the run follows the full-size particles; a generated packing is
   // grown from smaller radii, whose own Rayleigh step must not be exceeded either.
