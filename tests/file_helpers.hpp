@@ -53,4 +53,16 @@ inline std::string write_file_in(const std::filesystem::path& dir, const std::st
   return (dir / name).string();
 }
 
+// A LAMMPS data file of spheres (atom_style sphere) in the cube [0, box]^3: `atoms`
+// holds "id type diameter density x y z" lines, `velocities` (if any) "id vx vy vz wx wy
+// wz" lines, each ending in a newline.
+inline std::string sphere_data(const std::string& box, int count, const std::string& atoms,
+                               const std::string& velocities = "") {
+  std::string s = "LAMMPS data file\n\n" + std::to_string(count) + " atoms\n1 atom types\n\n";
+  for (const char* axis : {"x", "y", "z"}) s += "0 " + box + " " + axis + "lo " + axis + "hi\n";
+  s += "\nAtoms # sphere\n\n" + atoms;
+  if (!velocities.empty()) s += "\nVelocities\n\n" + velocities;
+  return s;
+}
+
 }  // namespace test_support

@@ -298,9 +298,9 @@ TEST(RunFolder, ADrySceneWritesNoCapillaryColumnsAndNoNan) {
 // energies up to 1e307 J were written before), names the step, and its log ends with
 // the error. A particle given 1e6 m/s moves more than half its radius in its first step.
 TEST(RunFolder, ABlownUpRunWritesNoRowOfItAndItsLogSaysWhy) {
-  test_support::write_file_in(dir, "fast.data",
-                              "LAMMPS data file\n\n1 atoms\n1 atom types\n\n0 1e-4 xlo xhi\n0 1e-4 ylo yhi\n0 1e-4 zlo zhi\n\n"
-                              "Atoms # sphere\n\n1 1 2e-05 2500 5e-05 5e-05 5e-05 0 0 0\n\nVelocities\n\n1 1e6 0 0 0 0 0\n");
+  test_support::write_file_in(
+      dir, "fast.data",
+      test_support::sphere_data("1e-4", 1, "1 1 2e-05 2500 5e-05 5e-05 5e-05 0 0 0\n", "1 1e6 0 0 0 0 0\n"));
   const std::string cfg = config("explodes.yaml",
                                  "particles: {data_file: fast.data}\nbridge: none\nthreads: 1\nstages:\n"
                                  "  - {type: isotropic-compression, stress: 10 kPa, max_steps: 100}\n"
@@ -404,9 +404,10 @@ TEST(RunFolder, ARefusedRunLeavesNoFolderItMade) {
 // impact, where a re-evaluation at the end-of-step velocity differed by up to 6 %.
 TEST(RunFolder, ASnapshotHoldsTheForcesOfItsStepAsTheRowDoes) {
   test_support::write_file_in(dir, "two.data",
-                              "LAMMPS data file\n\n2 atoms\n1 atom types\n\n0 1e-3 xlo xhi\n0 1e-3 ylo yhi\n0 1e-3 zlo zhi\n\n"
-                              "Atoms # sphere\n\n1 1 2e-05 2500 4.9e-4 5e-4 5e-4 0 0 0\n2 1 2e-05 2500 5.1e-4 5e-4 5e-4 0 0 0\n\n"
-                              "Velocities\n\n1 1.0 0 0 0 0 0\n2 -1.0 0 0 0 0 0\n");
+                              test_support::sphere_data("1e-3", 2,
+                                                        "1 1 2e-05 2500 4.9e-4 5e-4 5e-4 0 0 0\n"
+                                                        "2 1 2e-05 2500 5.1e-4 5e-4 5e-4 0 0 0\n",
+                                                        "1 1.0 0 0 0 0 0\n2 -1.0 0 0 0 0 0\n"));
   const std::string cfg = config("impact.yaml",
                                  "particles: {data_file: two.data}\nbridge: none\nthreads: 1\nmaterial: {restitution: 0.2}\n"
                                  "statistics: [stress-decomposition]\nstages:\n"

@@ -537,9 +537,10 @@ TEST(Statistics, LiggghtsPairDumpConvertsToAnInteractionsCsv) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   fs::create_directories(dir);
   // Two touching spheres along x (ids 7 and 3), in a 1e-4 m box; the force on 7 from 3.
-  std::ofstream(dir / "two.data") << "LAMMPS data file\n\n2 atoms\n1 atom types\n\n0 1e-4 xlo xhi\n0 1e-4 ylo yhi\n"
-                                     "0 1e-4 zlo zhi\n\nAtoms\n\n7 1 2e-5 2500 3e-5 5e-5 5e-5 0 0 0\n"
-                                     "3 1 2e-5 2500 4.99e-5 5e-5 5e-5 0 0 0\n\nVelocities\n\n7 0 0 0 0 0 0\n3 0 0 0 0 0 0\n";
+  std::ofstream(dir / "two.data") << test_support::sphere_data("1e-4", 2,
+                                                               "7 1 2e-5 2500 3e-5 5e-5 5e-5 0 0 0\n"
+                                                               "3 1 2e-5 2500 4.99e-5 5e-5 5e-5 0 0 0\n",
+                                                               "7 0 0 0 0 0 0\n3 0 0 0 0 0 0\n");
   std::ofstream(dir / "two.dump") << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS ff ff ff\n0 1e-4\n0 1e-4\n"
                                      "0 1e-4\nITEM: ENTRIES c_fc[1] c_fc[2] c_fc[3] c_fc[4] c_fc[5] c_fc[6] c_fc[7] c_fc[8] "
                                      "c_fc[9] c_fc[10] c_fc[11] c_fc[12]\n"

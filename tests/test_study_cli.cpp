@@ -150,10 +150,9 @@ TEST(StudyCli, AFailingCaseIsReportedAndTheOthersRun) {
   // One particle at rest and one at 1e6 m/s, which blows up in its first step (a valid
   // config: the run fails, not the check).
   for (const std::string& v : {std::string("0"), std::string("1e6")})
-    test_support::write_file_in(tmp, "v" + v + ".data",
-                                "LAMMPS data file\n\n1 atoms\n1 atom types\n\n0 1e-4 xlo xhi\n0 1e-4 ylo yhi\n0 1e-4 zlo zhi\n\n"
-                                "Atoms # sphere\n\n1 1 2e-05 2500 5e-05 5e-05 5e-05 0 0 0\n\nVelocities\n\n1 " +
-                                    v + " 0 0 0 0 0\n");
+    test_support::write_file_in(
+        tmp, "v" + v + ".data",
+        test_support::sphere_data("1e-4", 1, "1 1 2e-05 2500 5e-05 5e-05 5e-05 0 0 0\n", "1 " + v + " 0 0 0 0 0\n"));
   const std::string base = test_support::write_file_in(
       tmp, "one.yaml",
       "particles: {data_file: v0.data}\nbridge: none\nthreads: 1\nstages:\n"
