@@ -207,8 +207,8 @@ RunResult run_scene(const RunOptions& opt) {
       }
       if (stages[i]->is_shearing() && friction != sim.material().friction)
         spdlog::warn("{} ({}) shears at friction {} (set by {}), not at material.friction = {}: give the friction to "
-                     "shear at as friction_after of the consolidation stage (the paper's procedure) or as its own "
-                     "friction, or set material.friction to the one meant",
+                     "shear at as friction_after of a stage before it (the paper's procedure: "
+                     "isotropic-compression's friction_after: 0.5), or set material.friction to the one meant",
                      at, stage_names[i], friction, set_by, sim.material().friction);
       if (params.has("friction_after")) {
         friction = params.real("friction_after");
