@@ -157,6 +157,7 @@ struct Plan {
   std::string reason;
   int threads = 1;
   double cost = 1;
+  std::string ran_at_threads;  // Changed: the other thread count its finished run had, if that is what differs
 };
 
 struct Layout {
@@ -210,13 +211,13 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
     if (normalised(old_text) != normalised(resolved)) {
       p.state = State::Changed;
       p.reason = "its resolved config differs from " + old.string();
-      std::string ran_at;
       try {
-        ran_at = YAML::Load(old_text)["threads"].as<std::string>("");
+        const std::string ran_at = YAML::Load(old_text)["threads"].as<std::string>("");
+        if (!ran_at.empty() && ran_at != std::to_string(threads)) p.ran_at_threads = ran_at;
       } catch (const YAML::Exception&) {
       }
-      if (!ran_at.empty() && ran_at != std::to_string(threads))
-        p.reason += " (it ran at threads = " + ran_at + ", this study runs " + std::to_string(threads) + ")";
+      if (!p.ran_at_threads.empty())
+        p.reason += " (it ran at threads = " + p.ran_at_threads + ", this study runs " + std::to_string(threads) + ")";
       continue;
     }
     if (fs::exists(dir / "summary.json")) {
@@ -466,10 +467,9 @@ int run_study(const StudyOptions& o) {
     std::string list, threads_note;
     for (const auto& n : changed) list += (list.empty() ? "" : ", ") + n;
     for (size_t i = 0; i < st.cases.size() && threads_note.empty(); ++i)
-      if (plans[i].state == State::Changed) {
-        const auto k = plans[i].reason.find(" (it ran at threads = ");
-        if (k != std::string::npos) threads_note = "; the first" + plans[i].reason.substr(k);
-      }
+      if (plans[i].state == State::Changed && !plans[i].ran_at_threads.empty())
+        threads_note = "; the first (it ran at threads = " + plans[i].ran_at_threads + ", this study runs " +
+                       std::to_string(threads) + ")";
     throw InputError(o.study + ": " + std::to_string(changed.size()) + " case(s) in " + L.cases.string() +
                      " ran with another resolved config (" + list + threads_note +
                      "); refused: give --force to run them again from scratch, or another --out.");
@@ -482,10 +482,7 @@ int run_study(const StudyOptions& o) {
   std::vector<size_t> queue;
   for (size_t i = 0; i < st.cases.size(); ++i) {
     const Plan& p = plans[i];
-    if (p.state == State::Invalid) {
-      outcomes[i].failure = p.reason;
-      ++progress.failed;
-    } else if (p.state == State::Done) {
+    if (p.state == State::Done) {  // (no case is invalid here: the study was refused above)
       ++progress.done;
       progress.done_cost += p.cost;
       progress.done_wall += wall_time_of(L.cases / st.cases[i].name);
