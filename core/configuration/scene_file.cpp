@@ -107,6 +107,16 @@ void merge_into(YAML::Node base, const YAML::Node& over, const std::string& wher
 // yaml-cpp keeps every entry of a map with a repeated key (and its operator[] returns
 // one of them), and accepts keys that are lists or maps: refuse both where the file
 // was written, so that no value of a scene is silently dropped.
+std::string normalised_yaml(const std::string& text) {
+  try {
+    YAML::Emitter e;
+    e << YAML::Load(text);
+    return e.c_str();
+  } catch (const YAML::Exception&) {
+    return text;
+  }
+}
+
 void refuse_repeated_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
   auto line_of = [](const YAML::Node& n) { return std::to_string(n.Mark().line + 1); };
   if (node.IsSequence()) {

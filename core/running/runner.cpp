@@ -30,6 +30,7 @@
 #include "pendular/run_summary.hpp"
 #include "pendular/sample_schedule.hpp"
 #include "pendular/scene.hpp"
+#include "pendular/scene_file.hpp"
 #include "pendular/snapshot_writer.hpp"
 #include "pendular/stage.hpp"
 #include "pendular/statistics_set.hpp"
@@ -257,10 +258,9 @@ RunResult run_scene(const RunOptions& opt) {
     try {
       YAML::Node old = YAML::LoadFile(old_path);
       if (old.IsMap()) old.remove("output");
-      YAML::Emitter old_e, new_e;
+      YAML::Emitter old_e;
       old_e << old;
-      new_e << YAML::Load(fp_emitter.c_str());
-      same = std::string(old_e.c_str()) == new_e.c_str();
+      same = old_e.c_str() == normalised_yaml(fp_emitter.c_str());
     } catch (const YAML::Exception&) {
     }
     if (!same)

@@ -27,6 +27,7 @@
 #include "pendular/mpi_world.hpp"
 #include "pendular/output_directory.hpp"
 #include "pendular/study_collation.hpp"
+#include "pendular/scene_file.hpp"
 #include "pendular/study_file.hpp"
 
 extern char** environ;
@@ -104,18 +105,6 @@ int wait_child(pid_t pid) {
 }
 
 bool succeeded(int status) { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
-
-// The resolved config as YAML emits it (the same text for the same config, whichever
-// program wrote it; a file that does not parse is its own text).
-std::string normalised(const std::string& text) {
-  try {
-    YAML::Emitter e;
-    e << YAML::Load(text);
-    return e.c_str();
-  } catch (const YAML::Exception&) {
-    return text;
-  }
-}
 
 
 // The expected cost of a case in particle-steps, from its resolved config: particles x
@@ -208,7 +197,7 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
     // the dynamics amplify the last bit (200 particles, one case at one and at two
     // threads: peak q 9,685 against 14,194 Pa), so a case finished at another count is
     // another realisation, not this study's case.
-    if (normalised(old_text) != normalised(resolved)) {
+    if (normalised_yaml(old_text) != normalised_yaml(resolved)) {
       p.state = State::Changed;
       p.reason = "its resolved config differs from " + old.string();
       try {

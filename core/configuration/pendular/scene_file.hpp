@@ -70,6 +70,11 @@ class SceneFile {
 // for scene and study files alike.
 void refuse_repeated_keys(const YAML::Node& node, const std::string& file, const std::string& path);
 
+// A YAML document's text as yaml-cpp emits it: the same text for the same document,
+// whichever program wrote it (for comparing resolved configs); a text that does not
+// parse is returned as it is.
+std::string normalised_yaml(const std::string& text);
+
 // The constant-suction conditions as a parameter table (`capillary:` in a scene):
 // suction [Pa] (required), surface_tension [N/m] (default 0.073, the paper's water),
 // contact_angle [deg] (default 0, in [0, 90)).
