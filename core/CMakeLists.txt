@@ -32,6 +32,7 @@ add_library(pendular SHARED
   foundation/cvode.cpp
   engine/material.cpp
   engine/particles.cpp
+  engine/deep_overlaps.cpp
   engine/walls.cpp
   engine/neighbor_list.cpp
   engine/simd.cpp

@@ -7,10 +7,10 @@
 #include <numbers>
 #include <filesystem>
 
+#include "pendular/deep_overlaps.hpp"
 #include "pendular/error.hpp"
 #include "pendular/lammps_data.hpp"
 #include "pendular/material.hpp"
-#include "pendular/neighbor_list.hpp"
 #include "pendular/packing_generator.hpp"
 #include "pendular/registry.hpp"
 
@@ -68,74 +68,52 @@ std::vector<ParameterSpec> neighbor_parameters() {
                          "0: never")};
 }
 
-// Overlaps in a data file: Hertz-Mindlin is a law for overlaps of a few per cent of
-// the radius at most (the paper's samples stay below 1 %); a file whose spheres
-// interpenetrate deeply would explode in its first steps or run on forces outside the
-// model. Say so loudly with the numbers (the file may be meant as a stress test).
-void warn_about_overlaps(const Particles& p, const std::string& path) {
-  constexpr double kDeep = 0.05;  // overlap / smaller radius above which a pair is "deep"
-  NeighborList list;
-  list.configure(0.0, 0.0);
-  list.build(p);
-  const auto& off = list.offsets();
-  const auto& nb = list.neighbors();
-  std::vector<char> deep(p.size(), 0);
-  long pairs = 0;
-  double worst = 0.0;
-  size_t wi = 0, wj = 0;
-  for (size_t i = 0; i < p.size(); ++i)
-    for (auto k = off[i]; k < off[i + 1]; ++k) {
-      const size_t j = static_cast<size_t>(nb[k]);
-      const double dx = p.position.x[j] - p.position.x[i], dy = p.position.y[j] - p.position.y[i],
-                   dz = p.position.z[j] - p.position.z[i];
-      // Two spheres at one centre have no line of centres, hence no contact normal: no
-      // force can be computed for them (such a file ran into a blow-up).
-      if (dx == 0.0 && dy == 0.0 && dz == 0.0)
-        throw InputError(path + ": atoms " + std::to_string(p.id[i]) + " and " + std::to_string(p.id[j]) +
-                         " have the same centre (" + number_text(p.position.x[i]) + ", " + number_text(p.position.y[i]) +
-                         ", " + number_text(p.position.z[i]) + ") m; allowed: distinct centres.");
-      const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double rel = overlap / std::min(p.radius[i], p.radius[j]);
-      if (rel <= kDeep) continue;
-      ++pairs;
-      deep[i] = deep[j] = 1;
-      if (rel > worst) {
-        worst = rel;
-        wi = i;
-        wj = j;
-      }
-    }
-  if (pairs == 0) return;
-  const long particles = std::count(deep.begin(), deep.end(), 1);
-  spdlog::warn("{}: {} of {} particles ({:.3g} %) overlap a neighbour by more than {:g} % of the smaller radius ({} "
-               "pairs; deepest {:.3g} % between ids {} and {}): Hertz-Mindlin is not meant for such overlaps and the "
-               "first steps will push them apart violently; check the file's units and diameters",
-               path, particles, p.size(), 100.0 * particles / static_cast<double>(p.size()), 100 * kDeep, pairs,
-               100 * worst, p.id[wi], p.id[wj]);
+// Overlaps in a data file (deep_overlaps.hpp): spheres that interpenetrate deeply, or
+// sink into a wall (a face of the box), would explode in their first steps or run on
+// forces outside the model: said loudly with the numbers (the file may be meant as a
+// stress test; a particle sunk into a wall was fired out at hundreds of m/s without a
+// word). Two spheres at one centre have no contact normal: refused (such a file ran
+// into a blow-up).
+void warn_about_overlaps(const Particles& p, const WallBox& walls, const std::string& path) {
+  const DeepOverlaps d = deep_overlaps(p, &walls);
+  if (d.coincident) {
+    const size_t i = d.coincident_i;
+    throw InputError(path + ": atoms " + std::to_string(p.id[i]) + " and " + std::to_string(p.id[d.coincident_j]) +
+                     " have the same centre (" + number_text(p.position.x[i]) + ", " + number_text(p.position.y[i]) +
+                     ", " + number_text(p.position.z[i]) + ") m; allowed: distinct centres.");
+  }
+  if (d.pairs > 0)
+    spdlog::warn("{}: {} of {} particles ({:.3g} %) overlap a neighbour by more than {:g} % of the smaller radius ({} "
+                 "pairs; deepest {:.3g} % between ids {} and {}): Hertz-Mindlin is not meant for such overlaps and the "
+                 "first steps will push them apart violently; check the file's units and diameters",
+                 path, d.particles, p.size(), 100.0 * d.particles / static_cast<double>(p.size()), 100 * kDeepOverlap,
+                 d.pairs, 100 * d.worst_pair, p.id[d.pair_i], p.id[d.pair_j]);
+  if (d.wall_overlaps > 0)
+    spdlog::warn("{}: {} particle-wall overlaps of more than {:g} % of the radius (deepest {:.3g} %, id {}): the walls "
+                 "are the box's faces, and the first steps will push these particles out violently; check the box and "
+                 "the diameters",
+                 path, d.wall_overlaps, 100 * kDeepOverlap, 100 * d.worst_wall, p.id[d.wall_i]);
 }
 
-// The same for the walls, the faces of the data file's box: a particle sunk into a wall
-// was fired out at hundreds of m/s, one wider than its box ran at e < 0, without a word.
-void warn_about_wall_overlaps(const Particles& p, const double lo[3], const double hi[3], const std::string& path) {
-  constexpr double kDeep = 0.05;
-  long deep = 0;
-  double worst = 0.0;
-  size_t wi = 0;
+// A sphere wider than the box, or more solid than box, is no state (e < 0 from the
+// first row: 17.6 GPa for one sphere twice the box's side, the physics audit).
+void refuse_spheres_the_box_cannot_hold(const Particles& p, const double lo[3], const double hi[3],
+                                        const std::string& path) {
+  double solid = 0.0;
   for (size_t i = 0; i < p.size(); ++i) {
-    const double pos[3] = {p.position.x[i], p.position.y[i], p.position.z[i]};
-    for (int a = 0; a < 3; ++a) {
-      const double sunk = p.radius[i] - std::min(pos[a] - lo[a], hi[a] - pos[a]);
-      const double rel = sunk / p.radius[i];
-      if (rel <= kDeep) continue;
-      ++deep;
-      if (rel > worst) worst = rel, wi = i;
-    }
+    const double r = p.radius[i];
+    solid += sphere_volume(r);
+    for (int a = 0; a < 3; ++a)
+      if (2.0 * r > hi[a] - lo[a])
+        throw InputError(path + ": atom id " + std::to_string(p.id[i]) + " has the diameter " + number_text(2.0 * r) +
+                         " m, wider than the box (" + number_text(hi[a] - lo[a]) + " m along " + "xyz"[a] +
+                         "), whose faces are the walls; allowed: spheres that fit the box.");
   }
-  if (deep == 0) return;
-  spdlog::warn("{}: {} particle-wall overlaps of more than {:g} % of the radius (deepest {:.3g} %, id {}): the walls are "
-               "the box's faces, and the first steps will push these particles out violently; check the box and the "
-               "diameters",
-               path, deep, 100 * kDeep, 100 * worst, p.id[wi]);
+  const double box = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+  if (solid >= box)
+    throw InputError(path + ": the spheres' volume " + number_text(solid) + " m^3 is not below the box's " +
+                     number_text(box) + " m^3 (a void ratio of " + number_text(box / solid - 1.0) +
+                     "); allowed: a box that holds its spheres.");
 }
 
 YAML::Node to_yaml(const ParameterSet& p, const std::string& model = "") {
@@ -268,7 +246,6 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
         throw InputError(data.string() + ": atom id " + std::to_string(df.particles.id[i]) + " has the diameter " +
                          number_text(d) + " m; allowed: a diameter in m in " + dspec.range_text() + ".");
     }
-    warn_about_overlaps(df.particles, data.string());
     out.resolved["particles"] = to_yaml(pp);
   }
   // One material per scene: the particles' masses follow its density.
@@ -300,25 +277,9 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   WallBox walls = WallBox::cube(df.lo, df.hi);
   walls.enabled = wp.boolean("enabled");
   out.resolved["walls"] = to_yaml(wp);
-  if (walls.enabled && !data_path.empty()) {
-    // A sphere wider than the box, or more solid than box, is no state (e < 0 from the
-    // first row: 17.6 GPa for one sphere twice the box's side, the physics audit).
-    double solid = 0.0;
-    for (size_t i = 0; i < df.particles.size(); ++i) {
-      const double r = df.particles.radius[i];
-      solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-      for (int a = 0; a < 3; ++a)
-        if (2.0 * r > df.hi[a] - df.lo[a])
-          throw InputError(data_path + ": atom id " + std::to_string(df.particles.id[i]) + " has the diameter " +
-                           number_text(2.0 * r) + " m, wider than the box (" + number_text(df.hi[a] - df.lo[a]) +
-                           " m along " + "xyz"[a] + "), whose faces are the walls; allowed: spheres that fit the box.");
-    }
-    const double box = (df.hi[0] - df.lo[0]) * (df.hi[1] - df.lo[1]) * (df.hi[2] - df.lo[2]);
-    if (solid >= box)
-      throw InputError(data_path + ": the spheres' volume " + number_text(solid) + " m^3 is not below the box's " +
-                       number_text(box) + " m^3 (a void ratio of " + number_text(box / solid - 1.0) +
-                       "); allowed: a box that holds its spheres.");
-    warn_about_wall_overlaps(df.particles, df.lo, df.hi, data_path);
+  if (!data_path.empty()) {
+    if (walls.enabled) refuse_spheres_the_box_cannot_hold(df.particles, df.lo, df.hi, data_path);
+    warn_about_overlaps(df.particles, walls, data_path);
   }
 
   // The time step of the run follows the full-size particles; a generated packing is
@@ -388,7 +349,7 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   // is unstable (the run blows up: kn = 1e9 N/m at half the Rayleigh step did in one
   // step), above pi / (20 omega) a contact lasts fewer than 20 steps.
   const double r_small = std::min(r_min, r_now);  // (a generated packing starts smaller)
-  const double m_small = material.density * 4.0 / 3.0 * std::numbers::pi * r_small * r_small * r_small;
+  const double m_small = material.density * sphere_volume(r_small);
   const double omega = out.simulation->contact_law().contact_frequency(r_small, m_small);
   if (omega > 0.0 && std::isfinite(omega)) {
     if (dt > 2.0 / omega)

@@ -17,6 +17,7 @@
 #endif
 
 #include "pendular/contact_scatter.hpp"
+#include "pendular/deep_overlaps.hpp"
 #include "pendular/monotonic_clock.hpp"
 #include "pendular/pair_geometry.hpp"
 #include "pendular/error.hpp"
@@ -1559,8 +1560,7 @@ ParticleSums Simulation::sum_particles(size_t lo, size_t hi) const {
     const double w2 = wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i];
     s.kinetic_energy += 0.5 * p_.mass[i] * v2 + 0.5 * p_.inertia[i] * w2;
     s.net_force += std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]);
-    const double r = p_.radius[i];
-    s.solid_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    s.solid_volume += sphere_volume(p_.radius[i]);
   }
   return s;
 }

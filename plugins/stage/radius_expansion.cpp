@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "pendular/deep_overlaps.hpp"
 #include "pendular/error.hpp"
 #include "pendular/registry.hpp"
 #include "wall_servo.hpp"
@@ -77,28 +78,14 @@ long RadiusExpansion::steps_left_at_most(const StageContext& ctx) const {
 }
 
 StageOutcome RadiusExpansion::outcome(const StageContext& ctx) const {
-  constexpr double kDeep = 0.05;  // as a data file's deep overlaps (scene.cpp)
-  Simulation& sim = ctx.sim;
-  sim.request_interactions();
-  sim.evaluate_forces();  // records of the state now; the trajectory stays as it is
-  const Particles& p = sim.particles();
-  double worst = 0.0;
-  long deep = 0;
-  for (const Interaction& it : sim.interactions()) {
-    if (!it.contact) continue;
-    const double r = it.j >= 0 ? std::min(p.radius[static_cast<size_t>(it.i)], p.radius[static_cast<size_t>(it.j)])
-                               : p.radius[static_cast<size_t>(it.i)];
-    const double rel = -it.gap / r;
-    worst = std::max(worst, rel);
-    deep += rel > kDeep ? 1 : 0;
-  }
-  if (deep == 0) return {};
+  const DeepOverlaps d = deep_overlaps(ctx.sim.particles(), &ctx.sim.walls());
+  if (d.deep() == 0) return {};
   char why[400];
   std::snprintf(why, sizeof why,
                 "at full size %ld contacts overlap by more than %g %% of the smaller radius (deepest %.3g %%; p = %.4g "
                 "Pa): the box cannot hold the particles at this solid fraction, or the growth was too fast "
                 "(growth_steps) or undamped (restitution 1)",
-                deep, 100 * kDeep, 100 * worst, ctx.now.p);
+                d.deep(), 100 * kDeepOverlap, 100 * d.worst(), ctx.now.p);
   spdlog::warn("radius-expansion: {}; the next stage starts from forces Hertz-Mindlin is not meant for", why);
   return {false, why};
 }
