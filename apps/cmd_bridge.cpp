@@ -167,14 +167,16 @@ Command add_bridge_command(CLI::App& app) {
         gaps.push_back(a->curve == 1 ? 0.0 : 1.05 * pair.rupture_distance * i / (a->curve - 1));
     }
     nlohmann::json points = nlohmann::json::array();
-    for (double g : gaps) points.push_back(point_json(model->evaluate(pair, g), g));
+    bool shapeless = false;  // a bridge the model gave no shape (point_json writes it as null)
+    for (double g : gaps) {
+      const BridgeState st = model->evaluate(pair, g);
+      shapeless = shapeless || (st.exists && !st.has_geometry);
+      points.push_back(point_json(st, g));
+    }
     out["points"] = points;
-    for (const auto& p : points)
-      if (p["r_int"].is_null()) {
-        out["note"] = "model '" + a->model + "' holds forces only: r_int, r_ext, volume and the filling angles are null "
-                      "(its source model gives them)";
-        break;
-      }
+    if (shapeless)
+      out["note"] = "model '" + a->model + "' holds forces only: r_int, r_ext, volume and the filling angles are null "
+                    "(its source model gives them)";
     if (a->json) {
       std::cout << std::setprecision(17) << out.dump(2) << "\n";
       return 0;
