@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pendular/logging.hpp"
+
 namespace pendular::app {
 namespace {
 
@@ -22,9 +24,15 @@ std::string percent(double f, int decimals) {
 
 ProgressReporter::ProgressReporter(ProgressOptions options) : options_(options) {
   terminal_ = options_.terminal < 0 ? ::isatty(STDERR_FILENO) == 1 : options_.terminal > 0;
+  // A log line on the terminal clears the bar first (the next update draws it again
+  // below the line), so that lines and bar do not run into each other.
+  if (terminal_ && options_.clear_for_log_lines) set_console_line_hook([this] { suspend(); });
 }
 
-ProgressReporter::~ProgressReporter() { finish(); }
+ProgressReporter::~ProgressReporter() {
+  if (terminal_ && options_.clear_for_log_lines) set_console_line_hook({});
+  finish();
+}
 
 std::string ProgressReporter::format_duration(double s) {
   if (!(s >= 0.0) || !std::isfinite(s)) return "--";
@@ -93,6 +101,7 @@ void ProgressReporter::update(const std::string& stage, double stage_fraction, d
 }
 
 void ProgressReporter::update(const ProgressInfo& p) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   const Clock::time_point now = Clock::now();
   if (!started_ || p.stage != eta_stage_) {
     started_ = true;
@@ -130,6 +139,7 @@ void ProgressReporter::show(const std::string& stage, double stage_fraction, dou
 }
 
 void ProgressReporter::suspend() {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   if (!terminal_ || !drawn_) return;
   std::string out = "\r";
   out.append(last_width_, ' ');
@@ -142,8 +152,13 @@ void ProgressReporter::suspend() {
 }
 
 void ProgressReporter::finish() {
-  if (!terminal_ || last_line_.empty()) return;
-  draw(last_line_);
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  // A bar cleared by a log line (the run's "run finished") stays cleared: drawn again
+  // it would show a state older than the lines above it.
+  if (!terminal_ || last_line_.empty() || !drawn_) {
+    last_line_.clear();
+    return;
+  }
   std::fputs("\n", options_.stream);
   std::fflush(options_.stream);
   drawn_ = false;

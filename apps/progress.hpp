@@ -12,6 +12,7 @@
 // line at most every 10 seconds, and at each change of stage.
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <string>
 
 #include "pendular/runner.hpp"
@@ -23,6 +24,7 @@ struct ProgressOptions {
   double redraw_interval_s = 0.1;  // the bar
   double log_interval_s = 10.0;    // plain lines
   std::FILE* stream = stderr;      // where the bar is drawn
+  bool clear_for_log_lines = true; // the terminal's log lines clear the bar first (set_console_line_hook)
 };
 
 class ProgressReporter {
@@ -44,7 +46,8 @@ class ProgressReporter {
   void update(const ProgressInfo& p);
   // Clears the bar so that a log line can be written; the next update redraws it.
   void suspend();
-  // Draws the last state and ends the line (terminal); idempotent.
+  // Ends the bar's line where the bar is on screen (terminal); one cleared by a log
+  // line stays cleared; idempotent.
   void finish();
 
   bool terminal() const { return terminal_; }
@@ -72,6 +75,8 @@ class ProgressReporter {
   std::string last_stage_;
   std::string last_line_;
   size_t last_width_ = 0;
+  // update() runs on the runner's thread, suspend() from the log sink on any thread's line.
+  std::recursive_mutex mutex_;
 };
 
 }  // namespace pendular::app

@@ -81,6 +81,12 @@ add_test(NAME physics.quickstart-pair COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quicks
   $<TARGET_FILE:pendular_app> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/quickstart-pair)
 set_tests_properties(physics.quickstart-pair PROPERTIES LABELS "long;nosan" TIMEOUT 1800)
 
+# `pendular run` on a terminal: the progress bar and the log lines apart (a
+# pseudo-terminal made by script(1), from bsdutils, which every Debian has).
+add_test(NAME cli.terminal_progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/terminal_progress_test.sh
+  $<TARGET_FILE:pendular_app> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/terminal-progress)
+set_tests_properties(cli.terminal_progress PROPERTIES TIMEOUT 300)
+
 # The layering of core/ (core/CMakeLists.txt): no include from a lower wing up to a
 # higher one; and the check itself catches an upward include in a fixture.
 add_test(NAME CoreLayering

@@ -127,6 +127,16 @@ TEST(Runner, WetSampleThroughAllStagesWritesTheContract) {
     ++early;
   }
   EXPECT_EQ(early, schedule.shear_start_steps().size());
+  // The run's last state is the last row (shearing ends at its target strain between
+  // two samples), once, and the end of summary.json's curve.
+  const long end_step = s["stages"][2]["end_step"].get<long>();
+  ASSERT_NE(end_step % 500, 0) << "the scene must end shearing between two samples";
+  EXPECT_EQ(std::stol(rows.back()[step]), end_step);
+  EXPECT_EQ(rows.back()[st], "triaxial-compression");
+  EXPECT_GE(std::stod(rows.back()[ea]), 0.01);
+  EXPECT_NEAR(std::stod(rows.back()[q]), s["stages"][2]["q"].get<double>(), 1e-6 * std::abs(s["stages"][2]["q"].get<double>()));
+  EXPECT_LT(std::stol(rows[rows.size() - 2][step]), end_step);
+  EXPECT_NEAR(s["peak_window"]["axial_strain_to"].get<double>(), std::stod(rows.back()[ea]), 1e-9);
   // Every stage after the first starts with its own row.
   for (size_t k = 2; k < rows.size(); ++k)
     if (rows[k][st] == "isotropic-compression" && rows[k - 1][st] == "radius-expansion") {

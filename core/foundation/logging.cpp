@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <mutex>
 #include <vector>
 #include <filesystem>
@@ -56,6 +57,31 @@ class CheckedFileSink : public spdlog::sinks::base_sink<std::mutex> {
 };
 
 std::mutex registry_mutex;
+
+// The hook the terminal's lines run first (console_line_hook): a progress bar drawn in
+// place clears itself, so that a log line does not land on the end of the bar.
+std::mutex console_hook_mutex;
+std::function<void()>& console_hook() {
+  static std::function<void()> hook;
+  return hook;
+}
+
+// The terminal's sink: spdlog's coloured stderr sink, after the hook.
+class ConsoleSink : public spdlog::sinks::sink {
+ public:
+  ConsoleSink() : inner_(std::make_shared<spdlog::sinks::stderr_color_sink_mt>()) {}
+  void log(const spdlog::details::log_msg& msg) override {
+    std::lock_guard<std::mutex> lock(console_hook_mutex);
+    if (console_hook()) console_hook()();
+    inner_->log(msg);
+  }
+  void flush() override { inner_->flush(); }
+  void set_pattern(const std::string& pattern) override { inner_->set_pattern(pattern); }
+  void set_formatter(std::unique_ptr<spdlog::formatter> f) override { inner_->set_formatter(std::move(f)); }
+
+ private:
+  std::shared_ptr<spdlog::sinks::sink> inner_;
+};
 std::vector<std::weak_ptr<CheckedFileSink>>& checked_sinks() {
   static std::vector<std::weak_ptr<CheckedFileSink>> sinks;
   return sinks;
@@ -80,12 +106,17 @@ void check_log_files() {
     }
 }
 
+void set_console_line_hook(std::function<void()> hook) {
+  std::lock_guard<std::mutex> lock(console_hook_mutex);
+  console_hook() = std::move(hook);
+}
+
 void setup_logging(const std::string& level, const std::string& file) {
   const auto lvl = spdlog::level::from_str(level);
   if (lvl == spdlog::level::off && level != "off")
     throw InputError("--log-level '" + level + "' is refused; allowed: trace, debug, info, warn, error, off.");
   std::vector<spdlog::sink_ptr> sinks;
-  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  auto console = std::make_shared<ConsoleSink>();
   console->set_level(lvl);
   sinks.push_back(console);
   if (!file.empty()) {

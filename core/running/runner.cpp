@@ -508,6 +508,15 @@ RunResult run_scene(const RunOptions& opt) {
         if (stop_signal() != 0) return stop_here(RunEnd::interrupted, stop_signal());
         if (opt.stop_after_steps > 0 && steps_this_invocation >= opt.stop_after_steps) return stop_here(RunEnd::stopped, 0);
       }
+      // The run's last state as a row of its own, where the schedule gave it none (each
+      // earlier stage's last state is the next stage's first row): the end of shearing
+      // at its target strain, in timeseries.csv and in the curve of summary.json.
+      if (stage_index + 1 == static_cast<int>(stages.size()) && sim.step_count() > stage_start_step &&
+          !schedule.due(sim.step_count(), stage_start_step, stage.is_shearing())) {
+        sim.request_interactions();
+        sim.evaluate_forces();  // leaves the trajectory as it is
+        write_row(stage, sname);
+      }
       // ctx.now: the state after the stage's last step (restored with a checkpoint).
       stage_ends.push_back(stage_end_record(sname, sim, ctx.now, stage.axial_strain(ctx)));
       // The stage's own steps and the run's cost at its end (over every invocation when

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -12,6 +13,10 @@ namespace pendular {
 // debug, info, warn, error, off) and, if `file` is not empty, also to that file at
 // debug level. Throws InputError on an unknown level.
 void setup_logging(const std::string& level, const std::string& file = "");
+
+// `hook` runs before each line the terminal sink (stderr) writes, under that sink's
+// lock: a progress bar drawn in place clears itself there (an empty hook: none).
+void set_console_line_hook(std::function<void()> hook);
 
 // A log file sink that flushes every line and remembers its first write error
 // (spdlog's own file sink prints "LOG ERROR" and goes on: a full disk would lose the

@@ -1,6 +1,7 @@
 #pragma once
 // Which states get a row of timeseries.csv: every `output.sample_interval` steps of
-// the run's clock, the state at the start of every stage, and, in a shearing stage,
+// the run's clock, the state at the start of every stage and at the end of the last,
+// and, in a shearing stage,
 // `output.shear_start_rows` more rows log-spaced in steps (so in axial strain, the
 // rate being constant) over the stage's first sample interval, where q rises
 // steepest. The schedule depends on step numbers only: a resumed run writes the same
