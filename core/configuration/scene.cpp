@@ -110,6 +110,12 @@ void refuse_spheres_the_box_cannot_hold(const Particles& p, const double lo[3], 
                          "), whose faces are the walls; allowed: spheres that fit the box.");
   }
   const double box = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+  // A box so much larger than its spheres that the void ratio overflows a double (a
+  // side of 1e100 m: e = inf in every row) has no measure the run could report.
+  if (!std::isfinite(box) || !std::isfinite(box / solid - 1.0))
+    throw InputError(path + ": the box's volume " + number_text(box) + " m^3 against the spheres' " + number_text(solid) +
+                     " m^3 gives a void ratio that overflows a double; allowed: a box whose volume is a finite "
+                     "multiple of its spheres' (every side finite).");
   if (solid >= box)
     throw InputError(path + ": the spheres' volume " + number_text(solid) + " m^3 is not below the box's " +
                      number_text(box) + " m^3 (a void ratio of " + number_text(box / solid - 1.0) +

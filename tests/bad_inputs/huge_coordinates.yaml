@@ -1,5 +1,5 @@
 # expect: 0 | run finished | run {file} --out {tmp}/out
-# Huge finite coordinates crashed NeighborList::build (unchecked double -> int cell
+# Huge finite coordinates (1e89 m in a box of +-1e90 m) crashed NeighborList::build (unchecked double -> int cell
 # index). Now the cells are indexed without overflow; such a scene then runs
 # as any run does; never a segfault. (Walls enabled: a servo stage without walls is
 # refused since session 18.)
