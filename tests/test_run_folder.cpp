@@ -361,6 +361,29 @@ TEST(RunFolder, AShearingStageAtAnotherFrictionThanTheMaterialsIsWarnedAbout) {
   EXPECT_EQ(fine.err.find("shears at friction"), std::string::npos) << fine.err;
 }
 
+// A consolidation with friction_after that finds no equilibrium before max_steps sets
+// friction_after at its last step, warned, so that shearing runs at it: it sheared at
+// the preparation's 0 in silence while the build said 0.5 (the session-19 audit).
+TEST(RunFolder, FrictionAfterIsSetWhereTheConsolidationFindsNoEquilibrium) {
+  std::string text = tiny();
+  text.replace(text.find("output:"), 0,
+               "  - {type: isotropic-compression, max_steps: 100, friction_after: 0.5}\n"
+               "  - {type: triaxial-compression, max_axial_strain: 0.001}\n");
+  text.replace(text.find("bridge: none"), 0, "material: {friction: 0.5}\n");
+  const fs::path out = dir / "friction_without_equilibrium";
+  const auto r = run_pendular("run " + q(config("friction_without_equilibrium.yaml", text)) + " --out " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("friction 0 -> 0.5 (friction_after) set at the stage's last step"), std::string::npos) << r.err;
+  const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  ASSERT_EQ(summary["stages"].size(), 3u);
+  EXPECT_EQ(summary["stages"][1]["target_reached"], false);
+  EXPECT_NE(summary["stages"][1]["why_not"].get<std::string>().find("friction_after set at its last step"),
+            std::string::npos)
+      << summary["stages"][1];
+  EXPECT_DOUBLE_EQ(summary["stages"][1]["friction"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(summary["stages"][2]["friction"].get<double>(), 0.5);
+}
+
 // A consolidation stopped by its step budget before equilibrium says so in its entry
 // of summary.json (the stage's help promises it); a stage that reached its target too.
 TEST(RunFolder, AConsolidationWithoutEquilibriumSaysSoInTheSummary) {

@@ -107,6 +107,23 @@ TEST(Runner, WetSampleThroughAllStagesWritesTheContract) {
   ASSERT_EQ(rows[1][st], "radius-expansion");
   ASSERT_EQ(rows[1].size(), h.size());  // a trailing empty cell kept
   EXPECT_TRUE(rows[1][ce].empty()) << rows[1][ce];
+  // Means and fabrics over no bridges are undefined, empty (they were 0: the session-19
+  // audit); over some, numbers.
+  int without = 0, with = 0;
+  for (size_t k = 1; k < rows.size(); ++k)
+    for (const char* c : {"D_w_aniso", "f_cap0 [N]", "v_cap0 [m]", "G_wf_aniso"}) {
+      const int col = column(h, c);
+      ASSERT_GE(col, 0) << c;
+      if (std::stol(rows[k][nb]) == 0) {
+        EXPECT_TRUE(rows[k][col].empty()) << c << " at row " << k << ": " << rows[k][col];
+        ++without;
+      } else {
+        EXPECT_FALSE(rows[k][col].empty()) << c << " at row " << k;
+        ++with;
+      }
+    }
+  EXPECT_GT(without, 0);
+  EXPECT_GT(with, 0);
 
   // The first row of shearing is the consolidated state, before its first step: the
   // isotropic stage's end (q from the isotropic state) at zero axial strain; then the

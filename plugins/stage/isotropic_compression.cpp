@@ -32,7 +32,9 @@ std::vector<ParameterSpec> IsotropicCompression::parameters() {
       ParameterSpec::real("friction", "1").optional_key().at_least(0).at_most(10).described(
           "friction during compression; left out: keep the current one"),
       ParameterSpec::real("friction_after", "1").optional_key().at_least(0).at_most(10).described(
-          "friction set after the first equilibrium, then re-equilibrated (paper: 0.5); left out: no change"),
+          "friction set after the first equilibrium, then re-equilibrated (paper: 0.5); a stage that reaches no "
+          "equilibrium before max_steps sets it at its last step, warned, so that the stages after it run at it; "
+          "left out: no change"),
       ParameterSpec::choice("friction_change_at", {"equilibrium", "stress"}).defaults_to("equilibrium").described(
           "when friction_after is applied: at the first full equilibrium, or as soon as the stress is within "
           "tolerance on every axis (a frictionless packing creeps until it jams near solid fraction 0.64, so its "
@@ -83,6 +85,7 @@ void IsotropicCompression::begin(StageContext& ctx) {
     ctx.sim.set_material(m);
   }
   phase_ = 0;
+  friction_at_end_ = false;
   held_ = 0;
   start_step_ = ctx.sim.step_count();
   filter_ = StressFilter{};
@@ -105,6 +108,20 @@ void IsotropicCompression::control(StageContext& ctx) {
   for (int a = 0; a < 3; ++a)
     servo_axis_pi(w, a, filter_.value[a], stress_, rate_max_, gain_, integral_steps_, integral_[a]);
   const long k = ctx.sim.step_count() - start_step_;
+  // The last step of a stage that found no first equilibrium: friction_after is set
+  // here all the same, so that the stages after it run at the friction asked for (a
+  // shearing stage would otherwise shear at the preparation's friction, 0, in silence).
+  if (phase_ == 0 && friction_after_ && k + 1 >= max_steps_) {
+    Material m = ctx.sim.material();
+    spdlog::warn("isotropic-compression: no equilibrium in {} steps (largest stress error {:.3g}); friction {} -> {} "
+                 "(friction_after) set at the stage's last step, without the equilibrium it waits for: the stages "
+                 "after it run at {} from a state not re-equilibrated at it",
+                 max_steps_, best_error_, m.friction, *friction_after_, *friction_after_);
+    m.friction = *friction_after_;
+    ctx.sim.set_material(m);
+    phase_ = 1;
+    friction_at_end_ = true;
+  }
   if (k % check_interval_ != 0 || phase_ == 2) return;
   double err = 0;
   for (int a = 0; a < 3; ++a) err = std::max(err, std::fabs(ctx.now.sigma[a] - stress_) / stress_);
@@ -150,7 +167,11 @@ StageOutcome IsotropicCompression::outcome(const StageContext&) const {
   if (phase_ == 2) return {};
   char why[200];
   std::snprintf(why, sizeof why, "no equilibrium after %ld steps%s (largest stress error %.3g at the last check)",
-                max_steps_, phase_ == 1 ? " (the second, after friction_after)" : "", best_error_);
+                max_steps_,
+                friction_at_end_ ? " (friction_after set at its last step, without one)"
+                : phase_ == 1    ? " (the second, after friction_after)"
+                                 : "",
+                best_error_);
   return {false, why};
 }
 
@@ -159,7 +180,7 @@ std::string IsotropicCompression::save_state() const {
                        {"start_step", static_cast<double>(start_step_)}, {"best_error", best_error_},
                        {"f0", filter_.value[0]}, {"f1", filter_.value[1]}, {"f2", filter_.value[2]},
                        {"primed", filter_.primed ? 1.0 : 0.0}, {"i0", integral_[0]}, {"i1", integral_[1]},
-                       {"i2", integral_[2]}});
+                       {"i2", integral_[2]}, {"friction_at_end", friction_at_end_ ? 1.0 : 0.0}});
 }
 
 void IsotropicCompression::load_state(const std::string& s) {
@@ -174,6 +195,7 @@ void IsotropicCompression::load_state(const std::string& s) {
   integral_[0] = kv["i0"];
   integral_[1] = kv["i1"];
   integral_[2] = kv["i2"];
+  friction_at_end_ = kv["friction_at_end"] != 0.0;  // (absent from an older checkpoint: no)
 }
 
 }  // namespace pendular::stage

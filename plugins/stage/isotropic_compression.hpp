@@ -44,6 +44,7 @@ class IsotropicCompression : public Stage {
   bool bridges_;
   // State.
   int phase_ = 0;  // 0: first equilibrium, 1: after the friction change, 2: done
+  bool friction_at_end_ = false;  // friction_after set at the last step, without an equilibrium
   long held_ = 0, start_step_ = 0;
   double best_error_ = 1.0;
   StressFilter filter_;

@@ -1,5 +1,7 @@
 #include "fabric.hpp"
 
+#include <limits>
+
 #include "directional_statistics.hpp"
 #include "pendular/registry.hpp"
 
@@ -23,7 +25,10 @@ StatisticsResult Fabric::compute(const InteractionState& state) const {
   const Tensor3 Ns = moment_tensor(s.contact), Nw = moment_tensor(s.capillary);
   const Tensor3 Ds = direction_tensor(Ns), Dw = direction_tensor(Nw);
   StatisticsResult r;
-  r.scalars = {anisotropy_of(Ds), anisotropy_of(Dw)};
+  // No contacts, or no bridges: no fabric, an anisotropy undefined (NaN: an empty cell,
+  // null in JSON), never 0.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  r.scalars = {s.contact.empty() ? none : anisotropy_of(Ds), s.capillary.empty() ? none : anisotropy_of(Dw)};
   r.tensors = {named_tensor("N_s", Ns), named_tensor("N_w", Nw), named_tensor("D_s", Ds), named_tensor("D_w", Dw)};
   append_principal(r, "D_s", principal_axes(Ds));
   append_principal(r, "D_w", principal_axes(Dw));

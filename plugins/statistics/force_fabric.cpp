@@ -1,6 +1,7 @@
 #include "force_fabric.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "directional_statistics.hpp"
 #include "pendular/registry.hpp"
@@ -36,18 +37,22 @@ StatisticsResult ForceFabric::compute(const InteractionState& state) const {
   // The joint tensors D_im G_jm of Eq. (11).
   const Tensor3 DGs = times_transposed(Ds, sf.G), DGw = times_transposed(Dw, wf.G);
   StatisticsResult r;
-  r.scalars = {sf.mean,
-               wf.mean,
-               sv.mean,
-               wv.mean,
-               anisotropy_of(sf.G),
-               anisotropy_of(wf.G),
-               anisotropy_of(sv.G),
-               anisotropy_of(wv.G),
-               anisotropy_of(DGs),
-               anisotropy_of(DGw),
-               frobenius(sf.G3),
-               antisymmetric_norm(sf.G)};
+  // A mean or a fit over no samples (no contacts, or no bridges: a dry state, the
+  // radius expansion) is undefined: NaN, an empty cell and null in JSON, never 0.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const bool s_ = d.contact_samples > 0, w_ = d.capillary_samples > 0;
+  r.scalars = {s_ ? sf.mean : none,
+               w_ ? wf.mean : none,
+               s_ ? sv.mean : none,
+               w_ ? wv.mean : none,
+               s_ ? anisotropy_of(sf.G) : none,
+               w_ ? anisotropy_of(wf.G) : none,
+               s_ ? anisotropy_of(sv.G) : none,
+               w_ ? anisotropy_of(wv.G) : none,
+               s_ ? anisotropy_of(DGs) : none,
+               w_ ? anisotropy_of(DGw) : none,
+               s_ ? frobenius(sf.G3) : none,
+               s_ ? antisymmetric_norm(sf.G) : none};
   r.tensors = {named_tensor("K_sf", sf.K), named_tensor("G_sf", sf.G), named_tensor("G_wf", wf.G),
                named_tensor("G_sv", sv.G), named_tensor("G_wv", wv.G), named_tensor("DG_s", DGs),
                named_tensor("DG_w", DGw)};
