@@ -275,8 +275,36 @@ TEST(RunFolder, CheckResumeValidatesTheCheckpointAndWritesNothing) {
   const auto other = run_pendular("run " + q(cfg) + " --out " + q(out) + " --check --resume --set stages.0.friction=0.3");
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_NE(other.err.find("another configuration"), std::string::npos) << other.err;
+  // ... naming what differs, and the --set values only where some were given.
+  EXPECT_NE(other.err.find("with these --set values (stages.0.friction: 0 there, 0.3 here)"), std::string::npos)
+      << other.err;
+  const auto real_other = run_pendular("run " + q(cfg) + " --out " + q(out) + " --resume --set stages.0.friction=0.3");
+  EXPECT_EQ(real_other.exit_code, 2);
+  EXPECT_NE(real_other.err.find("(stages.0.friction: 0 there, 0.3 here)"), std::string::npos) << real_other.err;
   EXPECT_EQ(slurp(out / "timeseries.csv"), csv);
   EXPECT_EQ(slurp(out / "log.txt"), log);
+  // Output settings may change (warned: the rows from there on follow them); --check says so too.
+  const auto output_changed =
+      run_pendular("run " + q(cfg) + " --out " + q(out) + " --check --resume --set output.sample_interval=300");
+  EXPECT_EQ(output_changed.exit_code, 0) << output_changed.err;
+  EXPECT_NE(output_changed.err.find("the output settings differ from the run's (output.sample_interval: 250 there, 300 "
+                                    "here)"),
+            std::string::npos)
+      << output_changed.err;
+  // A damaged checkpoint is bad input of --resume (exit 2), with or without --check, and
+  // nothing in the folder changes.
+  const std::string checkpoint = slurp(out / "checkpoint.bin");
+  const std::string config_text = slurp(out / "config.resolved.yaml");
+  std::ofstream(out / "checkpoint.bin", std::ios::binary | std::ios::trunc) << checkpoint.substr(0, checkpoint.size() / 2);
+  for (const char* check : {" --check", ""}) {
+    const auto damaged = run_pendular("run " + q(cfg) + " --out " + q(out) + " --resume" + check);
+    EXPECT_EQ(damaged.exit_code, 2) << check << ": " << damaged.err;
+    EXPECT_NE(damaged.err.find("is truncated"), std::string::npos) << damaged.err;
+    EXPECT_NE(damaged.err.find("--force runs the scene from scratch"), std::string::npos) << damaged.err;
+  }
+  EXPECT_EQ(slurp(out / "timeseries.csv"), csv);
+  EXPECT_EQ(slurp(out / "log.txt"), log);
+  EXPECT_EQ(slurp(out / "config.resolved.yaml"), config_text);
 }
 
 TEST(RunFolder, ADrySceneWritesNoCapillaryColumnsAndNoNan) {

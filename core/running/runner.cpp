@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <optional>
 #include <sys/resource.h>
 
 #include <cstdlib>
@@ -90,13 +91,75 @@ struct SinkGuard {
   }
 };
 
-// The checkpoint a resume continues from, checked against this scene (--check too).
+// A timeseries.csv that cannot continue the run (missing, shorter than the checkpoint
+// recorded, another header) is bad input of --resume (exit 2), with the way out.
+template <class F>
+void resumable_timeseries(F&& f) {
+  try {
+    f();
+  } catch (const RunError& e) {
+    throw InputError("--resume: " + std::string(e.what()) +
+                     "; allowed: the run's own timeseries.csv, as long as its checkpoint recorded (--force runs the "
+                     "scene from scratch there, or use another --out).");
+  }
+}
+
+// The first place where two resolved configurations differ, as "path: A there, B
+// here" (the output settings aside); empty where none is found.
+std::string first_difference(const YAML::Node& there, const YAML::Node& here, const std::string& at) {
+  auto text = [](const YAML::Node& n) -> std::string {
+    if (!n.IsDefined() || n.IsNull()) return "(absent)";
+    if (n.IsScalar()) return n.Scalar();
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    return e.c_str();
+  };
+  const std::string here_path = at.empty() ? "" : at + ".";
+  if (there.IsMap() && here.IsMap()) {
+    std::vector<std::string> keys;
+    for (const auto& kv : there) keys.push_back(kv.first.as<std::string>());
+    for (const auto& kv : here) keys.push_back(kv.first.as<std::string>());
+    for (const auto& k : keys) {
+      if (at.empty() && k == "output") continue;
+      const std::string d = first_difference(there[k], here[k], here_path + k);
+      if (!d.empty()) return d;
+    }
+    return "";
+  }
+  if (there.IsSequence() && here.IsSequence() && there.size() == here.size()) {
+    for (size_t i = 0; i < there.size(); ++i) {
+      const std::string d = first_difference(there[i], here[i], here_path + std::to_string(i));
+      if (!d.empty()) return d;
+    }
+    return "";
+  }
+  if (text(there) == text(here)) return "";
+  return at + ": " + text(there) + " there, " + text(here) + " here";
+}
+
+// The checkpoint a resume continues from, checked against this scene (--check too). A
+// checkpoint that cannot be read is bad input of --resume (exit 2), with the way out.
 Checkpoint checkpoint_to_resume(const std::string& path, const std::string& fingerprint, const RunOptions& opt,
-                                size_t stage_count) {
-  Checkpoint cp = read_checkpoint(path);
-  if (cp.scene_fingerprint != fingerprint)
+                                size_t stage_count, const YAML::Node& resolved) {
+  Checkpoint cp;
+  try {
+    cp = read_checkpoint(path);
+  } catch (const RunError& e) {
+    throw InputError("--resume: " + std::string(e.what()) +
+                     "; allowed: the run's own intact checkpoint (--force runs the scene from scratch there, or use "
+                     "another --out).");
+  }
+  if (cp.scene_fingerprint != fingerprint) {
+    // What differs, from the configuration the folder's run wrote at its start.
+    std::string what;
+    try {
+      what = first_difference(YAML::LoadFile((fs::path(opt.out_dir) / "config.resolved.yaml").string()), resolved, "");
+    } catch (const YAML::Exception&) {
+    }
     throw InputError("--resume: " + path + " was written for another configuration than " + opt.config +
-                     " (with these --set values); resume with the same configuration.");
+                     (opt.sets.empty() ? "" : " with these --set values") +
+                     (what.empty() ? "" : " (" + what + ")") + "; resume with the same configuration.");
+  }
   if (cp.stage_index < 0 || static_cast<size_t>(cp.stage_index) >= stage_count)
     throw InputError("--resume: " + path + " is in stage " + std::to_string(cp.stage_index + 1) + " but " + opt.config +
                      " has " + std::to_string(stage_count) + " stages; resume with the same configuration.");
@@ -283,10 +346,24 @@ RunResult run_scene(const RunOptions& opt) {
   const std::string csv_path = (out / "timeseries.csv").string();
   const std::string ckpt_path = (out / "checkpoint.bin").string();
   const std::vector<std::string> columns = timeseries_columns(sim.wet(), statistics);
+  // Output settings may change at a resume (they change no physics); said, since the
+  // rows from its step on follow the new ones.
+  auto warn_of_changed_output = [&](long step) {
+    try {
+      const YAML::Node old = YAML::LoadFile((out / "config.resolved.yaml").string());
+      const std::string d = first_difference(old["output"], resolved["output"], "output");
+      if (!d.empty())
+        spdlog::warn("--resume: the output settings differ from the run's ({}): the rows, snapshots and checkpoints "
+                     "from step {} on follow the new ones",
+                     d, step);
+    } catch (const YAML::Exception&) {
+    }
+  };
   if (opt.check_only) {
     if (opt.resume) {
-      const Checkpoint cp = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size());
-      TimeseriesWriter::check_resumable(csv_path, columns, cp.rows_written);
+      const Checkpoint cp = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size(), resolved);
+      resumable_timeseries([&] { TimeseriesWriter::check_resumable(csv_path, columns, cp.rows_written); });
+      warn_of_changed_output(cp.step);
       spdlog::info("--resume: {} continues at step {} (stage {}, {} rows of {})", ckpt_path, cp.step,
                    stage_names[static_cast<size_t>(cp.stage_index)], cp.rows_written, csv_path);
     }
@@ -297,6 +374,14 @@ RunResult run_scene(const RunOptions& opt) {
     return {RunEnd::finished, 0, 0};
   }
 
+  // A resume's checkpoint and timeseries checked before anything in the folder is
+  // written (config.resolved.yaml is the run's until then: what differs is read from it).
+  std::optional<Checkpoint> resume_from;
+  if (opt.resume) {
+    resume_from = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size(), resolved);
+    resumable_timeseries([&] { TimeseriesWriter::check_resumable(csv_path, columns, resume_from->rows_written); });
+    warn_of_changed_output(resume_from->step);
+  }
   if (opt.force && inspect_run_folder(opt.out_dir) != RunFolderState::no_run) {
     clear_run_outputs(opt.out_dir);
     spdlog::info("--force: the outputs of the run in {} were deleted", opt.out_dir);
@@ -342,7 +427,7 @@ RunResult run_scene(const RunOptions& opt) {
   auto elapsed_cpu_s = [&] { return prior_cpu_s + process_cpu_seconds(); };
   std::unique_ptr<TimeseriesWriter> csv;
   if (opt.resume) {
-    const Checkpoint cp = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size());
+    const Checkpoint& cp = *resume_from;
     restore_checkpoint(sim, cp, ckpt_path);
     stage_index = cp.stage_index;
     stage_start_step = cp.stage_start_step;
@@ -363,7 +448,8 @@ RunResult run_scene(const RunOptions& opt) {
     } catch (const nlohmann::json::exception&) {
       throw RunError("checkpoint " + ckpt_path + " is corrupt: its record of the stages done is not JSON");
     }
-    csv = std::make_unique<TimeseriesWriter>(TimeseriesWriter::resume(csv_path, columns, cp.rows_written));
+    resumable_timeseries(
+        [&] { csv = std::make_unique<TimeseriesWriter>(TimeseriesWriter::resume(csv_path, columns, cp.rows_written)); });
     begun = true;
     spdlog::info("resumed from {} at step {} (stage {}, {} rows)", ckpt_path, sim.step_count(),
                  stage_names[static_cast<size_t>(stage_index)], cp.rows_written);
