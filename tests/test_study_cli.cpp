@@ -144,6 +144,25 @@ TEST(StudyCli, RunsSkipsResumesRefusesChangedAndForces) {
   fs::remove_all(out);
 }
 
+// A value in two spellings is one scene run twice, and a folder holding another study's
+// cases loses them from its tables: both said (the session-19 audit).
+TEST(StudyCli, OneSceneTwiceAndAnotherStudysCasesAreSaid) {
+  const fs::path out = tmp / "two_studies";
+  fs::remove_all(out);
+  const std::string first = study_file("first.yaml", "vary: {grid: {stages.2.strain_rate: [1000, 2000]}}\n");
+  auto r = run_pendular("study " + first + " --out " + out.string() + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("are one scene"), std::string::npos) << r.err;
+  const std::string second = study_file("second.yaml", "vary: {grid: {stages.2.strain_rate: [1000, 1e3]}}\n");
+  r = run_pendular("study " + second + " --out " + out.string() + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("cases strain_rate=1000 and strain_rate=1e3 are one scene"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("holds 1 case that " + second + " does not have (strain_rate=2000)"), std::string::npos) << r.err;
+  EXPECT_EQ(table(out / "study.csv").size(), 2u);
+  EXPECT_TRUE(fs::exists(out / "cases" / "strain_rate=2000" / "summary.json"));  // kept
+  fs::remove_all(out);
+}
+
 TEST(StudyCli, AFailingCaseIsReportedAndTheOthersRun) {
   const fs::path out = tmp / "failing";
   fs::remove_all(out);

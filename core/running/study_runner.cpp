@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <set>
 #include <chrono>
 #include <csignal>
 #include <cmath>
@@ -160,6 +161,9 @@ struct Layout {
 std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& config_dir, const std::string& program,
                              int threads) {
   std::vector<Plan> plans(st.cases.size());
+  // Cases whose resolved configurations are one (a value spelled two ways: "20 kPa"
+  // and 20000): said, since they run the same scene twice.
+  std::map<std::string, std::string> case_of_config;
   fs::create_directories(config_dir);
   const fs::path scratch = config_dir / ".check";
   fs::create_directories(scratch);
@@ -189,6 +193,11 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
     }
     const std::string resolved = read_text(out);
     p.cost = expected_cost(resolved);
+    const auto [same, fresh] = case_of_config.emplace(normalised_yaml(resolved), c.name);
+    if (!fresh)
+      spdlog::warn("study: cases {} and {} are one scene (their resolved configurations are identical: a value given "
+                   "in two spellings?); both run",
+                   same->second, c.name);
     const fs::path dir = L.cases / c.name;
     const fs::path old = dir / "config.resolved.yaml";
     if (!fs::exists(old)) continue;  // never started (or nothing kept): a fresh run
@@ -407,6 +416,23 @@ int run_study(const StudyOptions& o) {
       fs::create_directories(L.logs);
       study_lock = std::make_unique<RunFolderLock>(L.out.string());
       plans = plan_cases(st, L, L.configs, o.program, threads);
+      // Cases in the folder that this study does not have (another study file's, or
+      // values since taken out): kept, but left out of study.csv, which is this study's.
+      std::set<std::string> names;
+      for (const auto& c : st.cases) names.insert(c.name);
+      std::vector<std::string> others;
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(L.cases, ec))
+        if (e.is_directory() && !names.count(e.path().filename().string())) others.push_back(e.path().filename().string());
+      std::sort(others.begin(), others.end());
+      if (!others.empty()) {
+        std::string list;
+        for (size_t k = 0; k < others.size() && k < 5; ++k) list += (k ? ", " : "") + others[k];
+        if (others.size() > 5) list += ", ...";
+        spdlog::warn("study: {} holds {} case{} that {} does not have ({}): kept in {}, left out of study.csv, "
+                     "study.json and report.md, which this study rewrites",
+                     L.out.string(), others.size(), others.size() == 1 ? "" : "s", o.study, list, L.cases.string());
+      }
     }
   } catch (...) {
     if (!check_dir.empty()) fs::remove_all(check_dir);
