@@ -2,6 +2,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <numbers>
@@ -168,10 +171,30 @@ Command add_bridge_command(CLI::App& app) {
     }
     nlohmann::json points = nlohmann::json::array();
     bool shapeless = false;  // a bridge the model gave no shape (point_json writes it as null)
-    for (double g : gaps) {
+    // A model that integrates the meniscus (young-laplace: ~2 ms a point) takes minutes
+    // over a long curve: the time it will take said on stderr once the first points
+    // show it (more than 10 s), and the progress every 10 s after.
+    const auto start = std::chrono::steady_clock::now();
+    auto last_said = start;
+    bool estimated = false;
+    for (size_t k = 0; k < gaps.size(); ++k) {
+      const double g = gaps[k];
       const BridgeState st = model->evaluate(pair, g);
       shapeless = shapeless || (st.exists && !st.has_geometry);
       points.push_back(point_json(st, g));
+      const auto now = std::chrono::steady_clock::now();
+      const double spent = std::chrono::duration<double>(now - start).count();
+      const double left = spent / static_cast<double>(k + 1) * static_cast<double>(gaps.size() - k - 1);
+      if (!estimated && (spent > 0.5 || k + 1 == 64)) {
+        estimated = true;
+        if (left > 10.0)
+          spdlog::info("bridge: {} points of {} at {:.3g} ms each: about {:.0f} s", gaps.size(), a->model,
+                       1e3 * spent / static_cast<double>(k + 1), spent + left);
+      }
+      if (estimated && left > 10.0 && std::chrono::duration<double>(now - last_said).count() > 10.0) {
+        spdlog::info("bridge: {} of {} points, about {:.0f} s left", k + 1, gaps.size(), left);
+        last_said = now;
+      }
     }
     out["points"] = points;
     if (shapeless)

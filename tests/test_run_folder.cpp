@@ -199,6 +199,25 @@ TEST(RunFolder, SigtermAndSigintCheckpointAndPrintTheResumeCommand) {
     // The printed command resumes (checked, not run to the end: --check).
     EXPECT_EQ(std::system((command + " --check >/dev/null 2>&1").c_str()), 0) << command;
   }
+  // A second signal before the first is handled (`timeout -s INT` signals the child and
+  // its group): stopped at once by the signal, with a line that says so.
+  {
+    const fs::path out = dir / "signal_twice";
+    const fs::path err = dir / "signal_twice.err";
+    const pid_t pid = spawn({"run", cfg, "--out", out.string()}, err);
+    ASSERT_TRUE(wait_for_rows(out / "timeseries.csv", 3, 60.0));
+    ::kill(pid, SIGINT);
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    const std::string text = slurp(err);
+    if (WIFSIGNALED(status)) {
+      EXPECT_EQ(WTERMSIG(status), SIGINT);
+      EXPECT_NE(text.find("a second stop signal: stopped at once"), std::string::npos) << text;
+    } else {  // the first one handled before the second came: the ordinary stop
+      EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << text;
+    }
+  }
   // Started as /proc/self/exe (a study's case): the command names the program itself.
   const fs::path out = dir / "signal_as_study_case";
   const fs::path err = dir / "signal_as_study_case.err";

@@ -599,9 +599,15 @@ RunResult run_scene(const RunOptions& opt) {
       // at its target strain, in timeseries.csv and in the curve of summary.json.
       if (stage_index + 1 == static_cast<int>(stages.size()) && sim.step_count() > stage_start_step &&
           !schedule.due(sim.step_count(), stage_start_step, stage.is_shearing())) {
+        // One evaluation of the state for the whole row, its stresses included (the
+        // step's own evaluation took the half-step velocities' damping), the summary's
+        // end of the stage, and the snapshot that follows (which makes the same one);
+        // it leaves the trajectory as it is.
         sim.request_interactions();
-        sim.evaluate_forces();  // leaves the trajectory as it is
-        write_row(stage, sname);
+        sim.with_evaluated_forces([&] {
+          ctx.now = measure_state(sim);
+          write_row(stage, sname);
+        });
       }
       // ctx.now: the state after the stage's last step (restored with a checkpoint).
       stage_ends.push_back(stage_end_record(sname, sim, ctx.now, stage.axial_strain(ctx)));

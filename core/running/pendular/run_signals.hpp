@@ -3,8 +3,8 @@
 // the runner finishes its step, writes a checkpoint and returns (see RunEnd).
 namespace pendular {
 
-// Installs the handlers (once per process). A second signal of the same kind ends
-// the process at once (the handler is reset after the first).
+// Installs the handlers (once per process). A second stop signal (either kind) ends
+// the process at once by that signal, after a line on stderr that says so.
 void install_stop_signal_handlers();
 // The signal received (SIGTERM, SIGINT), 0 if none.
 int stop_signal();
