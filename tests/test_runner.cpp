@@ -154,23 +154,6 @@ TEST(Runner, WetSampleThroughAllStagesWritesTheContract) {
   EXPECT_NEAR(std::stod(rows.back()[q]), s["stages"][2]["q"].get<double>(), 1e-6 * std::abs(s["stages"][2]["q"].get<double>()));
   EXPECT_LT(std::stol(rows[rows.size() - 2][step]), end_step);
   EXPECT_NEAR(s["peak_window"]["axial_strain_to"].get<double>(), std::stod(rows.back()[ea]), 1e-9);
-  // ... of one evaluation with the stage's end snapshot: its boundary stress is the row's.
-  {
-    std::ifstream in(dir / "wet" / "snapshots" /
-                     ("triaxial-compression_" + std::string(10 - std::to_string(end_step).size(), '0') +
-                      std::to_string(end_step) + "_interactions.csv"));
-    ASSERT_TRUE(in) << "the end snapshot of shearing";
-    std::string line;
-    while (std::getline(in, line) && line.rfind("# boundary_stress = ", 0) != 0) {
-    }
-    std::istringstream b(line.substr(20));
-    double sxx = 0, syy = 0, szz = 0;
-    ASSERT_TRUE(b >> sxx >> syy >> szz) << line;
-    const int cx = column(h, "sigma_xx [Pa]"), cy = column(h, "sigma_yy [Pa]"), cz = column(h, "sigma_zz [Pa]");
-    EXPECT_NEAR(std::stod(rows.back()[cx]), sxx, 1e-9 * std::abs(sxx));
-    EXPECT_NEAR(std::stod(rows.back()[cy]), syy, 1e-9 * std::abs(syy));
-    EXPECT_NEAR(std::stod(rows.back()[cz]), szz, 1e-9 * std::abs(szz));
-  }
   // Every stage after the first starts with its own row.
   for (size_t k = 2; k < rows.size(); ++k)
     if (rows[k][st] == "isotropic-compression" && rows[k - 1][st] == "radius-expansion") {

@@ -599,15 +599,15 @@ RunResult run_scene(const RunOptions& opt) {
       // at its target strain, in timeseries.csv and in the curve of summary.json.
       if (stage_index + 1 == static_cast<int>(stages.size()) && sim.step_count() > stage_start_step &&
           !schedule.due(sim.step_count(), stage_start_step, stage.is_shearing())) {
-        // One evaluation of the state for the whole row, its stresses included (the
-        // step's own evaluation took the half-step velocities' damping), the summary's
-        // end of the stage, and the snapshot that follows (which makes the same one);
-        // it leaves the trajectory as it is.
+        // The interactions evaluated for the row's statistics (it leaves the trajectory
+        // as it is); its measures are the step's own, as every row's (measure_state after
+        // a diagnostic evaluation would mix the step's particle sums with its forces, and
+        // a resumed run's with the restored ones). The stage's end snapshot evaluates the
+        // state again: its boundary stress differs from the row's by the damping's share
+        // at the end-of-step velocities (~1e-4 while the walls move).
         sim.request_interactions();
-        sim.with_evaluated_forces([&] {
-          ctx.now = measure_state(sim);
-          write_row(stage, sname);
-        });
+        sim.evaluate_forces();
+        write_row(stage, sname);
       }
       // ctx.now: the state after the stage's last step (restored with a checkpoint).
       stage_ends.push_back(stage_end_record(sname, sim, ctx.now, stage.axial_strain(ctx)));
