@@ -32,6 +32,13 @@ TEST(Units, RefusesWhatIsNotAQuantityOfThatDimension) {
   EXPECT_FALSE(parse_quantity("", "Pa").value);
   EXPECT_FALSE(parse_quantity("nan", "Pa").value);
   EXPECT_FALSE(parse_quantity("3 m", "1").value);
+  // C's hexadecimal forms are no physical value (0x10 Pa was read as 16 Pa).
+  for (const char* hex : {"0x10", "0x1p4 kPa", "-0X10", "+0x1"}) {
+    const auto h = parse_quantity(hex, "Pa");
+    EXPECT_FALSE(h.value) << hex;
+    EXPECT_NE(h.error.find("hexadecimal"), std::string::npos) << hex;
+  }
+  EXPECT_DOUBLE_EQ(*parse_quantity("020", "Pa").value, 20.0);  // decimal, not octal
 }
 
 // 1e308 MPa is a finite text whose value in Pa overflows: it must be refused, not

@@ -49,6 +49,11 @@ UnitParse parse_quantity(const std::string& raw, const std::string& unit) {
   const std::string text = trim(raw);
   if (text.empty()) return {std::nullopt, "it is empty"};
   const char* begin = text.c_str();
+  // strtod reads C's hexadecimal forms (0x10, 0x1p4): no physical value is written so,
+  // and 0x10 Pa read as 16 Pa would be a typo passed on.
+  const size_t digits = text.find_first_not_of("+-");
+  if (digits != std::string::npos && (text.compare(digits, 2, "0x") == 0 || text.compare(digits, 2, "0X") == 0))
+    return {std::nullopt, "it is a hexadecimal number (write it in decimal)"};
   char* end = nullptr;
   const double number = std::strtod(begin, &end);
   if (end == begin) return {std::nullopt, "it is not a number"};
