@@ -1,4 +1,6 @@
 // `pendular study STUDY.yaml --out DIR [--jobs N] [--threads T] [--list] [--check] [--force] [--mpi]`
+#include <csignal>
+
 #include "commands.hpp"
 #include "out_folder.hpp"
 #include "pendular/error.hpp"
@@ -25,6 +27,11 @@ Command add_study_command(CLI::App& app) {
         throw InputError(opt->get_name() + " " + std::to_string(value) +
                          " is refused; allowed: 1 or more (left out: the default split).");
     if (!o->out_dir.empty()) refuse_unusable_out(o->out_dir);
+    // SIGINT stops a study as it stops a run, also where the study was started with it
+    // ignored (a background job of a non-interactive shell): the cases, signalled by
+    // the study's end (their parent-death signal) or with it, checkpoint and are
+    // pending; the next study resumes them.
+    if (!o->list && !o->check) std::signal(SIGINT, SIG_DFL);
     return run_study(*o);
   };
 }

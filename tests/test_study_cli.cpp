@@ -163,6 +163,20 @@ TEST(StudyCli, OneSceneTwiceAndAnotherStudysCasesAreSaid) {
   fs::remove_all(out);
 }
 
+// A study started with SIGINT ignored (a background job of a non-interactive shell)
+// stops on SIGINT as `run` does; it ran to its end before (the session-19 audit).
+TEST(StudyCli, SigintStopsAStudyStartedWithItIgnored) {
+  const fs::path out = tmp / "sigint_ignored";
+  fs::remove_all(out);
+  const std::string study = (data / "tiny-study.yaml").string();
+  const std::string script = "(trap '' INT; exec " + std::string(PENDULAR_BIN) + " study " + study + " --out " +
+                             out.string() + " --jobs 1 2>/dev/null) & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; "
+                             "echo $? > " + (tmp / "sigint_ignored.rc").string();
+  ASSERT_EQ(std::system(script.c_str()), 0);  // (std::system runs it with sh -c)
+  EXPECT_EQ(slurp(tmp / "sigint_ignored.rc"), "130\n");
+  fs::remove_all(out);
+}
+
 TEST(StudyCli, AFailingCaseIsReportedAndTheOthersRun) {
   const fs::path out = tmp / "failing";
   fs::remove_all(out);
