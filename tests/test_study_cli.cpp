@@ -174,7 +174,10 @@ TEST(StudyCli, SigintStopsAStudyStartedWithItIgnored) {
                              "echo $? > " + (tmp / "sigint_ignored.rc").string();
   ASSERT_EQ(std::system(script.c_str()), 0);  // (std::system runs it with sh -c)
   EXPECT_EQ(slurp(tmp / "sigint_ignored.rc"), "130\n");
-  fs::remove_all(out);
+  // (its case, signalled by the study's end, may still be writing its checkpoint)
+  ::usleep(300000);
+  std::error_code ec;
+  fs::remove_all(out, ec);
 }
 
 TEST(StudyCli, AFailingCaseIsReportedAndTheOthersRun) {
