@@ -156,3 +156,18 @@ TEST(Cli, TheRunSaysHowIdleThreadsWaitAndRefusesAnUnknownPolicy) {
             std::string::npos)
       << bad.err;
 }
+
+// A key left empty in a scene over a base removes the base's value (YAML null): said
+// with the child's file and line, since the "required and missing" that may follow
+// names the line where the base set the section (the session-19 audit).
+TEST(Cli, AKeyLeftEmptyOverABaseIsSaidToRemoveItsValue) {
+  const auto dir = test_support::fresh_temp_dir("pendular_cli_empty_key");
+  const std::string file = test_support::write_file_in(
+      dir, "child.yaml", "base: " + std::string(PENDULAR_SOURCE_DIR) + "/configs/quickstart.yaml\ncapillary:\n  suction:\n");
+  const auto r = run_pendular("run " + file + " --check --out " + (dir / "never").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("child.yaml:3: capillary.suction is null (~ or empty): the value its base gave is removed"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("capillary.suction is required and missing"), std::string::npos) << r.err;
+}

@@ -82,7 +82,12 @@ void merge_into(YAML::Node base, const YAML::Node& over, const std::string& wher
     const YAML::Node value = kv.second;
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     if (value.IsNull()) {
-      base.remove(key);  // `capillary: ~` removes what the base set
+      // `capillary: ~` removes what the base set; so does a key left empty. Said, since
+      // a required key removed so is reported missing later where the base set it.
+      if (base[key])
+        spdlog::info("{}:{}: {} is null (~ or empty): the value its base gave is removed", where,
+                     kv.first.Mark().line + 1, path);
+      base.remove(key);
       continue;
     }
     YAML::Node old = base[key];
