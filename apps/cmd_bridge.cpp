@@ -1,10 +1,10 @@
 // `pendular bridge`: one bridge model, one particle pair, JSON out (DESIGN.md).
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <numbers>
@@ -25,8 +25,7 @@ struct BridgeArgs {
   std::string model;
   std::string r1, r2, suction, tension, theta;
   std::vector<std::string> gaps;
-  std::string curve_text;  // --curve N (read as the scene file's integers: 1e3 is 1000)
-  int curve = 0;
+  std::string curve;  // --curve N, read as the scene file's integers are (1e3 is 1000)
   bool json = false;
   std::vector<std::string> sets;
   std::string config;
@@ -84,7 +83,7 @@ Command add_bridge_command(CLI::App& app) {
   cmd->add_option("--config", a->config,
                   "scene YAML: its plugins:, bridge: and capillary: sections supply what the flags do not");
   cmd->add_option("--gap", a->gaps, "gap D [m] (repeatable; D < 0 is evaluated at D = 0)");
-  cmd->add_option("--curve", a->curve_text, "add N gaps evenly spaced from 0 to 1.05 x the rupture distance");
+  cmd->add_option("--curve", a->curve, "add N gaps evenly spaced from 0 to 1.05 x the rupture distance");
   cmd->add_flag("--json", a->json, "print JSON");
   cmd->add_option("--set", a->sets, "model parameter key=value (repeatable), e.g. solver=paper");
   return [a]() {
@@ -121,10 +120,10 @@ Command add_bridge_command(CLI::App& app) {
       c.contact_angle = flag_value("--theta", a->theta.empty() ? "0" : a->theta, capillary_spec("contact_angle")) *
                         std::numbers::pi / 180.0;
     const double theta_deg = c.contact_angle * 180.0 / std::numbers::pi;
-    if (!a->curve_text.empty()) {
+    int curve = 0;
+    if (!a->curve.empty()) {
       ParameterSpec spec = ParameterSpec::integer("--curve").at_least(0).at_most(kMaxCurvePoints);
-      a->curve = static_cast<int>(
-          std::get<long long>(parse_parameter_value(spec, a->curve_text, InputLocation{"", 0, "--curve"})));
+      curve = static_cast<int>(std::get<long long>(parse_parameter_value(spec, a->curve, InputLocation{"", 0, "--curve"})));
     }
     std::vector<double> gaps;
     for (const auto& g : a->gaps) gaps.push_back(flag_value("--gap", g, gap_spec()));
@@ -168,9 +167,9 @@ Command add_bridge_command(CLI::App& app) {
     }
     out["rupture_distance"] = pair.rupture_distance;
     if (!report.empty()) out["preparation"] = report;
-    if (a->curve > 0) {
-      for (int i = 0; i < a->curve; ++i)
-        gaps.push_back(a->curve == 1 ? 0.0 : 1.05 * pair.rupture_distance * i / (a->curve - 1));
+    if (curve > 0) {
+      for (int i = 0; i < curve; ++i)
+        gaps.push_back(curve == 1 ? 0.0 : 1.05 * pair.rupture_distance * i / (curve - 1));
     }
     nlohmann::json points = nlohmann::json::array();
     bool shapeless = false;  // a bridge the model gave no shape (point_json writes it as null)

@@ -26,11 +26,11 @@ ProgressReporter::ProgressReporter(ProgressOptions options) : options_(options) 
   terminal_ = options_.terminal < 0 ? ::isatty(STDERR_FILENO) == 1 : options_.terminal > 0;
   // A log line on the terminal clears the bar first (the next update draws it again
   // below the line), so that lines and bar do not run into each other.
-  if (terminal_ && options_.clear_for_log_lines) set_console_line_hook([this] { suspend(); });
+  if (terminal_) set_console_line_hook([this] { suspend(); });
 }
 
 ProgressReporter::~ProgressReporter() {
-  if (terminal_ && options_.clear_for_log_lines) set_console_line_hook({});
+  if (terminal_) set_console_line_hook({});
   finish();
 }
 

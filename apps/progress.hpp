@@ -24,7 +24,6 @@ struct ProgressOptions {
   double redraw_interval_s = 0.1;  // the bar
   double log_interval_s = 10.0;    // plain lines
   std::FILE* stream = stderr;      // where the bar is drawn
-  bool clear_for_log_lines = true; // the terminal's log lines clear the bar first (set_console_line_hook)
 };
 
 class ProgressReporter {
