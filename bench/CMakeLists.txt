@@ -21,6 +21,10 @@ if(PENDULAR_BUILD_TESTS)
   add_test(NAME bench.core_to_core COMMAND bench_core_to_core 2000 1)
   set_tests_properties(bench.core_to_core PROPERTIES PASS_REGULAR_EXPRESSION "core_to_core_round_trip_ns=[0-9]+[.][0-9]"
                        SKIP_RETURN_CODE 77)
+  add_test(NAME bench.core_to_core_lines COMMAND bench_core_to_core --lines 2000 1)
+  set_tests_properties(bench.core_to_core_lines PROPERTIES PASS_REGULAR_EXPRESSION
+                       "lines=480 ns_per_line: remote_read=[0-9]+[.][0-9]+ .* owner_reread_alone=[0-9]+[.][0-9]+"
+                       SKIP_RETURN_CODE 77)
   add_test(NAME bench.core_to_core_bad_count COMMAND bench_core_to_core 2000x 1)
   set_tests_properties(bench.core_to_core_bad_count PROPERTIES PASS_REGULAR_EXPRESSION
                        "ROUND_TRIPS = '2000x' is not a count; allowed: an integer from 2 to 100000000")

@@ -8,8 +8,14 @@
 // neighbouring physical cores (40-60 ns round trip here), now far apart (320-380 ns). The
 // two-thread speed-up follows: bench/vs-liggghts.sh prints this figure beside it.
 //
-//   bench_core_to_core [ROUND_TRIPS] [RUNS] [CPU_A] [CPU_B]   (defaults 50000 5, and
-//   the first two CPUs this process may run on)
+//   bench_core_to_core [--lines] [ROUND_TRIPS] [RUNS] [CPU_A] [CPU_B]   (defaults 50000
+//   5, and the first two CPUs this process may run on)
+// --lines also times, per line, what becomes of 480 lines (dense10k's ghost state at two
+// threads) that one core wrote and the other read: the reads, with the lines asked for
+// one at a time over the reader's own work or not; the writer's next writes, with the
+// lines taken exclusive (prefetchw) one at a time before or not; and the writer's own
+// next read of them (a line the other core read has left the writer's cache: on
+// distant cores that read is a remote miss), against the same without the other's read.
 // It also times the exchange an explicit ghost copy would make (one core writes 64 KiB
 // the other read before, the other copies them: exchange_64KiB_us=Y, the line before
 // the last). Last line: core_to_core_round_trip_ns=X. Exit status 2 on a bad argument, 77 where the
@@ -152,9 +158,113 @@ double median_of(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
+// --lines: what happens to cache lines one core wrote and the other read (session 20).
+// cpu_a writes `lines` lines in a shuffled order (a pair loop's scattered ghosts), hands
+// over; cpu_b reads them (or not), hands back; cpu_a reads them again. Per line, the
+// medians over `cycles` of: cpu_a's writes, cpu_b's reads, cpu_a's read after.
+// b_prefetch: cpu_b first asks for the lines spread over ~8 us of its own work, one at a
+// time; a_prefetchw: cpu_a takes them exclusive so before its writes.
+struct LineTimes {
+  double write_ns, read_ns, reread_ns;
+};
+
+inline void prefetch_read(const void* p) { __builtin_prefetch(p, 0, 3); }
+inline void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
+inline void prefetch_write(const void* p) {
+#if defined(__x86_64__)
+  asm volatile("prefetchw %0" : : "m"(*static_cast<const char*>(p)));  // (__builtin_prefetch(p, 1) is prefetcht0 here)
+#else
+  __builtin_prefetch(p, 1, 3);
+#endif
+}
+
+// About `us` microseconds of work that touches no memory, asking for line k of `at`
+// (stride 8 doubles, `order`) every few steps when `ask` is set.
+double local_work(double us, const double* at, const std::vector<int>& order, int ask) {
+  const int steps = static_cast<int>(us * 250.0);  // ~4 ns per dependent step
+  const int every = std::max(1, steps / std::max<int>(1, static_cast<int>(order.size())));
+  double acc = 1.0;
+  size_t k = 0;
+  for (int s = 0; s < steps; ++s) {
+    acc = acc * 1.0000001 + 1e-9;
+    if (ask && s % every == 0 && k < order.size()) {
+      const double* line = at + 8 * static_cast<size_t>(order[k++]);
+      if (ask == 1)
+        prefetch_read(line);
+      else
+        prefetch_write(line);
+    }
+  }
+  return acc;
+}
+
+LineTimes line_times(int lines, int cycles, bool b_reads, bool b_prefetch, bool a_prefetchw, int cpu_a, int cpu_b) {
+  std::vector<double> storage(static_cast<size_t>(lines) * 8 + 8, 0.0);
+  double* d = storage.data() + (8 - (reinterpret_cast<std::uintptr_t>(storage.data()) / sizeof(double)) % 8) % 8;
+  std::vector<int> order(static_cast<size_t>(lines));
+  for (int l = 0; l < lines; ++l) order[static_cast<size_t>(l)] = l;
+  std::uint64_t seed = 12345;
+  for (size_t l = order.size() - 1; l > 0; --l) {  // a fixed shuffle
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    std::swap(order[l], order[(seed >> 33) % (l + 1)]);
+  }
+  alignas(64) std::atomic<int> word{0};
+  std::vector<double> wr, rd, rr;
+  double sink = 0.0;
+  using clock = std::chrono::steady_clock;
+  auto ns_per_line = [&](clock::time_point a, clock::time_point b) {
+    return std::chrono::duration<double, std::nano>(b - a).count() / lines;
+  };
+  std::thread partner([&] {
+    pin_to(cpu_b);
+    for (int k = 0; k < cycles; ++k) {
+      while (word.load(std::memory_order_acquire) != 2 * k + 1) pause();
+      if (b_reads) {
+        if (b_prefetch) sink += local_work(8.0, d, order, 1);
+        const auto t0 = clock::now();
+        double s = 0.0;
+        for (const int l : order) s += d[8 * static_cast<size_t>(l)];
+        const auto t1 = clock::now();
+        sink += s;
+        rd.push_back(ns_per_line(t0, t1));
+      }
+      word.store(2 * k + 2, std::memory_order_release);
+    }
+  });
+  pin_to(cpu_a);
+  for (int k = 0; k < cycles; ++k) {
+    if (a_prefetchw) sink += local_work(8.0, d, order, 2);
+    auto t0 = clock::now();
+    for (const int l : order) d[8 * static_cast<size_t>(l)] += 1.0;
+    auto t1 = clock::now();
+    wr.push_back(ns_per_line(t0, t1));
+    word.store(2 * k + 1, std::memory_order_release);
+    while (word.load(std::memory_order_acquire) != 2 * k + 2) pause();
+    t0 = clock::now();
+    double s = 0.0;
+    for (const int l : order) s += d[8 * static_cast<size_t>(l)];
+    t1 = clock::now();
+    sink += s;
+    rr.push_back(ns_per_line(t0, t1));
+  }
+  partner.join();
+  if (sink == -1.0) std::printf("%g\n", sink);  // (keeps the loops)
+  return {median_of(wr), rd.empty() ? 0.0 : median_of(rd), median_of(rr)};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  bool lines_probe = false;
+  if (argc > 1 && std::strcmp(argv[1], "--lines") == 0) {
+    lines_probe = true;
+    --argc;
+    ++argv;
+  }
   const int trips = argc > 1 ? parse_count(argv[1], "ROUND_TRIPS", 2) : 50000;
   const int runs = argc > 2 ? parse_count(argv[2], "RUNS", 1) : 5;
   const std::vector<int> cpus = allowed_cpus();
@@ -186,6 +296,22 @@ int main(int argc, char** argv) {
   // The explicit exchange's figure: 64 KiB, about what the engine's two threads would
   // copy each step for dense10k's ~900 ghosts (9 doubles each).
   std::printf("exchange_64KiB_us=%.2f\n", median_of(us));
+  if (lines_probe) {
+    // 480 lines: the state of dense10k's 428 ghosts at two threads (9 arrays).
+    // (cycles: 1000, or fewer for a short probe: ROUND_TRIPS / 20, at least 10)
+    constexpr int kLines = 480;
+    const int kCycles = std::clamp(trips / 20, 10, 1000);
+    const LineTimes plain = line_times(kLines, kCycles, true, false, false, cpu_a, cpu_b);
+    const LineTimes spread_read = line_times(kLines, kCycles, true, true, false, cpu_a, cpu_b);
+    const LineTimes spread_write = line_times(kLines, kCycles, true, false, true, cpu_a, cpu_b);
+    const LineTimes alone = line_times(kLines, kCycles, false, false, false, cpu_a, cpu_b);
+    std::printf(
+        "lines=%d ns_per_line: remote_read=%.2f remote_read_spread_prefetch=%.2f write_after_remote_read=%.2f "
+        "write_after_remote_read_spread_prefetchw=%.2f owner_reread_after_remote_read=%.2f write_alone=%.2f "
+        "owner_reread_alone=%.2f\n",
+        kLines, plain.read_ns, spread_read.read_ns, plain.write_ns, spread_write.write_ns, plain.reread_ns, alone.write_ns,
+        alone.reread_ns);
+  }
   std::printf("core_to_core_round_trip_ns=%.1f\n", median_of(ns));
   return 0;
 }
