@@ -18,7 +18,7 @@
 // distant cores that read is a remote miss), against the same without the other's read.
 // It also times the exchange an explicit ghost copy would make (one core writes 64 KiB
 // the other read before, the other copies them: exchange_64KiB_us=Y, the line before
-// the last). Last line: core_to_core_round_trip_ns=X. Exit status 2 on a bad argument, 77 where the
+// the last, or before --lines' own line). Last line: core_to_core_round_trip_ns=X. Exit status 2 on a bad argument, 77 where the
 // process may run on fewer than two CPUs.
 #include <algorithm>
 #include <atomic>
