@@ -79,6 +79,18 @@ int parse_count(const char* text, const char* what, int least) {
   return static_cast<int>(v);
 }
 
+// A spinning wait's pause (x86), nothing elsewhere.
+inline void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
+
+// The first double of `v` at a cache line's start (v holds 8 spare doubles).
+double* line_start(std::vector<double>& v) {
+  return v.data() + (8 - (reinterpret_cast<std::uintptr_t>(v.data()) / sizeof(double)) % 8) % 8;
+}
+
 // One run: the mean round trip in ns of `trips` round trips between cpu_a and cpu_b.
 double round_trip_ns(int trips, int cpu_a, int cpu_b) {
   alignas(64) std::atomic<int> word{0};
@@ -86,11 +98,7 @@ double round_trip_ns(int trips, int cpu_a, int cpu_b) {
   std::thread partner([&] {
     pinned_b = pin_to(cpu_b);
     for (int k = 0; k < trips; ++k) {
-      while (word.load(std::memory_order_acquire) != 2 * k + 1) {
-#if defined(__x86_64__) || defined(__i386__)
-        _mm_pause();
-#endif
-      }
+      while (word.load(std::memory_order_acquire) != 2 * k + 1) pause();
       word.store(2 * k + 2, std::memory_order_release);
     }
   });
@@ -102,11 +110,7 @@ double round_trip_ns(int trips, int cpu_a, int cpu_b) {
   const auto start = std::chrono::steady_clock::now();
   for (int k = 1; k < trips; ++k) {
     word.store(2 * k + 1, std::memory_order_release);
-    while (word.load(std::memory_order_acquire) != 2 * k + 2) {
-#if defined(__x86_64__) || defined(__i386__)
-      _mm_pause();
-#endif
-    }
+    while (word.load(std::memory_order_acquire) != 2 * k + 2) pause();
   }
   const auto stop = std::chrono::steady_clock::now();
   partner.join();
@@ -123,9 +127,8 @@ double round_trip_ns(int trips, int cpu_a, int cpu_b) {
 double exchange_us(size_t bytes, int cycles, int cpu_a, int cpu_b) {
   const size_t n = bytes / sizeof(double);
   std::vector<double> shared(n + 8), copy(n + 8);
-  // Both at a cache line's start.
-  double* src = shared.data() + (8 - (reinterpret_cast<std::uintptr_t>(shared.data()) / sizeof(double)) % 8) % 8;
-  double* dst = copy.data() + (8 - (reinterpret_cast<std::uintptr_t>(copy.data()) / sizeof(double)) % 8) % 8;
+  double* src = line_start(shared);
+  double* dst = line_start(copy);
   alignas(64) std::atomic<int> word{0};
   double sink = 0.0;
   std::thread partner([&] {
@@ -169,11 +172,6 @@ struct LineTimes {
 };
 
 inline void prefetch_read(const void* p) { __builtin_prefetch(p, 0, 3); }
-inline void pause() {
-#if defined(__x86_64__) || defined(__i386__)
-  _mm_pause();
-#endif
-}
 inline void prefetch_write(const void* p) {
 #if defined(__x86_64__)
   asm volatile("prefetchw %0" : : "m"(*static_cast<const char*>(p)));  // (__builtin_prefetch(p, 1) is prefetcht0 here)
@@ -204,7 +202,7 @@ double local_work(double us, const double* at, const std::vector<int>& order, in
 
 LineTimes line_times(int lines, int cycles, bool b_reads, bool b_prefetch, bool a_prefetchw, int cpu_a, int cpu_b) {
   std::vector<double> storage(static_cast<size_t>(lines) * 8 + 8, 0.0);
-  double* d = storage.data() + (8 - (reinterpret_cast<std::uintptr_t>(storage.data()) / sizeof(double)) % 8) % 8;
+  double* d = line_start(storage);
   std::vector<int> order(static_cast<size_t>(lines));
   for (int l = 0; l < lines; ++l) order[static_cast<size_t>(l)] = l;
   std::uint64_t seed = 12345;
@@ -300,11 +298,11 @@ int main(int argc, char** argv) {
     // 480 lines: the state of dense10k's 428 ghosts at two threads (9 arrays).
     // (cycles: 1000, or fewer for a short probe: ROUND_TRIPS / 20, at least 10)
     constexpr int kLines = 480;
-    const int kCycles = std::clamp(trips / 20, 10, 1000);
-    const LineTimes plain = line_times(kLines, kCycles, true, false, false, cpu_a, cpu_b);
-    const LineTimes spread_read = line_times(kLines, kCycles, true, true, false, cpu_a, cpu_b);
-    const LineTimes spread_write = line_times(kLines, kCycles, true, false, true, cpu_a, cpu_b);
-    const LineTimes alone = line_times(kLines, kCycles, false, false, false, cpu_a, cpu_b);
+    const int cycles = std::clamp(trips / 20, 10, 1000);
+    const LineTimes plain = line_times(kLines, cycles, true, false, false, cpu_a, cpu_b);
+    const LineTimes spread_read = line_times(kLines, cycles, true, true, false, cpu_a, cpu_b);
+    const LineTimes spread_write = line_times(kLines, cycles, true, false, true, cpu_a, cpu_b);
+    const LineTimes alone = line_times(kLines, cycles, false, false, false, cpu_a, cpu_b);
     std::printf(
         "lines=%d ns_per_line: remote_read=%.2f remote_read_spread_prefetch=%.2f write_after_remote_read=%.2f "
         "write_after_remote_read_spread_prefetchw=%.2f owner_reread_after_remote_read=%.2f write_alone=%.2f "
