@@ -116,9 +116,11 @@ std::string first_difference(const YAML::Node& there, const YAML::Node& here, co
   };
   const std::string here_path = at.empty() ? "" : at + ".";
   if (there.IsMap() && here.IsMap()) {
+    // Each key once: there's, then those only here has.
     std::vector<std::string> keys;
     for (const auto& kv : there) keys.push_back(kv.first.as<std::string>());
-    for (const auto& kv : here) keys.push_back(kv.first.as<std::string>());
+    for (const auto& kv : here)
+      if (!there[kv.first.as<std::string>()]) keys.push_back(kv.first.as<std::string>());
     for (const auto& k : keys) {
       if (at.empty() && k == "output") continue;
       const std::string d = first_difference(there[k], here[k], here_path + k);
@@ -359,11 +361,18 @@ RunResult run_scene(const RunOptions& opt) {
     } catch (const YAML::Exception&) {
     }
   };
+  // A resume's checkpoint and timeseries, checked (and changed output settings said)
+  // before anything in the folder is written: config.resolved.yaml is the run's until
+  // then, and what differs is read from it.
+  auto checked_resume = [&] {
+    Checkpoint cp = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size(), resolved);
+    resumable_timeseries([&] { TimeseriesWriter::check_resumable(csv_path, columns, cp.rows_written); });
+    warn_of_changed_output(cp.step);
+    return cp;
+  };
   if (opt.check_only) {
     if (opt.resume) {
-      const Checkpoint cp = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size(), resolved);
-      resumable_timeseries([&] { TimeseriesWriter::check_resumable(csv_path, columns, cp.rows_written); });
-      warn_of_changed_output(cp.step);
+      const Checkpoint cp = checked_resume();
       spdlog::info("--resume: {} continues at step {} (stage {}, {} rows of {})", ckpt_path, cp.step,
                    stage_names[static_cast<size_t>(cp.stage_index)], cp.rows_written, csv_path);
     }
@@ -374,14 +383,8 @@ RunResult run_scene(const RunOptions& opt) {
     return {RunEnd::finished, 0, 0};
   }
 
-  // A resume's checkpoint and timeseries checked before anything in the folder is
-  // written (config.resolved.yaml is the run's until then: what differs is read from it).
   std::optional<Checkpoint> resume_from;
-  if (opt.resume) {
-    resume_from = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size(), resolved);
-    resumable_timeseries([&] { TimeseriesWriter::check_resumable(csv_path, columns, resume_from->rows_written); });
-    warn_of_changed_output(resume_from->step);
-  }
+  if (opt.resume) resume_from = checked_resume();
   if (opt.force && inspect_run_folder(opt.out_dir) != RunFolderState::no_run) {
     clear_run_outputs(opt.out_dir);
     spdlog::info("--force: the outputs of the run in {} were deleted", opt.out_dir);

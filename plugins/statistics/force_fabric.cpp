@@ -40,19 +40,19 @@ StatisticsResult ForceFabric::compute(const InteractionState& state) const {
   // A mean or a fit over no samples (no contacts, or no bridges: a dry state, the
   // radius expansion) is undefined: NaN, an empty cell and null in JSON, never 0.
   const double none = std::numeric_limits<double>::quiet_NaN();
-  const bool s_ = d.contact_samples > 0, w_ = d.capillary_samples > 0;
-  r.scalars = {s_ ? sf.mean : none,
-               w_ ? wf.mean : none,
-               s_ ? sv.mean : none,
-               w_ ? wv.mean : none,
-               s_ ? anisotropy_of(sf.G) : none,
-               w_ ? anisotropy_of(wf.G) : none,
-               s_ ? anisotropy_of(sv.G) : none,
-               w_ ? anisotropy_of(wv.G) : none,
-               s_ ? anisotropy_of(DGs) : none,
-               w_ ? anisotropy_of(DGw) : none,
-               s_ ? frobenius(sf.G3) : none,
-               s_ ? antisymmetric_norm(sf.G) : none};
+  const bool contacts = d.contact_samples > 0, bridges = d.capillary_samples > 0;
+  r.scalars = {contacts ? sf.mean : none,
+               bridges ? wf.mean : none,
+               contacts ? sv.mean : none,
+               bridges ? wv.mean : none,
+               contacts ? anisotropy_of(sf.G) : none,
+               bridges ? anisotropy_of(wf.G) : none,
+               contacts ? anisotropy_of(sv.G) : none,
+               bridges ? anisotropy_of(wv.G) : none,
+               contacts ? anisotropy_of(DGs) : none,
+               bridges ? anisotropy_of(DGw) : none,
+               contacts ? frobenius(sf.G3) : none,
+               contacts ? antisymmetric_norm(sf.G) : none};
   r.tensors = {named_tensor("K_sf", sf.K), named_tensor("G_sf", sf.G), named_tensor("G_wf", wf.G),
                named_tensor("G_sv", sv.G), named_tensor("G_wv", wv.G), named_tensor("DG_s", DGs),
                named_tensor("DG_w", DGw)};
