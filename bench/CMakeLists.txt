@@ -15,6 +15,9 @@ add_executable(bench_core_to_core core_to_core.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(bench_core_to_core PRIVATE Threads::Threads)
 set_target_properties(bench_core_to_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(bench_team_meetings team_meetings.cpp)
+target_link_libraries(bench_team_meetings PRIVATE pendular)
+set_target_properties(bench_team_meetings PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 if(PENDULAR_BUILD_TESTS)
   # The probe runs and prints its figure (skipped on a one-CPU machine), and refuses a
   # count that is not one.
@@ -24,6 +27,9 @@ if(PENDULAR_BUILD_TESTS)
   add_test(NAME bench.core_to_core_lines COMMAND bench_core_to_core --lines 2000 1)
   set_tests_properties(bench.core_to_core_lines PROPERTIES PASS_REGULAR_EXPRESSION
                        "lines=480 ns_per_line: remote_read=[0-9]+[.][0-9]+ .* owner_reread_alone=[0-9]+[.][0-9]+"
+                       SKIP_RETURN_CODE 77)
+  add_test(NAME bench.team_meetings COMMAND bench_team_meetings 2000 1)
+  set_tests_properties(bench.team_meetings PROPERTIES PASS_REGULAR_EXPRESSION "team_step_meetings_ns=[0-9]+"
                        SKIP_RETURN_CODE 77)
   add_test(NAME bench.core_to_core_bad_count COMMAND bench_core_to_core 2000x 1)
   set_tests_properties(bench.core_to_core_bad_count PROPERTIES PASS_REGULAR_EXPRESSION

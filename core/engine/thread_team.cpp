@@ -111,8 +111,8 @@ ThreadTeam::ThreadTeam(int threads, WaitPolicy policy)
 ThreadTeam::~ThreadTeam() { stop_workers(); }
 
 void ThreadTeam::stop_workers() {
-  stop_ = true;
-  advance(job_);
+  job_.stop = true;
+  advance(job_.count);
   for (auto& w : workers_) w.join();
   workers_.clear();
 }
@@ -135,70 +135,73 @@ void ThreadTeam::run(const std::function<void(int)>& body) {
     body(0);
     return;
   }
-  body_ = &body;
+  // The body in the job's line, with the count that publishes it: a worker's one read
+  // of that line brings both. (It is not reset after the job: a worker reads it only
+  // after the next count, which comes with the next body.)
+  job_.body = &body;
   for (auto& e : errors_) e = nullptr;
-  remaining_.store(static_cast<std::uint32_t>(size_ - 1), std::memory_order_relaxed);
-  const std::uint32_t before = finished_.load(std::memory_order_relaxed);
-  advance(job_);  // publishes body_, errors_ and remaining_
+  const std::uint32_t done = finished_.load(std::memory_order_relaxed) + static_cast<std::uint32_t>(size_ - 1);
+  advance(job_.count);  // publishes the body and errors_
   try {
     body(0);
   } catch (...) {
     errors_[0] = std::current_exception();
   }
-  // The last worker to finish moves finished_ on (one wake-up per job, not one per worker).
-  wait_while(finished_, before, 0);
-  body_ = nullptr;
+  // Each worker adds one to finished_ when done (for two threads one line moves once;
+  // a countdown and a separate word moved two).
+  wait_until(finished_, done, 0);
   for (const auto& e : errors_)
     if (e) std::rethrow_exception(e);
 }
 
 void ThreadTeam::barrier(int t) {
   if (size_ == 1) return;
-  // The round is read before arriving: the last thread to arrive ends it only after
-  // every thread's arrival, so none can read the next one.
-  const std::uint32_t round = round_.load(std::memory_order_acquire);
-  if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<std::uint32_t>(size_)) {
-    arrived_.store(0, std::memory_order_relaxed);
-    advance(round_);
-  } else {
-    wait_while(round_, round, t);
-  }
+  // One counter, one more per arrival: barrier k ends when it reaches k * size (each
+  // thread counts the barriers it has passed). Nothing is reset, so the thread that
+  // ends a barrier writes one line, not two (an arrival count and a round).
+  Waiter& me = waiters_[static_cast<size_t>(t)];
+  me.barriers += 1;
+  const std::uint32_t target = me.barriers * static_cast<std::uint32_t>(size_);
+  if (advance(arrivals_) != target) wait_until(arrivals_, target, t);
 }
 
 void ThreadTeam::work(int t) {
   std::uint32_t seen = 0;
   for (;;) {
-    wait_while(job_, seen, t);
-    seen = job_.load(std::memory_order_acquire);
-    if (stop_) return;
+    wait_until(job_.count, seen + 1, t);
+    seen = job_.count.load(std::memory_order_acquire);
+    if (job_.stop) return;
     try {
-      (*body_)(t);
+      (*job_.body)(t);
     } catch (...) {
       errors_[static_cast<size_t>(t)] = std::current_exception();
     }
-    // The workers' countdown is one release sequence: the last one's add to finished_
-    // publishes every worker's errors to the caller.
-    if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-      advance(finished_);
-    }
+    // The workers' adds are one release sequence: the caller's read of the last
+    // publishes every worker's errors to it.
+    advance(finished_);
   }
 }
 
-void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_t seen, int t) {
-  if (word.load(std::memory_order_acquire) != seen) return;
+void ThreadTeam::wait_until(const std::atomic<std::uint32_t>& word, std::uint32_t target, int t) {
+  // The words only grow, and none runs more than a barrier's threads past a waiter's
+  // target before the waiter has seen it: the difference's sign says whether it came.
+  const auto reached = [target](std::uint32_t v) { return static_cast<std::int32_t>(v - target) >= 0; };
+  if (reached(word.load(std::memory_order_acquire))) return;
   Waiter& me = waiters_[static_cast<size_t>(t)];
-  const double start = policy_ == WaitPolicy::passive ? 0.0 : monotonic_us();  // (passive keeps no budget)
+  double start = -1.0;  // when the spin's first round ended (us; the clock is read no sooner)
   if (policy_ != WaitPolicy::passive) {
     const bool forever = policy_ == WaitPolicy::active;
     // The word is read before each pause; every 64 pauses (~1.4 us: a pause takes 22
     // ns here, a sched_yield 360 ns) the core is offered to whatever else waits for it
     // and the clock read. Every 16, half the spin went to the system call, and a word
     // that moved on during one was seen a call late: two-thread dry 1.011 at 64 (and at
-    // 256) against 16, 9 interleaved rounds.
+    // 256) against 16, 9 interleaved rounds. A wait that ends within the first 64 (the
+    // meetings of a step, alone on the cores) reads no clock at all.
     for (;;) {
       for (int k = 0; k < 64; ++k) {
-        if (word.load(std::memory_order_acquire) != seen) {
-          if (!forever) me.spin_us = std::min(max_spin_us, std::max(me.spin_us, 2.0 * (monotonic_us() - start)));
+        if (reached(word.load(std::memory_order_acquire))) {
+          if (!forever && start >= 0.0)
+            me.spin_us = std::min(max_spin_us, std::max(me.spin_us, 2.0 * (monotonic_us() - start)));
           return;
         }
         cpu_relax();
@@ -207,15 +210,22 @@ void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_
       // (alone, the call returns at once): two runs sharing the cores then lose
       // nothing to the spinning (bench/threads.sh).
       yield_core();
-      if (!forever && monotonic_us() - start >= me.spin_us) break;
+      const double now = monotonic_us();
+      if (start < 0.0) start = now;
+      if (!forever && now - start >= me.spin_us) break;
     }
   }
-  // Asleep until the word changes. The count is raised before the word is read again,
-  // and the waker changes the word before it reads the count (both sequentially
-  // consistent): either this thread sees the change or the waker sees the sleeper.
+  // Asleep until the word reaches the target. The count is raised before the word is
+  // read again, and the waker changes the word before it reads the count (both
+  // sequentially consistent): either this thread sees the change or the waker sees
+  // the sleeper.
   sleepers_.fetch_add(1, std::memory_order_seq_cst);
   sleeps_.fetch_add(1, std::memory_order_relaxed);
-  while (word.load(std::memory_order_seq_cst) == seen) sleep_on(word, seen);
+  for (;;) {
+    const std::uint32_t v = word.load(std::memory_order_seq_cst);
+    if (reached(v)) break;
+    sleep_on(word, v);
+  }
   sleepers_.fetch_sub(1, std::memory_order_seq_cst);
   if (policy_ == WaitPolicy::adaptive) {
     // A wait the longest spin would have caught: spin twice as long as it lasted next
@@ -224,16 +234,23 @@ void ThreadTeam::wait_while(const std::atomic<std::uint32_t>& word, std::uint32_
     // (tens of us in a VM, whose idle core the host may have taken back) counted in
     // it made each sleep look like a late partner, halved the spin, and made the next
     // wait a sleep too (bench/threads.sh alone: 1.78 against active's 1.92 before).
-    const double waited = std::max(0.0, changed_at_us_.load(std::memory_order_relaxed) - start);
-    me.spin_us = waited <= max_spin_us ? std::min(max_spin_us, 2.0 * waited) : 0.5 * me.spin_us;
+    // The mover stamps the time only when it sees a sleeper; a stamp older than this
+    // wait (the word moved as this thread went to sleep) leaves the budget as it was.
+    const double moved_at = changed_at_us_.load(std::memory_order_relaxed);
+    if (start >= 0.0 && moved_at >= start) {
+      const double waited = moved_at - start;
+      me.spin_us = waited <= max_spin_us ? std::min(max_spin_us, 2.0 * waited) : 0.5 * me.spin_us;
+    }
   }
 }
 
-void ThreadTeam::advance(std::atomic<std::uint32_t>& word) {
-  // The stamp first: a thread that sees the word moved on sees the stamp too.
-  changed_at_us_.store(monotonic_us(), std::memory_order_relaxed);
-  word.fetch_add(1, std::memory_order_seq_cst);
+std::uint32_t ThreadTeam::advance(std::atomic<std::uint32_t>& word) {
+  // The stamp first, and only for a sleeper (each store would move its line to this
+  // core): a thread that sees the word moved on sees the stamp too.
+  if (sleepers_.load(std::memory_order_seq_cst) > 0) changed_at_us_.store(monotonic_us(), std::memory_order_relaxed);
+  const std::uint32_t now = word.fetch_add(1, std::memory_order_seq_cst) + 1;
   if (sleepers_.load(std::memory_order_seq_cst) > 0) wake_sleepers(word);
+  return now;
 }
 
 }  // namespace pendular

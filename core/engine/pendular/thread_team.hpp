@@ -81,34 +81,49 @@ class ThreadTeam {
   long sleeps() const { return sleeps_.load(std::memory_order_relaxed); }
 
  private:
+  // Where each word lives is chosen for what a meeting moves between the cores: on this
+  // project's VMs a line that changes hands costs 30-300 ns (bench_core_to_core), and a
+  // step of the force loop meets its threads three times (bench_team_meetings). What a
+  // job's start needs is in one line (the body, the stop flag, the job count: one line
+  // read by the workers, written by the caller); a barrier is one counter; the end of a
+  // job is one counter; the read-only members share a line no thread writes in a run.
+  // A step's three meetings took 280 ns on close cores and 1.1 us on distant ones, against
+  // 600 ns and 2.25 us with a word per line, a barrier of two words (an arrival count reset
+  // by the last arriver, a round), a countdown and a word for a job's end, and the body
+  // beside the clock stamp every meeting wrote (interleaved, 2026-12-24).
   struct alignas(64) Waiter {
     double spin_us = max_spin_us;  // this thread's spin budget (adaptive)
+    std::uint32_t barriers = 0;    // barriers this thread has passed (the counter's target)
   };
   void work(int t);
   void stop_workers();  // stops and joins the workers started
-  // Returns once `word` no longer holds `seen`; thread t's way of waiting.
-  void wait_while(const std::atomic<std::uint32_t>& word, std::uint32_t seen, int t);
-  // Moves `word` on (publishing what was written before) and wakes its sleepers.
-  void advance(std::atomic<std::uint32_t>& word);
+  // Returns once `word` has reached `target` (a count that only grows, modulo 2^32).
+  void wait_until(const std::atomic<std::uint32_t>& word, std::uint32_t target, int t);
+  // Adds one to `word` (publishing what was written before), wakes its sleepers and
+  // returns the new value.
+  std::uint32_t advance(std::atomic<std::uint32_t>& word);
 
+  // Read-only while the team runs.
   const int size_;
   const WaitPolicy policy_;
-  alignas(64) std::atomic<std::uint32_t> job_{0};       // one more per run()
-  alignas(64) std::atomic<std::uint32_t> remaining_{0};  // workers not yet done with the current job
-  alignas(64) std::atomic<std::uint32_t> finished_{0};   // one more per job all workers are done with
-  alignas(64) std::atomic<std::uint32_t> arrived_{0};   // threads at the current barrier
-  alignas(64) std::atomic<std::uint32_t> round_{0};     // one more per completed barrier
-  alignas(64) std::atomic<int> sleepers_{0};            // threads asleep (or about to be) on any word
-  // When the last of job_, round_ and finished_ was moved on (steady clock, us): a
-  // sleeper's wait is what its partner took, not that plus its own wake-up. One serves
-  // all three: a word moves on only once every thread has met the one before.
-  alignas(64) std::atomic<double> changed_at_us_{0.0};
-  std::atomic<long> sleeps_{0};
-  const std::function<void(int)>* body_ = nullptr;
-  bool stop_ = false;
   std::vector<Waiter> waiters_;
   std::vector<std::exception_ptr> errors_;
   std::vector<std::thread> workers_;
+  // A job's start: written by the caller, read by the workers.
+  struct alignas(64) Job {
+    std::atomic<std::uint32_t> count{0};  // one more per run()
+    bool stop = false;
+    const std::function<void(int)>* body = nullptr;
+  } job_;
+  alignas(64) std::atomic<std::uint32_t> finished_{0};  // one more per worker done with a job
+  alignas(64) std::atomic<std::uint32_t> arrivals_{0};  // one more per thread at a barrier
+  alignas(64) std::atomic<int> sleepers_{0};            // threads asleep (or about to be) on any word
+  std::atomic<long> sleeps_{0};
+  // When the last word a sleeper waited on was moved on (steady clock, us), written only
+  // while a thread sleeps: a sleeper's wait is what its partner took, not that plus its
+  // own wake-up. One serves all three words: a word moves on only once every thread has
+  // met the one before.
+  alignas(64) std::atomic<double> changed_at_us_{0.0};
 };
 
 }  // namespace pendular
