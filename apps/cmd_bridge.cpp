@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "pendular/bridge_model.hpp"
+#include "pendular/bridge_model_checks.hpp"
 #include "pendular/error.hpp"
 #include "pendular/registry.hpp"
 #include "pendular/scene_file.hpp"
@@ -165,6 +166,11 @@ Command add_bridge_command(CLI::App& app) {
          << " N/m; it has no answer for these conditions";
       throw BridgeError(os.str());
     }
+    {
+      const std::string& origin = reg.info("bridge", a->model).origin;
+      check_bridge_model(*model, "bridge model '" + a->model + "'" + (origin == "built-in" ? "" : " (from " + origin + ")"),
+                         RadiusRange{std::min(r1, r2), std::max(r1, r2)});
+    }
     out["rupture_distance"] = pair.rupture_distance;
     if (!report.empty()) out["preparation"] = report;
     if (curve > 0) {
@@ -182,6 +188,12 @@ Command add_bridge_command(CLI::App& app) {
     for (size_t k = 0; k < gaps.size(); ++k) {
       const double g = gaps[k];
       const BridgeState st = model->evaluate(pair, g);
+      if (st.exists && !std::isfinite(st.force)) {
+        std::ostringstream os;
+        os << "bridge model '" << a->model << "' gave the force " << st.force << " N at the gap " << g
+           << " m for R1 = " << r1 << " m, R2 = " << r2 << " m; it has no answer there";
+        throw BridgeError(os.str());
+      }
       shapeless = shapeless || (st.exists && !st.has_geometry);
       points.push_back(point_json(st, g));
       const auto now = std::chrono::steady_clock::now();

@@ -91,14 +91,15 @@ Command add_run_command(CLI::App& app) {
     RunOptions opt = *o;
     opt.progress = [reporter](const ProgressInfo& p) { reporter->update(p); };
     if (!opt.check_only) install_stop_signal_handlers();
-    // A run refused for its input leaves no folder it made itself (the lock is taken,
-    // and the folder made, before the scene is read): it held nothing but the lock.
+    // A run refused for its input, or one whose scene could not be built (a plugin's
+    // constructor that failed), leaves no folder it made itself (the lock is taken, and
+    // the folder made, before the scene is read): it held nothing but the lock.
     namespace fs = std::filesystem;
     const bool out_existed = fs::exists(opt.out_dir);
     RunResult r;
     try {
       r = run_scene(opt);
-    } catch (const InputError&) {
+    } catch (...) {
       std::error_code ec;
       if (!out_existed && fs::is_directory(opt.out_dir, ec)) {
         bool only_lock = true;

@@ -118,6 +118,12 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
+  } catch (...) {
+    // Only a plugin's code throws what is not a std::exception; without this,
+    // std::terminate and an abort.
+    std::cerr << "error: an exception that is not a std::exception ended the command (a plugin library's code threw "
+                 "it); the plugin must throw std::exception or pendular::RunError.\n";
+    return 1;
   }
   return 0;
 }

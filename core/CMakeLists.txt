@@ -40,6 +40,7 @@ add_library(pendular SHARED
   engine/pair_geometry.cpp
   engine/thread_team.cpp
   engine/simulation.cpp
+  engine/bridge_model_checks.cpp
   engine/measurements.cpp
   engine/interaction_state.cpp
   engine/internal_stress.cpp

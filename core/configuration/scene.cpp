@@ -7,11 +7,13 @@
 #include <numbers>
 #include <filesystem>
 
+#include "pendular/bridge_model_checks.hpp"
 #include "pendular/deep_overlaps.hpp"
 #include "pendular/error.hpp"
 #include "pendular/lammps_data.hpp"
 #include "pendular/material.hpp"
 #include "pendular/packing_generator.hpp"
+#include "pendular/plugin_loader.hpp"
 #include "pendular/registry.hpp"
 
 namespace pendular {
@@ -186,6 +188,13 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   f.load_plugins();
   BuiltScene out;
   out.resolved = YAML::Node(YAML::NodeType::Map);
+  // Every library loaded (the scene's and --plugin's), absolute: the resolved file runs
+  // as it is, from any folder, and says whose code its models are.
+  if (!loaded_plugin_libraries().empty()) {
+    YAML::Node libs(YAML::NodeType::Sequence);
+    for (const auto& l : loaded_plugin_libraries()) libs.push_back(l);
+    out.resolved["plugins"] = libs;
+  }
 
   const ParameterSet mp = parse_parameters(material_parameters(), section_or_empty(f, "material"), f.path(), "material");
   const Material material = material_from(mp);
@@ -302,7 +311,10 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
                      " m) is " + number_text(out.rayleigh_time_step) +
                      " s, not a positive finite time; allowed: material and particle sizes within their ranges.");
   const YAML::Node tsec = section_or_empty(f, "time_step");
-  const ParameterSet tp = parse_parameters(time_step_parameters(), tsec, f.path(), "time_step");
+  // `resolved_value` is what config.resolved.yaml writes beside the keys that set the
+  // step: read back (a resolved file run again), it is the step those keys give here
+  // or it is said to differ (an edited fraction, another material), never used.
+  const ParameterSet tp = parse_parameters(time_step_parameters(), tsec, f.path(), "time_step", {"resolved_value"});
   double dt = tp.real("value");
   const InputLocation dt_at = locate(f.path(), tsec["value"] ? tsec["value"] : tsec, "time_step.value");
   const double dt_lo = kMinRayleighFraction * out.rayleigh_time_step;
@@ -323,6 +335,14 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
                      " s, above the Rayleigh time step of the particles as generated (" +
                      number_text(rayleigh_time_step(material, r_now)) +
                      " s); allowed: a larger particles.generate.initial_scale or a smaller time_step.");
+  if (tsec.IsMap() && tsec["resolved_value"]) {
+    const double written = tsec["resolved_value"].as<double>(-1.0);
+    if (!(std::fabs(written - dt) <= 1e-12 * dt))
+      spdlog::warn("{}: time_step.resolved_value = {} s is not the step the scene gives ({:.17g} s): the run uses the "
+                   "latter (resolved_value is an output of config.resolved.yaml, not an input)",
+                   locate(f.path(), tsec["resolved_value"], "time_step.resolved_value").describe(),
+                   tsec["resolved_value"].Scalar(), dt);
+  }
   out.resolved["time_step"] = to_yaml(tp);
   out.resolved["time_step"]["resolved_value"] = dt;
 
@@ -350,6 +370,12 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   spdlog::info("scene {}: {} particles, contact {}, bridge {}, time step {:.4g} s ({:.3g} x Rayleigh)", f.path(),
                df.particles.size(), out.contact_model, out.bridge_model, dt, dt / out.rayleigh_time_step);
   out.simulation = std::make_unique<Simulation>(std::move(df.particles), walls, material, std::move(models), cap, opt);
+  if (const BridgeModel* bridge = out.simulation->bridge_model()) {
+    const std::string& origin = Registry::global().info("bridge", out.bridge_model).origin;
+    check_bridge_model(*bridge,
+                       "bridge model '" + out.bridge_model + "'" + (origin == "built-in" ? "" : " (from " + origin + ")"),
+                       out.simulation->bridge_radii());
+  }
   // A law with a stiffness of its own (a linear spring of given kn) against the step,
   // for the smallest (lightest, most rapid) particles: above 2 / omega velocity Verlet
   // is unstable (the run blows up: kn = 1e9 N/m at half the Rayleigh step did in one

@@ -119,7 +119,7 @@ std::vector<std::int64_t> NeighborList::build(const Particles& p, long step, Thr
        << p.id[i] << " (index " << i << ") has a non-finite position (" << p.position.x[i] << ", " << p.position.y[i]
        << ", " << p.position.z[i] << ") m or radius " << p.radius[i]
        << " m at the neighbour-list build; reduce the time step or check the forces";
-    throw RunError(os.str());
+    throw BlowUpError(os.str());
   }
   // Cells at least as wide as the largest interaction distance.
   double r_max = 0.0, lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};

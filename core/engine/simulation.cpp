@@ -153,6 +153,7 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
     RadiusRange radii{min_radius_, max_radius};
     if (options.bridge_radii.max > 0.0) radii = options.bridge_radii;
     models_.bridge->prepare(capillary_, radii);
+    bridge_radii_ = radii;
     // The largest rupture distance over the scene's radii (it grows with the radii).
     for (double a : {radii.min, radii.max})
       for (double b : {radii.min, radii.max}) range = std::max(range, models_.bridge->rupture_distance(a, b));
@@ -1583,7 +1584,7 @@ void Simulation::check_health() const {
          << ") has " << (finite ? "speed " + std::to_string(speed) + " m/s, more than half its radius per step"
                                 : std::string("a non-finite position or velocity"))
          << "; reduce the time step or check the forces";
-      throw RunError(os.str());
+      throw BlowUpError(os.str());
     }
   }
 }

@@ -26,11 +26,26 @@ std::vector<std::string> StatisticsSet::headers(bool wet) const {
 }
 
 StatisticsResult StatisticsSet::compute_one(size_t k, const InteractionState& state) const {
-  StatisticsResult r = modules[k]->compute(state);
+  // The module by name and origin in any failure of its own: a library's exception
+  // came out as a bare sentence, and one that is not a std::exception ended the program.
+  const auto who = [&] {
+    const std::string& origin = Registry::global().contains("statistics", names[k])
+                                    ? Registry::global().info("statistics", names[k]).origin
+                                    : std::string("built-in");
+    return "statistics module '" + names[k] + "' (" + (origin == "built-in" ? origin : "from " + origin) + ")";
+  };
+  StatisticsResult r;
+  try {
+    r = modules[k]->compute(state);
+  } catch (const std::exception& e) {
+    throw RunError(who() + " failed: " + e.what());
+  } catch (...) {
+    throw RunError(who() + " failed: it threw an exception that is not a std::exception");
+  }
   const size_t n = modules[k]->columns().size();
   if (r.scalars.size() != n)
-    throw RunError("statistics module " + names[k] + " gave " + std::to_string(r.scalars.size()) + " values for " +
-                   std::to_string(n) + " columns");
+    throw RunError(who() + " gave " + std::to_string(r.scalars.size()) + " values for " + std::to_string(n) +
+                   " columns");
   return r;
 }
 

@@ -10,13 +10,22 @@
 
 namespace pendular {
 
+namespace {
+std::vector<std::string>& loaded_libraries() {
+  static std::vector<std::string> loaded;
+  return loaded;
+}
+}  // namespace
+
+const std::vector<std::string>& loaded_plugin_libraries() { return loaded_libraries(); }
+
 std::vector<std::string> load_plugin_library(const std::string& path, const std::string& where) {
   const std::string head = where + " '" + path + "'";
   if (!std::filesystem::exists(path))
     throw InputError(head + " does not exist; give the path of a plugin shared library (.so).");
   // dlopen of a library already loaded runs no static initialiser again: loading the
   // same file twice (YAML and --plugin) is a no-op.
-  static std::vector<std::string> loaded;
+  std::vector<std::string>& loaded = loaded_libraries();
   const std::string canonical = std::filesystem::canonical(path).string();
   for (const auto& l : loaded)
     if (l == canonical) return {};

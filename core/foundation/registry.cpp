@@ -72,6 +72,18 @@ std::unique_ptr<Plugin> Registry::make(const std::string& kind, const std::strin
   return entries_.at(kind).at(name).factory(params);
 }
 
+InputLocation Registry::model_location(const std::string& file, const YAML::Node& node, const std::string& path,
+                                       const std::string& key) {
+  const std::string at = path.empty() ? key : path + "." + key;
+  return node.IsMap() && node[key] ? locate(file, node[key], at) : locate(file, node, at);
+}
+
+std::string Registry::failed_to_build(const InputLocation& where, const std::string& name, const PluginInfo& plugin,
+                                      const std::string& why) {
+  return where.describe() + " = '" + name + "' (" + (plugin.origin == "built-in" ? "built-in" : "from " + plugin.origin) +
+         ") could not be built: " + why;
+}
+
 std::string Registry::name_from_yaml(const std::string& kind, const YAML::Node& node, const std::string& file,
                                      const std::string& path, const std::string& key) const {
   const InputLocation where = locate(file, node, path.empty() ? key : path + "." + key);
@@ -106,15 +118,38 @@ void Registry::commit_staged() {
   staging_ = false;
   std::vector<Entry> pending = std::move(staged_);
   staged_.clear();
-  // All or nothing: check every name before adding any.
+  // All or nothing: check every name and parameter table before adding any.
   for (const auto& e : pending) {
     if (contains(e.info.kind, e.info.name)) {
       throw InputError("plugin " + e.info.kind + " '" + e.info.name + "' from " + e.info.origin +
                        " is already registered (from " + entries_.at(e.info.kind).at(e.info.name).info.origin +
                        "); rename it in the library.");
     }
+    check_parameter_table(e.info);
   }
   for (auto& e : pending) add(std::move(e.info), std::move(e.factory));
+}
+
+void Registry::check_parameter_table(const PluginInfo& info) {
+  // A library's table is checked as it loads, not when a scene uses it: a name given
+  // twice showed twice in `pendular plugins` and took one of the two values; a default
+  // outside the parameter's own range was blamed on the user ("statistics[0].x
+  // (default) = '5' is refused") at every run that did not set it.
+  const std::string who = "plugin " + info.kind + " '" + info.name + "' from " + info.origin;
+  for (size_t k = 0; k < info.parameters.size(); ++k) {
+    const ParameterSpec& spec = info.parameters[k];
+    for (size_t m = 0; m < k; ++m)
+      if (info.parameters[m].name == spec.name)
+        throw InputError(who + " declares the parameter '" + spec.name +
+                         "' twice; allowed: each name once in its parameters().");
+    if (!spec.default_text) continue;
+    try {
+      parse_parameter_value(spec, *spec.default_text, InputLocation{"", 0, spec.name + " (default)"});
+    } catch (const InputError& e) {
+      throw InputError(who + " declares a default its own table refuses (" + e.what() +
+                       "); allowed: a default within the parameter's range, or no default.");
+    }
+  }
 }
 
 void Registry::discard_staged() {

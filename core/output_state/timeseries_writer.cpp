@@ -12,6 +12,7 @@
 #include "pendular/checkpoint.hpp"
 #include "pendular/error.hpp"
 #include "pendular/internal_stress.hpp"
+#include "pendular/registry.hpp"
 
 namespace pendular {
 namespace {
@@ -55,8 +56,44 @@ std::vector<std::string> timeseries_columns(bool wet, const StatisticsSet& stati
   c.push_back("n_contacts");
   if (wet) c.push_back("n_bridges");
   c.insert(c.end(), {"inertial_number", "unbalanced_force_ratio", "kinetic_energy [J]"});
+  check_statistics_columns(c, statistics);
   for (const auto& h : statistics.headers(wet)) c.push_back(h);
   return c;
+}
+
+void check_statistics_columns(const std::vector<std::string>& state_columns, const StatisticsSet& statistics) {
+  // A column is found by its name (pendular study's metrics, a user's script): a name
+  // two columns share gives the first one's values, and a comma, quote or line break in
+  // a name shifts every cell after it. Checked over the wet columns too, so that the
+  // same set of modules is refused or accepted dry and wet.
+  const auto bare = [](const std::string& header) { return header.substr(0, header.find(" [")); };
+  std::vector<std::pair<std::string, std::string>> taken;  // name, whose
+  for (const auto& h : state_columns) taken.emplace_back(bare(h), "the state's columns");
+  for (const auto& h : kCapillaryStressColumns) taken.emplace_back(bare(h), "the state's columns");
+  for (const std::string extra : {"p_capillary", "q_capillary", "omega_w", "n_bridges"})
+    taken.emplace_back(extra, "the state's columns");
+  for (size_t k = 0; k < statistics.modules.size(); ++k) {
+    const std::string& module = statistics.names[k];
+    const Registry& reg = Registry::global();
+    const std::string origin =
+        reg.contains("statistics", module) ? reg.info("statistics", module).origin : std::string("built-in");
+    const std::string who = "statistics module '" + module + "' (" + (origin == "built-in" ? origin : "from " + origin) + ")";
+    for (const auto& col : statistics.modules[k]->columns()) {
+      const bool bad_text = col.name.empty() || col.name.find_first_of(",\"\r\n[]") != std::string::npos ||
+                            col.name.front() == ' ' || col.name.back() == ' ' ||
+                            col.unit.find_first_of(",\"\r\n[]") != std::string::npos;
+      if (bad_text)
+        throw InputError(who + " names a column '" + col.name + (col.unit.empty() ? "" : " [" + col.unit + "]") +
+                         "' that a CSV header cannot hold; allowed: a non-empty name and unit without commas, quotes, "
+                         "brackets, line breaks or spaces at its ends.");
+      if (!col.timeseries) continue;  // JSON only: a quantity the state's columns hold, by design under their name
+      for (const auto& [name, whose] : taken)
+        if (name == col.name)
+          throw InputError(who + " names a column '" + col.name + "' that " + whose +
+                           " already has; allowed: a name no other column of timeseries.csv has.");
+      taken.emplace_back(col.name, "statistics module '" + module + "'");
+    }
+  }
 }
 
 std::string timeseries_row(const Simulation& sim, const StateMeasures& m, const InteractionState& state,

@@ -648,6 +648,24 @@ RunResult run_scene(const RunOptions& opt) {
         --stage_index;
       }
     }
+  } catch (const BlowUpError& e) {
+    // The scene's models whose code came from a library: a plugin's non-finite or
+    // runaway force shows first as a blown-up particle, which alone reads as a time
+    // step too large.
+    std::string plugins;
+    const std::pair<const char*, const std::string*> models[] = {
+        {"contact", &scene.contact_model}, {"bridge", &scene.bridge_model}, {"integrator", &scene.integrator_model}};
+    for (const auto& [kind, name] : models) {
+      if (name->empty() || !Registry::global().contains(kind, *name)) continue;
+      const std::string& origin = Registry::global().info(kind, *name).origin;
+      if (origin != "built-in") plugins += (plugins.empty() ? "" : ", ") + std::string(kind) + " '" + *name + "' from " + origin;
+    }
+    const std::string what =
+        plugins.empty() ? std::string(e.what())
+                        : std::string(e.what()) + " (this scene's " + plugins +
+                              " is a plugin: check that its forces are finite and of the right sign first)";
+    log_failure(*log_file.sink, what);
+    throw BlowUpError(what);
   } catch (const std::exception& e) {
     log_failure(*log_file.sink, e.what());
     throw;

@@ -118,6 +118,8 @@ class Simulation {
   // Times the engine's idle threads went to sleep (ThreadTeam::sleeps).
   long idle_sleeps() const;
   const BridgeModel* bridge_model() const { return wet_ ? models_.bridge.get() : nullptr; }
+  // The radii the bridge model was prepared for (wet scenes).
+  const RadiusRange& bridge_radii() const { return bridge_radii_; }
   const ContactLaw& contact_law() const { return *models_.contact; }
   // The integrator of the steps to come: `stage_integrator` (owned by the caller, which
   // keeps it alive while it is in use), or the scene's own for null. A run driver sets
@@ -275,6 +277,7 @@ class Simulation {
   // whichever thread makes them.
   std::vector<size_t> particle_split_;
   double min_radius_ = 0.0;
+  RadiusRange bridge_radii_;
   bool wet_ = false;
   bool bridges_active_ = true;
   bool want_interactions_ = false;

@@ -24,4 +24,11 @@ class BridgeError : public RunError {
   using RunError::RunError;
 };
 
+// A state that has blown up (a non-finite or runaway particle): the runner adds which of
+// the scene's models came from plugin libraries, whose forces are the first suspects.
+class BlowUpError : public RunError {
+ public:
+  using RunError::RunError;
+};
+
 }  // namespace pendular

@@ -12,4 +12,9 @@ namespace pendular {
 // "scene.yaml:3: plugins[0]"). Returns the names registered, as "kind/name".
 std::vector<std::string> load_plugin_library(const std::string& path, const std::string& where);
 
+// The libraries this process has loaded (--plugin and scenes' plugins:), as absolute
+// canonical paths in load order: config.resolved.yaml lists them, so that the resolved
+// file runs as it is and says where its models' code came from.
+const std::vector<std::string>& loaded_plugin_libraries();
+
 }  // namespace pendular

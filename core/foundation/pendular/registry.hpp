@@ -67,7 +67,8 @@ class Registry {
     const std::string name = name_from_yaml(Interface::kind, node, file, path, key);
     std::vector<std::string> reserved{key};
     reserved.insert(reserved.end(), also_reserved.begin(), also_reserved.end());
-    ParameterSet params = parse_parameters(info(Interface::kind, name).parameters, node, file, path, reserved);
+    const PluginInfo& plugin = info(Interface::kind, name);
+    ParameterSet params = parse_parameters(plugin.parameters, node, file, path, reserved);
     if (resolved) *resolved = params;
     try {
       return create<Interface>(name, params);
@@ -75,6 +76,16 @@ class Registry {
       // A plugin that refuses its parameters as a whole (tabulated's source, ...) does
       // not know where they were written: say it here.
       throw InputError(locate(file, node, path).describe() + ": " + e.what());
+    } catch (const std::exception& e) {
+      // Any other failure of a constructor (a library's own exception, a solver that
+      // could not start): the slot, the model and where its code came from, not a bare
+      // sentence; a failed build, not bad input (exit 1).
+      throw RunError(failed_to_build(model_location(file, node, path, key), name, plugin,
+                                     e.what()));
+    } catch (...) {
+      // Not a std::exception (`throw 42` in a plugin): without this, std::terminate.
+      throw RunError(failed_to_build(model_location(file, node, path, key), name, plugin,
+                                     "it threw an exception that is not a std::exception"));
     }
   }
 
@@ -92,6 +103,14 @@ class Registry {
   };
   std::unique_ptr<Plugin> make(const std::string& kind, const std::string& name,
                                const ParameterSet& params) const;
+  // Where `key` (the model's name) stands in `node`.
+  static InputLocation model_location(const std::string& file, const YAML::Node& node, const std::string& path,
+                                      const std::string& key);
+  // "contact.model = 'my-linear' (from lib.so) could not be built: why".
+  static std::string failed_to_build(const InputLocation& where, const std::string& name, const PluginInfo& plugin,
+                                     const std::string& why);
+  // Refuses a library's parameter table with a name twice or a default out of its range.
+  static void check_parameter_table(const PluginInfo& info);
   std::string name_from_yaml(const std::string& kind, const YAML::Node& node, const std::string& file,
                              const std::string& path, const std::string& key) const;
   std::map<std::string, std::map<std::string, Entry>> entries_;  // kind -> name -> entry
