@@ -1,5 +1,6 @@
 // `pendular study STUDY.yaml --out DIR [--jobs N] [--threads T] [--list] [--check] [--force] [--mpi]`
 #include <csignal>
+#include <filesystem>
 
 #include "commands.hpp"
 #include "out_folder.hpp"
@@ -32,7 +33,18 @@ Command add_study_command(CLI::App& app) {
     // the study's end (their parent-death signal) or with it, checkpoint and are
     // pending; the next study resumes them.
     if (!o->list && !o->check) std::signal(SIGINT, SIG_DFL);
-    return run_study(*o);
+    // A study refused for its input (a case that cannot start, found before anything
+    // runs) leaves no folder it made itself, as a refused run does: it held only the
+    // composed configs and empty cases/ and logs/ (the session-21 audit, item 4).
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const bool out_existed = o->out_dir.empty() || fs::exists(o->out_dir, ec);
+    try {
+      return run_study(*o);
+    } catch (const InputError&) {
+      if (!out_existed) fs::remove_all(o->out_dir, ec);
+      throw;
+    }
   };
 }
 

@@ -10,6 +10,7 @@
 #include "pendular/error.hpp"
 #include "pendular/study_collation.hpp"
 #include "pendular/study_file.hpp"
+#include "pendular/study_runner.hpp"
 
 using namespace pendular;
 namespace fs = std::filesystem;
@@ -140,4 +141,102 @@ TEST(StudyMetrics, InterpolatedAtAStrainAtThePeakAndOverTheCriticalWindow) {
   EXPECT_NE(value("omega_w@peak").reason.find("timeseries.csv has no column omega_w"), std::string::npos);
   EXPECT_NE(value("critical_q").reason.find("summary.json has no number critical_q"), std::string::npos);
   EXPECT_FALSE(value("sff_p_error@peak").value);  // an empty cell at the peak row
+}
+
+// Case names over a file name's 255 bytes (the session-21 audit's s7.yaml: a zip of 13
+// paths, names of 274 and 284 bytes): shortened, readable, stable, distinct.
+TEST(StudyFile, LongCaseNamesAreShortenedStablyAndKeepTheirFullName) {
+  const std::string text = "base: " + tiny +
+                           "\nvary:\n  zip:\n"
+                           "    stages.1.unbalanced_force_tolerance: [0.3, 0.31]\n"
+                           "    stages.1.kinetic_energy_tolerance: [0.01, 0.011]\n"
+                           "    stages.1.stress_tolerance: [0.1, 0.11]\n"
+                           "    stages.1.max_strain_rate: [3000, 3001]\n"
+                           "    stages.1.check_interval: [200, 201]\n"
+                           "    stages.0.growth_steps: [1000, 1001]\n"
+                           "    stages.0.relax_steps: [200, 201]\n"
+                           "    stages.2.lateral_stress: [10 kPa, 10.1 kPa]\n"
+                           "    stages.2.max_axial_strain: [0.01, 0.0101]\n"
+                           "    material.youngs_modulus: [70 GPa, 70.1 GPa]\n"
+                           "    material.poisson_ratio: [0.25, 0.251]\n"
+                           "    material.density: [2500 kg/m^3, 2501 kg/m^3]\n"
+                           "    stages.2.strain_rate: [1000, 1001]\n"
+                           "metrics: [peak_q]\n";
+  const Study s = load_study(write("s7.yaml", text));
+  ASSERT_EQ(s.cases.size(), 2u);
+  for (const auto& c : s.cases) {
+    EXPECT_GT(c.full_name.size(), 255u) << c.full_name;
+    EXPECT_LE(c.name.size(), kMaxCaseNameBytes) << c.name;
+    EXPECT_EQ(c.name.rfind("unbalanced_force_tolerance=0.3", 0), 0u) << c.name;  // readable: its first axes
+    EXPECT_EQ(c.name, shortened_case_name(c.full_name));
+    EXPECT_NE(case_yaml(s, c).find("in full: " + c.full_name), std::string::npos);
+  }
+  EXPECT_NE(s.cases[0].name, s.cases[1].name);
+  EXPECT_EQ(s.cases[0].name.substr(s.cases[0].name.size() - 21, 5), "+...+");
+  // Stable: the same study read again (a resumed study) gives the same names.
+  const Study again = load_study(write("s7b.yaml", text));
+  EXPECT_EQ(names(again), names(s));
+  // Two long names that differ only past the cut still differ.
+  const std::string a(300, 'a');
+  EXPECT_NE(shortened_case_name(a + "1"), shortened_case_name(a + "2"));
+  EXPECT_EQ(shortened_case_name("strain_rate=1000+seed=1"), "strain_rate=1000+seed=1");
+}
+
+// An error of `run` on a case's composed config is named where the study gave the
+// value (the audit: the composed config's line, or in --check a removed file).
+TEST(StudyFile, ACaseErrorNamesTheStudyFilesLine) {
+  const std::string p = write("origin.yaml", "base: " + tiny +
+                                                 "\nset: {particles.data_file: x.data}\n"
+                                                 "vary:\n  grid:\n    stages.2.strain_rate: [1000, -5]\n");
+  const Study s = load_study(p);
+  const std::string cfg = "/tmp/x/configs/case.yaml";
+  EXPECT_EQ(attribute_case_error(s, s.cases[0], cfg,
+                                 cfg + ":3: particles.data_file cannot be combined with particles.generate; allowed: "
+                                       "generate or data_file."),
+            p + ":2: set.particles.data_file cannot be combined with particles.generate; allowed: generate or data_file.");
+  EXPECT_EQ(attribute_case_error(s, s.cases[1], cfg, cfg + ":12: stages[2].strain_rate = '-5' is refused (out of range)"),
+            p + ":5: vary.grid.stages.2.strain_rate = '-5' is refused (out of range)");
+  // Not the study's value, or not this config: as it was.
+  EXPECT_EQ(attribute_case_error(s, s.cases[0], cfg, cfg + ":7: bridge.model = 'x' is refused"),
+            cfg + ":7: bridge.model = 'x' is refused");
+  EXPECT_EQ(attribute_case_error(s, s.cases[0], cfg, "the run blew up"), "the run blew up");
+}
+
+TEST(StudyFile, SeedsNeedParticlesGenerate) {
+  const std::string base = write("data-base.yaml", "base: " + tiny + "\nparticles: {generate: ~, data_file: p.data}\n");
+  const Study s = load_study(write("seeds.yaml", "base: data-base.yaml\nseeds: [1, 2]\n"));
+  try {
+    compose_case(s, s.cases[0]);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("seeds.yaml:2: seeds = 1 is refused: a seed is particles.generate.seed, and the "
+                                         "case's particles come from data_file p.data"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("allowed: seeds over a base scene with particles.generate, or no seeds"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// The notes a study gives beside its numbers: one scene twice, and a log's warnings.
+TEST(StudyCollation, SameSceneSentenceAndLogWarnings) {
+  const Study s = load_study(write("friction.yaml", "base: " + tiny + "\nvary: {grid: {material.friction: [0.3, 0.5]}}\n"));
+  EXPECT_EQ(same_scene_sentence(s, 0, 1, "resolved configurations"),
+            "cases friction=0.3 and friction=0.5 are one scene (identical resolved configurations): material.friction = 0.3 "
+            "against 0.5 changes nothing in it");
+  const std::string log = write("log.txt",
+                                "[2026-12-24 17:33:44.719] [pendular] [info] start\n"
+                                "[2026-12-24 17:33:44.719] [pendular] [warning] stages[2] shears at friction 0.5\n"
+                                "[17:33:43.098] [warning] stages[2] shears at friction 0.5\n"
+                                "[17:33:43.098] [warning] another\n");
+  EXPECT_EQ(log_warnings(log), (std::vector<std::string>{"stages[2] shears at friction 0.5", "another"}));
+}
+
+TEST(StudyProgress, TheEtaIsNeverNegative) {
+  EXPECT_EQ(eta_text(-1e-12), "0 s");  // costs subtracted in floating point
+  EXPECT_EQ(eta_text(-0.0), "0 s");
+  EXPECT_EQ(eta_text(-0.3), "0 s");
+  EXPECT_EQ(eta_text(25), "25 s");
+  EXPECT_EQ(eta_text(1500), "25 min");
 }

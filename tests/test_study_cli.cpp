@@ -158,8 +158,128 @@ TEST(StudyCli, OneSceneTwiceAndAnotherStudysCasesAreSaid) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("cases strain_rate=1000 and strain_rate=1e3 are one scene"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("holds 1 case that " + second + " does not have (strain_rate=2000)"), std::string::npos) << r.err;
-  EXPECT_EQ(table(out / "study.csv").size(), 2u);
+  const auto rows = table(out / "study.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  // ... and said where the results are read (the session-21 audit, item 12): study.csv's
+  // notes, report.md, and --check.
+  const std::string same = "cases strain_rate=1000 and strain_rate=1e3 are one scene (identical resolved configurations): "
+                           "stages.2.strain_rate = 1000 against 1e3 changes nothing in it";
+  EXPECT_NE(rows[1].at("notes").find(same), std::string::npos) << rows[1].at("notes");
+  EXPECT_NE(rows[1].at("notes").find("its timeseries.csv is byte for byte case strain_rate=1000's"), std::string::npos)
+      << rows[1].at("notes");
+  EXPECT_NE(slurp(out / "report.md").find("## Notes\n\n- `strain_rate=1000`: its timeseries.csv is byte for byte case "
+                                          "strain_rate=1e3's\n- `strain_rate=1e3`: " + same),
+            std::string::npos)
+      << slurp(out / "report.md");
+  r = run_pendular("study " + second + " --out " + out.string() + " --check");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("strain_rate=1e3: valid, done: skipped; " + same), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(out / "cases" / "strain_rate=2000" / "summary.json"));  // kept
+  fs::remove_all(out);
+}
+
+// Cases that compose to one scene are said by --list, which runs no check (cheap).
+TEST(StudyCli, ListSaysWhichCasesComposeToOneScene) {
+  // Each block sets a path to the base's own value: both cases are the base scene.
+  const std::string study = study_file("list-same.yaml", "vary:\n  - grid: {stages.2.strain_rate: [1000]}\n"
+                                                         "  - grid: {stages.2.lateral_stress: [10 kPa]}\n");
+  const auto r = run_pendular("study " + study + " --out " + (tmp / "list-same").string() + " --list");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("lateral_stress=10kPa  [pending]  stages.2.lateral_stress=10 kPa  (cases strain_rate=1000 and "
+                       "lateral_stress=10kPa are one scene (identical composed scenes)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(tmp / "list-same"));
+}
+
+// An axis that a later stage overrides (the session-21 audit's s1.yaml: material.friction
+// under isotropic-compression's friction_after: 0.5) gives byte-identical runs; the
+// case's warning and the identity reach study.csv's notes and report.md.
+TEST(StudyCli, AnAxisThatChangesNothingIsSaidBesideItsNumbers) {
+  const fs::path out = tmp / "friction";
+  fs::remove_all(out);
+  const std::string study = study_file("friction.yaml", "set: {stages.2.max_axial_strain: 0.003}\n"
+                                                        "vary: {grid: {material.friction: [0.3, 0.5]}}\n"
+                                                        "reference: {material.friction: 0.5}\nmetrics: [peak_q]\n");
+  const auto r = run_pendular("study " + study + " --out " + out.string() + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = table(out / "study.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("peak_q"), rows[1].at("peak_q"));
+  const std::string& notes = rows[0].at("notes");
+  EXPECT_NE(notes.find("its log warns: stages[2] (triaxial-compression) shears at friction 0.5 (set by "
+                       "stages[1].friction_after), not at material.friction = 0.3"),
+            std::string::npos)
+      << notes;
+  EXPECT_NE(rows[1].at("notes").find("its timeseries.csv is byte for byte case friction=0.3's: material.friction = 0.3 "
+                                     "against 0.5 changed nothing in this run"),
+            std::string::npos)
+      << rows[1].at("notes");
+  const std::string report = slurp(out / "report.md");
+  EXPECT_NE(report.find("| 0.3 (the reference's run byte for byte: see Notes) |"), std::string::npos) << report;
+  EXPECT_NE(report.find("## Warnings in the cases' logs\n\n- `friction=0.3`:\n  - stages[2] (triaxial-compression) shears"),
+            std::string::npos)
+      << report;
+  fs::remove_all(out);
+}
+
+// Case names over a file name's 255 bytes (the session-21 audit's study/s7.yaml, as it
+// was: exit 1, "File name too long", and --list failing once the folder existed).
+TEST(StudyCli, LongCaseNamesRunListAndCheckUnderOneShortName) {
+  const fs::path out = tmp / "long";
+  fs::remove_all(out);
+  fs::create_directories(tmp);
+  std::ofstream(tmp / "s7-base.yaml")
+      << "base: " << (data / "tiny.yaml").string()
+      << "\nparticles:\n  generate: {count: 150}\nstages:\n"
+         "  - {type: radius-expansion, friction: 0.0, growth_steps: 1000, relax_steps: 200}\n"
+         "  - {type: isotropic-compression, stress: 10 kPa, max_strain_rate: 3000, friction_after: 0.5,\n"
+         "     stress_tolerance: 0.1, unbalanced_force_tolerance: 0.3, kinetic_energy_tolerance: 1e-2,\n"
+         "     check_interval: 200, hold_samples: 2, max_steps: 2000}\n"
+         "  - {type: triaxial-compression, lateral_stress: 10 kPa, strain_rate: 1000, max_axial_strain: 0.01}\n";
+  const fs::path study = tmp / "s7.yaml";
+  std::ofstream(study) << "base: s7-base.yaml\nvary:\n  zip:\n"
+                          "    stages.1.unbalanced_force_tolerance: [0.3, 0.31]\n"
+                          "    stages.1.kinetic_energy_tolerance: [0.01, 0.011]\n"
+                          "    stages.1.stress_tolerance: [0.1, 0.11]\n"
+                          "    stages.1.max_strain_rate: [3000, 3001]\n"
+                          "    stages.1.check_interval: [200, 201]\n"
+                          "    stages.0.growth_steps: [1000, 1001]\n"
+                          "    stages.0.relax_steps: [200, 201]\n"
+                          "    stages.2.lateral_stress: [10 kPa, 10.1 kPa]\n"
+                          "    stages.2.max_axial_strain: [0.01, 0.0101]\n"
+                          "    material.youngs_modulus: [70 GPa, 70.1 GPa]\n"
+                          "    material.poisson_ratio: [0.25, 0.251]\n"
+                          "    material.density: [2500 kg/m^3, 2501 kg/m^3]\n"
+                          "    stages.2.strain_rate: [1000, 1001]\n"
+                          "metrics: [peak_q]\n";
+  const pendular::Study st = pendular::load_study(study.string());
+  ASSERT_EQ(st.cases.size(), 2u);
+  const std::string name = st.cases[0].name, full = st.cases[0].full_name;
+  ASSERT_NE(name, full);
+  auto r = run_pendular("study " + study.string() + " --out " + out.string() + " --list");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(name + "  [pending]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(shortened; in full: " + full + ")"), std::string::npos) << r.out;
+  r = run_pendular("study " + study.string() + " --out " + out.string() + " --check");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find(name + ": valid, to run"), std::string::npos) << r.out;
+  r = run_pendular("study " + study.string() + " --out " + out.string() + " --jobs 1 --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = table(out / "study.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("case"), name);
+  EXPECT_EQ(rows[0].at("status"), "done") << rows[0].at("reason");
+  EXPECT_NE(rows[0].at("notes").find("in full: " + full), std::string::npos) << rows[0].at("notes");
+  EXPECT_TRUE(fs::exists(out / "cases" / name / "summary.json"));
+  EXPECT_NE(slurp(out / "configs" / (name + ".yaml")).find("in full: " + full), std::string::npos);
+  // With the folder there: --list reads it, and the same command finds its cases done.
+  r = run_pendular("study " + study.string() + " --out " + out.string() + " --list");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(name + "  [finished]"), std::string::npos) << r.out;
+  r = run_pendular("study " + study.string() + " --out " + out.string() + " --jobs 1 --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("study: 2 done, 0 running, 0 left, 0 failed"), std::string::npos) << r.err;
   fs::remove_all(out);
 }
 
@@ -219,7 +339,7 @@ TEST(StudyCli, ACaseThatCannotStartRefusesTheStudyBeforeAnythingRuns) {
     EXPECT_NE(r.err.find("have a config that"), std::string::npos) << r.err;
     const std::string key = vary.substr(0, vary.find(':'));
     EXPECT_NE(r.err.find(key.substr(key.rfind('.') + 1)), std::string::npos) << r.err;
-    EXPECT_TRUE(!fs::exists(out / "cases") || fs::is_empty(out / "cases")) << vary;
+    EXPECT_FALSE(fs::exists(out)) << vary;  // the folder it made is removed
     fs::remove_all(out);
   }
 }

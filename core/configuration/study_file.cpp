@@ -3,6 +3,9 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -66,6 +69,14 @@ std::string short_key(const std::string& path) {
 struct Axis {
   std::string path;
   std::vector<YAML::Node> values;
+  std::string where;  // "vary.grid.material.friction", for the origins of its values
+};
+
+// One axis value of a combination, with where it was given.
+struct Setting {
+  std::string path;
+  YAML::Node value;
+  std::string origin;  // "study.yaml:5: vary.grid.material.friction"
 };
 
 std::vector<Axis> axes_of(const YAML::Node& block, const std::string& file, const std::string& yaml_path) {
@@ -80,7 +91,7 @@ std::vector<Axis> axes_of(const YAML::Node& block, const std::string& file, cons
       throw InputError(where + " = " + flow(kv.second) + " is refused; allowed: a non-empty list of values.");
     if (path.empty() || path.front() == '.' || path.back() == '.' || path.find("..") != std::string::npos)
       throw InputError(where + " is refused; allowed: a path.to.key of the scene.");
-    Axis a{path, {}};
+    Axis a{path, {}, yaml_path + "." + path};
     for (const auto& v : kv.second) a.values.push_back(v);
     axes.push_back(a);
   }
@@ -119,7 +130,70 @@ void require_keys(const YAML::Node& map, const std::vector<std::string>& allowed
   }
 }
 
+// A dotted path with list indices as words: "stages[2].friction" -> "stages.2.friction".
+std::string dotted(const std::string& path) {
+  std::string r;
+  for (char c : path) {
+    if (c == '[') {
+      r += '.';
+    } else if (c != ']') {
+      r += c;
+    }
+  }
+  return r;
+}
+
 }  // namespace
+
+std::string shortened_case_name(const std::string& full) {
+  if (full.size() <= kMaxCaseNameBytes) return full;
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a: the same bits on every platform and build
+  for (unsigned char ch : full) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  const std::string tail = std::string("+...+") + hex;
+  std::string head = full.substr(0, kMaxCaseNameBytes - tail.size());
+  // Cut after the last whole `path=value` where that keeps most of the room.
+  const size_t plus = head.rfind('+');
+  if (plus != std::string::npos && plus >= head.size() / 2) head.resize(plus);
+  return head + tail;
+}
+
+std::string attribute_case_error(const Study& study, const StudyCase& c, const std::string& config_path,
+                                 const std::string& error) {
+  // "CONFIG:LINE: PATH rest" (InputLocation::describe()).
+  const std::string prefix = config_path + ":";
+  if (error.rfind(prefix, 0) != 0) return error;
+  size_t k = prefix.size();
+  const size_t digits = k;
+  while (k < error.size() && std::isdigit(static_cast<unsigned char>(error[k]))) ++k;
+  if (k == digits || error.compare(k, 2, ": ") != 0) return error;
+  const std::string rest = error.substr(k + 2);
+  const std::string error_path = rest.substr(0, rest.find_first_of(" :="));
+  const std::string p = dotted(error_path);
+  // What the study wrote into the case's config, and where it was given.
+  std::vector<std::pair<std::string, std::string>> settings;
+  for (size_t i = 0; i < study.set.size(); ++i) settings.emplace_back(study.set[i].first, study.set_origins[i]);
+  for (size_t a = 0; a < study.axes.size() && a < c.values.size(); ++a)
+    if (!c.values[a].IsNull() && a < c.origins.size()) settings.emplace_back(study.axes[a], c.origins[a]);
+  if (c.seed) settings.emplace_back("particles.generate.seed", c.seed_origin);
+  // The last writer wins in the composed scene: search from the end.
+  for (auto it = settings.rbegin(); it != settings.rend(); ++it) {
+    const std::string q = dotted(it->first);
+    if (it->second.empty()) continue;
+    const bool same = p == q, below = p.rfind(q + ".", 0) == 0, above = q.rfind(p + ".", 0) == 0;
+    if (!same && !below && !above) continue;
+    // Its origin ends with its own path: the sentence goes on after it where the error
+    // names that path, and names the error's path where that is a key in it (or above).
+    // (Not the composed config's line: --check writes that file into a folder it removes.)
+    if (same) return it->second + rest.substr(error_path.size());
+    return it->second + ": " + rest;
+  }
+  return error;
+}
 
 std::string value_text(const YAML::Node& v) {
   if (!v || v.IsNull()) return "";
@@ -215,7 +289,11 @@ Study load_study(const std::string& path) {
   }
 
   std::vector<long> study_seeds;
-  if (const YAML::Node s = root["seeds"]) study_seeds = seeds_of(s, path, "seeds");
+  std::string study_seeds_origin;
+  if (const YAML::Node s = root["seeds"]) {
+    study_seeds = seeds_of(s, path, "seeds");
+    study_seeds_origin = at_line(path, s) + ": seeds";
+  }
 
   // The blocks of vary: one map or a list of maps.
   std::vector<std::pair<YAML::Node, std::string>> blocks;
@@ -238,8 +316,9 @@ Study load_study(const std::string& path) {
 
   // Every block's combinations: (varied paths in block order, values).
   struct Combo {
-    std::vector<std::pair<std::string, YAML::Node>> values;
+    std::vector<Setting> values;
     std::optional<long> seed;
+    std::string seed_origin;
   };
   std::vector<Combo> combos;
   for (const auto& [block, yp] : blocks) {
@@ -256,23 +335,24 @@ Study load_study(const std::string& path) {
         throw InputError(at_line(path, block["zip"][zip[a].path]) + ": " + yp + ".zip." + zip[a].path + " has " +
                          std::to_string(zip[a].values.size()) + " values; allowed: as many as " + zip[0].path + " (" +
                          std::to_string(zip[0].values.size()) + "), the lists are walked together.");
-    std::vector<std::vector<std::pair<std::string, YAML::Node>>> rows{{}};
+    auto setting = [&](const Axis& a, const YAML::Node& v) { return Setting{a.path, v, at_line(path, v) + ": " + a.where}; };
+    std::vector<std::vector<Setting>> rows{{}};
     for (const auto& a : grid) {
-      std::vector<std::vector<std::pair<std::string, YAML::Node>>> next;
+      std::vector<std::vector<Setting>> next;
       for (const auto& r : rows)
         for (const auto& v : a.values) {
           auto r2 = r;
-          r2.emplace_back(a.path, v);
+          r2.push_back(setting(a, v));
           next.push_back(r2);
         }
       rows = std::move(next);  // (a copy would assign YAML handles in place)
     }
     if (!zip.empty()) {
-      std::vector<std::vector<std::pair<std::string, YAML::Node>>> next;
+      std::vector<std::vector<Setting>> next;
       for (const auto& r : rows)
         for (size_t k = 0; k < zip[0].values.size(); ++k) {
           auto r2 = r;
-          for (const auto& a : zip) r2.emplace_back(a.path, a.values[k]);
+          for (const auto& a : zip) r2.push_back(setting(a, a.values[k]));
           next.push_back(r2);
         }
       rows = std::move(next);  // (a copy would assign YAML handles in place)
@@ -280,15 +360,19 @@ Study load_study(const std::string& path) {
     if (!one.empty()) {
       rows.clear();
       for (const auto& a : one)
-        for (const auto& v : a.values) rows.push_back({{a.path, v}});
+        for (const auto& v : a.values) rows.push_back({setting(a, v)});
     }
     std::vector<long> seeds = study_seeds;
-    if (block["seeds"]) seeds = seeds_of(block["seeds"], path, yp + ".seeds");
+    std::string seeds_origin = study_seeds_origin;
+    if (block["seeds"]) {
+      seeds = seeds_of(block["seeds"], path, yp + ".seeds");
+      seeds_origin = at_line(path, block["seeds"]) + ": " + yp + ".seeds";
+    }
     for (const auto& r : rows) {
       if (seeds.empty()) {
-        combos.push_back({r, std::nullopt});
+        combos.push_back({r, std::nullopt, ""});
       } else {
-        for (long s : seeds) combos.push_back({r, s});
+        for (long s : seeds) combos.push_back({r, s, seeds_origin});
       }
     }
     for (const auto* list : {&grid, &zip, &one})
@@ -298,6 +382,7 @@ Study load_study(const std::string& path) {
 
   // The reference: values of varied paths (and seed).
   std::vector<YAML::Node> ref_values(st.axes.size());
+  std::vector<std::string> ref_origins(st.axes.size());
   std::optional<long> ref_seed;
   const YAML::Node ref = root["reference"];
   if (ref) {
@@ -323,6 +408,7 @@ Study load_study(const std::string& path) {
                          " is not a varied path; allowed: seed" + (list.empty() ? "" : ", " + list) + ".");
       }
       ref_values[it - st.axes.begin()].reset(kv.second);
+      ref_origins[it - st.axes.begin()] = at_line(path, kv.first) + ": reference." + key;
     }
   }
 
@@ -333,15 +419,18 @@ Study load_study(const std::string& path) {
     for (size_t j = 0; j < shorts.size(); ++j)
       if (i != j && short_key(st.axes[i]) == short_key(st.axes[j])) shorts[i] = st.axes[i];
 
-  std::set<std::string> seen_values, names;
+  std::set<std::string> seen_values, names, short_names;
   for (const auto& c : combos) {
     StudyCase sc;
     sc.values = ref_values;
+    sc.origins = ref_origins;
     sc.seed = c.seed;
+    sc.seed_origin = c.seed_origin;
     std::string name;
-    for (const auto& [p, v] : c.values) {
+    for (const auto& [p, v, origin] : c.values) {
       const size_t ax = std::find(st.axes.begin(), st.axes.end(), p) - st.axes.begin();
       sc.values[ax].reset(v);  // rebinds the handle (operator= would write through to the reference's node)
+      sc.origins[ax] = origin;
       std::vector<std::string> words;
       name_words(v, words);
       std::string w;
@@ -355,10 +444,17 @@ Study load_study(const std::string& path) {
     for (const auto& v : sc.values) key += value_text(v) + "\x1f";
     key += c.seed ? std::to_string(*c.seed) : "";
     if (!seen_values.insert(key).second) continue;
+    // Unique among the full names, then shortened (the hash keeps them apart), so a
+    // shortened name depends on nothing but the case's own values and its rank among
+    // cases of one name.
     std::string unique = name;
     for (int k = 2; names.count(unique); ++k) unique = name + "-" + std::to_string(k);
     names.insert(unique);
-    sc.name = unique;
+    sc.full_name = unique;
+    sc.name = shortened_case_name(unique);
+    if (!short_names.insert(sc.name).second)
+      throw InputError(path + ": cases " + unique + " and another shorten to one name " + sc.name +
+                       " (a 64-bit hash collision); allowed: give one of them another value spelling.");
     st.cases.push_back(sc);
     if (c.seed) st.seeds = true;
   }
@@ -395,8 +491,27 @@ SceneFile compose_case(const Study& study, const StudyCase& c) {
   for (size_t i = 0; i < study.set.size(); ++i)
     f.set_value(study.set[i].first, YAML::Clone(study.set[i].second), study.set_origins[i]);
   for (size_t a = 0; a < study.axes.size(); ++a)
-    if (!c.values[a].IsNull()) f.set_value(study.axes[a], YAML::Clone(c.values[a]), study.path + ": case " + c.name + ": " + study.axes[a]);
-  if (c.seed) f.set_value("particles.generate.seed", YAML::Node(std::to_string(*c.seed)), study.path + ": case " + c.name + ": seed");
+    if (!c.values[a].IsNull())
+      f.set_value(study.axes[a], YAML::Clone(c.values[a]),
+                  (a < c.origins.size() && !c.origins[a].empty() ? c.origins[a] : study.path + ": " + study.axes[a]) +
+                      " (case " + c.name + ")");
+  if (c.seed) {
+    // A seed is particles.generate.seed: over particles read from a data file it would
+    // make a generate section beside data_file, which the scene then refuses for a
+    // reason that never names the seeds.
+    const YAML::Node particles = f.section("particles");
+    const YAML::Node generate = particles && particles.IsMap() ? particles["generate"] : YAML::Node();
+    if (!generate || !generate.IsMap()) {
+      const YAML::Node data = particles && particles.IsMap() ? particles["data_file"] : YAML::Node();
+      throw InputError(c.seed_origin + " = " + std::to_string(*c.seed) +
+                       " is refused: a seed is particles.generate.seed, and the case's particles " +
+                       (data && data.IsScalar() ? "come from data_file " + data.Scalar()
+                                                : std::string("have no generate section")) +
+                       " (base " + study.base_path +
+                       "); allowed: seeds over a base scene with particles.generate, or no seeds.");
+    }
+    f.set_value("particles.generate.seed", YAML::Node(std::to_string(*c.seed)), c.seed_origin + " (case " + c.name + ")");
+  }
   f.make_paths_absolute();
   return f;
 }
@@ -405,7 +520,10 @@ std::string case_yaml(const Study& study, const StudyCase& c) {
   const SceneFile f = compose_case(study, c);
   YAML::Emitter e;
   e << f.root();
-  return "# Case " + c.name + " of the study " + fs::absolute(study.path).lexically_normal().string() +
+  const std::string full = c.full_name.empty() || c.full_name == c.name
+                               ? std::string()
+                               : " (its name shortened to fit a file name; in full: " + c.full_name + ")";
+  return "# Case " + c.name + full + " of the study " + fs::absolute(study.path).lexically_normal().string() +
          ", composed by `pendular study` (its base " + fs::absolute(study.base_path).lexically_normal().string() +
          " with the study's values); rewritten on every study run.\n" + e.c_str() + "\n";
 }

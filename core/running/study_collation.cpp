@@ -1,9 +1,11 @@
 #include "pendular/study_collation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -49,7 +51,57 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
+// "material.friction = 0.3 against 0.5, seed 1 against 2": what cases i and j differ in.
+std::string differences(const Study& st, size_t i, size_t j) {
+  std::string d;
+  for (size_t a = 0; a < st.axes.size(); ++a) {
+    const std::string x = value_text(st.cases[i].values[a]), y = value_text(st.cases[j].values[a]);
+    if (x != y)
+      d += (d.empty() ? "" : ", ") + st.axes[a] + " = " + (x.empty() ? "(the base's)" : x) + " against " +
+           (y.empty() ? "(the base's)" : y);
+  }
+  if (st.cases[i].seed != st.cases[j].seed)
+    d += (d.empty() ? "" : ", ") + std::string("seed ") +
+         (st.cases[i].seed ? std::to_string(*st.cases[i].seed) : "(the base's)") + " against " +
+         (st.cases[j].seed ? std::to_string(*st.cases[j].seed) : "(the base's)");
+  return d;
+}
+
+// A varied path as the scene's own messages spell it too: "stages[2].strain_rate".
+std::string bracketed(const std::string& path) {
+  std::string r;
+  size_t start = 0;
+  for (;;) {
+    const size_t dot = path.find('.', start);
+    const std::string word = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const bool index = !word.empty() && word.find_first_not_of("0123456789") == std::string::npos;
+    r += index ? "[" + word + "]" : (r.empty() ? "" : ".") + word;
+    if (dot == std::string::npos) return r;
+    start = dot + 1;
+  }
+}
+
 }  // namespace
+
+std::string same_scene_sentence(const Study& st, size_t first, size_t second, const std::string& how) {
+  const std::string d = differences(st, first, second);
+  return "cases " + st.cases[first].name + " and " + st.cases[second].name + " are one scene (identical " + how + ")" +
+         (d.empty() ? std::string() : ": " + d + (d.find(", ") == std::string::npos ? " changes" : " change") + " nothing in it");
+}
+
+std::vector<std::string> log_warnings(const std::string& log_path) {
+  std::vector<std::string> out;
+  std::ifstream in(log_path);
+  std::string line;
+  const std::string marker = "[warning] ";
+  while (std::getline(in, line)) {
+    const size_t at = line.find(marker);
+    if (at == std::string::npos) continue;
+    const std::string text = line.substr(at + marker.size());
+    if (std::find(out.begin(), out.end(), text) == out.end()) out.push_back(text);
+  }
+  return out;
+}
 
 const std::vector<double>* Timeseries::column(const std::string& name) const {
   for (size_t i = 0; i < names.size(); ++i)
@@ -185,6 +237,10 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     std::vector<MetricValue> metrics;
     std::optional<double> wall, cpu, rate;
     std::optional<long long> seed;  // the case's seed: the study's, or its scene's own
+    std::vector<std::string> notes, warnings;
+    // timeseries.csv's size and hash (done cases), to find identical runs without
+    // holding every file (a paper-scale run's is tens of MB).
+    std::optional<std::pair<size_t, size_t>> timeseries;
   };
   std::vector<Row> rows(st.cases.size());
   int done = 0;
@@ -193,6 +249,9 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     const fs::path dir = fs::path(out_dir) / "cases" / st.cases[i].name;
     const fs::path summary_path = dir / "summary.json";
     row.metrics.assign(st.metrics.size(), {});
+    if (st.cases[i].full_name != st.cases[i].name)
+      row.notes.push_back("its name is shortened to fit a file name; in full: " + st.cases[i].full_name);
+    if (i < outcomes.size()) row.notes.insert(row.notes.end(), outcomes[i].notes.begin(), outcomes[i].notes.end());
     // A study without seeds: the seed its base scene gave the case (a generated
     // packing's), from the case's resolved config, so that the column says it.
     if (st.cases[i].seed) {
@@ -212,6 +271,23 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     } else {
       row.status = "done";
       ++done;
+      // Its warnings; those naming a varied path say the axis value did not act as
+      // given (a later stage's friction_after over material.friction), which a user
+      // reading a 0 % error must see beside the numbers.
+      row.warnings = log_warnings((dir / "log.txt").string());
+      for (const auto& w : row.warnings)
+        for (const auto& a : st.axes)
+          if (w.find(a) != std::string::npos || w.find(bracketed(a)) != std::string::npos) {
+            row.notes.push_back("its log warns: " + w);
+            break;
+          }
+      {
+        std::ifstream ts_in(dir / "timeseries.csv", std::ios::binary);
+        std::stringstream bytes;
+        bytes << ts_in.rdbuf();
+        const std::string b = bytes.str();
+        if (!b.empty()) row.timeseries = std::pair{b.size(), std::hash<std::string>{}(b)};
+      }
       std::vector<std::string> reasons;
       try {
         const nlohmann::json summary = nlohmann::json::parse(std::ifstream(summary_path));
@@ -242,6 +318,22 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
       for (const auto& r : reasons) row.reason += (row.reason.empty() ? "" : "; ") + r;
     }
   }
+  // Runs whose timeseries.csv are byte for byte one (the same size and 64-bit hash):
+  // whatever their axes moved changed nothing (an axis value the scene overrides, a knob the run never reads).
+  std::vector<int> identical_to(st.cases.size(), -1);
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    if (!rows[i].timeseries) continue;
+    for (size_t j = 0; j < i && identical_to[i] < 0; ++j)
+      if (rows[j].timeseries && *rows[j].timeseries == *rows[i].timeseries) identical_to[i] = static_cast<int>(j);
+    if (identical_to[i] < 0) continue;
+    const size_t j = static_cast<size_t>(identical_to[i]);
+    const std::string d = differences(st, j, i);
+    const std::string note = "its timeseries.csv is byte for byte case " + st.cases[j].name + "'s" +
+                             (d.empty() ? std::string() : ": " + d + " changed nothing in this run");
+    rows[i].notes.push_back(note);
+    rows[j].notes.push_back("its timeseries.csv is byte for byte case " + st.cases[i].name + "'s");
+  }
+
   // Relative errors against the reference.
   auto error_of = [&](size_t i, size_t k) -> MetricValue {
     if (st.reference < 0) return {std::nullopt, "no reference"};
@@ -256,7 +348,7 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
   nlohmann::json cases = nlohmann::json::array();
   std::string csv = "case";
   for (const auto& a : st.axes) csv += "," + csv_cell(a);
-  csv += ",seed,status,reason";
+  csv += ",seed,status,reason,notes";
   for (const auto& m : st.metrics) csv += "," + csv_cell(m.text);
   for (const auto& m : st.metrics) csv += "," + csv_cell(m.text + "_error");
   csv += ",wall_time_s,cpu_time_s,particle_steps_per_s\n";
@@ -277,7 +369,10 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
       line += csv_cell(value_text(c.values[a]));
       values[st.axes[a]] = value_text(c.values[a]);
     }
-    line += "," + (row.seed ? std::to_string(*row.seed) : std::string()) + "," + row.status + "," + csv_cell(row.reason);
+    std::string notes;
+    for (const auto& n : row.notes) notes += (notes.empty() ? "" : "; ") + n;
+    line += "," + (row.seed ? std::to_string(*row.seed) : std::string()) + "," + row.status + "," + csv_cell(row.reason) +
+            "," + csv_cell(notes);
     nlohmann::json metrics = nlohmann::json::object(), errs = nlohmann::json::object();
     for (size_t k = 0; k < st.metrics.size(); ++k) {
       line += ',';
@@ -293,6 +388,9 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
             (row.rate ? num(*row.rate) : std::string());
     csv += line + "\n";
     cases.push_back({{"case", c.name},
+                     {"full_name", c.full_name},
+                     {"notes", row.notes},
+                     {"warnings", row.warnings},
                      {"values", values},
                      {"seed", row.seed ? nlohmann::json(*row.seed) : nlohmann::json()},
                      {"status", row.status},
@@ -383,6 +481,19 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     md += " " + (rows[i].wall ? fixed(*rows[i].wall, 4) : std::string()) + " | " +
           (rows[i].cpu ? fixed(*rows[i].cpu, 4) : std::string()) + " | " + (rows[i].rate ? fixed(*rows[i].rate, 3) : std::string()) + " | " + rows[i].reason + " |\n";
   }
+  std::string notes_md, warnings_md;
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    for (const auto& n : rows[i].notes) notes_md += "- `" + st.cases[i].name + "`: " + n + "\n";
+    if (rows[i].warnings.empty()) continue;
+    constexpr size_t kShown = 8;
+    warnings_md += "- `" + st.cases[i].name + "`:\n";
+    for (size_t k = 0; k < rows[i].warnings.size() && k < kShown; ++k) warnings_md += "  - " + rows[i].warnings[k] + "\n";
+    if (rows[i].warnings.size() > kShown)
+      warnings_md += "  - (" + std::to_string(rows[i].warnings.size() - kShown) + " more in cases/" + st.cases[i].name +
+                     "/log.txt)\n";
+  }
+  if (!notes_md.empty()) md += "\n## Notes\n\n" + notes_md;
+  if (!warnings_md.empty()) md += "\n## Warnings in the cases' logs\n\n" + warnings_md;
   for (size_t a = 0; a < st.axes.size(); ++a) {
     std::vector<size_t> members;
     for (size_t i = 0; i < st.cases.size(); ++i) {
@@ -401,7 +512,10 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     const double ref_wall = st.reference >= 0 && rows[st.reference].wall ? *rows[st.reference].wall : 0.0;
     const double ref_cpu = st.reference >= 0 && rows[st.reference].cpu ? *rows[st.reference].cpu : 0.0;
     for (size_t i : members) {
-      md += "| " + value_text(st.cases[i].values[a]) + (static_cast<int>(i) == st.reference ? " (reference)" : "") + " | " +
+      const bool same_as_reference = static_cast<int>(i) != st.reference && rows[i].timeseries &&
+                                     rows[st.reference].timeseries && *rows[i].timeseries == *rows[st.reference].timeseries;
+      md += "| " + value_text(st.cases[i].values[a]) + (static_cast<int>(i) == st.reference ? " (reference)" : "") +
+            (same_as_reference ? " (the reference's run byte for byte: see Notes)" : "") + " | " +
             (rows[i].wall && ref_wall > 0 ? fixed(*rows[i].wall / ref_wall, 3) : std::string()) + " | " +
             (rows[i].cpu && ref_cpu > 0 ? fixed(*rows[i].cpu / ref_cpu, 3) : std::string()) + " |";
       for (size_t k = 0; k < st.metrics.size(); ++k) {

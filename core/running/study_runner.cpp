@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -132,13 +133,20 @@ double expected_cost(const std::string& resolved_text) {
   }
 }
 
-std::string duration_text(double s) {
+}  // namespace
+
+std::string eta_text(double s) {
+  // The estimate left can end a hair below zero (costs subtracted in floating point),
+  // and "%.0f" prints that (and -0.0) as "-0".
+  if (!(s > 0)) s = 0;
   char buf[64];
   if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
   else if (s < 5400) std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
   else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
   return buf;
 }
+
+namespace {
 
 enum class State { Fresh, Done, Resume, Changed, Invalid };
 
@@ -148,6 +156,7 @@ struct Plan {
   int threads = 1;
   double cost = 1;
   std::string ran_at_threads;  // Changed: the other thread count its finished run had, if that is what differs
+  int same_scene_as = -1;      // an earlier case whose resolved config is this one's
 };
 
 struct Layout {
@@ -163,7 +172,7 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
   std::vector<Plan> plans(st.cases.size());
   // Cases whose resolved configurations are one (a value spelled two ways: "20 kPa"
   // and 20000): said, since they run the same scene twice.
-  std::map<std::string, std::string> case_of_config;
+  std::map<std::string, size_t> case_of_config;
   fs::create_directories(config_dir);
   const fs::path scratch = config_dir / ".check";
   fs::create_directories(scratch);
@@ -188,16 +197,18 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
               out, err));
     if (!succeeded(status)) {
       p.state = State::Invalid;
-      p.reason = failure_of(status, err);
+      // Named where the study file gave the value, not by a line of the composed config
+      // (which --check writes into a folder it then removes).
+      p.reason = attribute_case_error(st, c, cfg.string(), failure_of(status, err));
       continue;
     }
     const std::string resolved = read_text(out);
     p.cost = expected_cost(resolved);
-    const auto [same, fresh] = case_of_config.emplace(normalised_yaml(resolved), c.name);
-    if (!fresh)
-      spdlog::warn("study: cases {} and {} are one scene (their resolved configurations are identical: a value given "
-                   "in two spellings?); both run",
-                   same->second, c.name);
+    const auto [same, fresh] = case_of_config.emplace(normalised_yaml(resolved), i);
+    if (!fresh) {
+      p.same_scene_as = static_cast<int>(same->second);
+      spdlog::warn("study: {}; both run", same_scene_sentence(st, same->second, i, "resolved configurations"));
+    }
     const fs::path dir = L.cases / c.name;
     const fs::path old = dir / "config.resolved.yaml";
     if (!fs::exists(old)) continue;  // never started (or nothing kept): a fresh run
@@ -265,7 +276,7 @@ struct Progress {
     last = now;
     const size_t left = total - done - failed - running;
     std::string eta = "ETA: after the first case";
-    if (done_cost > 0 && done_wall > 0) eta = "ETA " + duration_text(left_cost * (done_wall / done_cost) / jobs);
+    if (done_cost > 0 && done_wall > 0) eta = "ETA " + eta_text(left_cost * (done_wall / done_cost) / jobs);
     std::cerr << "study: " << done << " done, " << running << " running, " << left << " left, " << failed << " failed; "
               << eta << std::endl;
   }
@@ -290,6 +301,20 @@ void validate_split(int jobs, int threads, int cpus) {
 }
 
 int list_cases(const Study& st, const Layout& L) {
+  // Cases that compose to one scene, found without a check (cheap); --check compares
+  // their resolved configurations, which also finds a value given in two spellings.
+  std::vector<std::string> same(st.cases.size());
+  std::map<std::string, size_t> first_of;
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    try {
+      YAML::Emitter e;
+      e << compose_case(st, st.cases[i]).root();
+      const auto [it, fresh] = first_of.emplace(normalised_yaml(e.c_str()), i);
+      if (!fresh) same[i] = same_scene_sentence(st, it->second, i, "composed scenes");
+    } catch (const InputError&) {
+      // (--check names it)
+    }
+  }
   std::cout << st.cases.size() << " cases of " << st.path << " (base " << st.base_path << ")";
   if (st.reference >= 0) std::cout << "; reference: " << st.cases[st.reference].name;
   std::cout << "; [state] is what each case's folder holds (--check says whether it is still this study's case)\n";
@@ -306,6 +331,8 @@ int list_cases(const Study& st, const Layout& L) {
     for (size_t a = 0; a < st.axes.size(); ++a)
       if (!c.values[a].IsNull()) std::cout << "  " << st.axes[a] << "=" << value_text(c.values[a]);
     if (c.seed) std::cout << "  seed=" << *c.seed;
+    if (c.full_name != c.name) std::cout << "  (shortened; in full: " << c.full_name << ")";
+    if (!same[i].empty()) std::cout << "  (" << same[i] << ")";
     std::cout << "\n";
   }
   return 0;
@@ -455,6 +482,9 @@ int run_study(const StudyOptions& o) {
                                                                       : "changed: refused without --force: ") +
                                                       p.reason
                                                 : std::string("valid, ") + state_name(p.state))
+                << (p.same_scene_as >= 0
+                        ? "; " + same_scene_sentence(st, static_cast<size_t>(p.same_scene_as), i, "resolved configurations")
+                        : std::string())
                 << "\n";
     }
     stop_workers();
@@ -474,7 +504,7 @@ int run_study(const StudyOptions& o) {
           while (!first.empty() && (first.back() == '.' || first.back() == '\n')) first.pop_back();
         }
       }
-    throw InputError(o.study + ": " + std::to_string(invalid) + " case(s) have a config that `pendular run --check` refuses (" + list + "; the first: " + first +
+    throw InputError(o.study + ": " + std::to_string(invalid) + " case(s) have a config that the study or `pendular run --check` refuses (" + list + "; the first: " + first +
                      "); nothing ran: fix the study file's values (or its base scene); --check lists every case");
   }
   if (!changed.empty() && !o.force) {
@@ -491,6 +521,10 @@ int run_study(const StudyOptions& o) {
   }
 
   std::vector<CaseOutcome> outcomes(st.cases.size());
+  for (size_t i = 0; i < st.cases.size(); ++i)
+    if (plans[i].same_scene_as >= 0)
+      outcomes[i].notes.push_back(
+          same_scene_sentence(st, static_cast<size_t>(plans[i].same_scene_as), i, "resolved configurations"));
   Progress progress;
   progress.total = st.cases.size();
   progress.jobs = world ? world->size() - 1 : jobs;

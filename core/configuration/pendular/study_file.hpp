@@ -29,11 +29,25 @@
 namespace pendular {
 
 struct StudyCase {
-  std::string name;  // stable, readable, file-system safe
+  std::string name;       // stable, readable, file-system safe: the folder and file names
+  std::string full_name;  // the name from the values; `name` is it shortened where too long
   // One value per study axis (Study::axes order); a null node: the base's value.
   std::vector<YAML::Node> values;
+  // Where each value was given ("study.yaml:5: material.friction"; "" for a null value).
+  std::vector<std::string> origins;
   std::optional<long> seed;
+  std::string seed_origin;  // "study.yaml:3: seeds"
 };
+
+// The longest case name (bytes) used as a file name: a path component holds 255 bytes
+// and the study adds suffixes to it (`.yaml.tmp.<pid>`: 17 bytes), so 200 leaves room.
+constexpr size_t kMaxCaseNameBytes = 200;
+
+// `full` itself when it fits kMaxCaseNameBytes; else its first axes (cut after a whole
+// `path=value`, where one fits) + "+...+" + 16 hex digits of a 64-bit FNV-1a hash of
+// `full`: readable, the same in every run (a resumed study finds its folders), and two
+// different long names never share one in practice.
+std::string shortened_case_name(const std::string& full);
 
 struct StudyMetric {
   std::string text;    // as written: "q@0.05"
@@ -70,5 +84,12 @@ std::string case_yaml(const Study& study, const StudyCase& c);
 // A value as it appears in names and in study.csv: scalars as written, sections as
 // flow YAML ({model: toroidal}).
 std::string value_text(const YAML::Node& v);
+
+// An error of `pendular run` on the case's composed config (`config_path`:LINE: PATH
+// ...) said where the user gave the value: the study file's line of the `set:` entry,
+// axis value or seeds that wrote PATH (or a section above or below it). Any other
+// error is returned as it is.
+std::string attribute_case_error(const Study& study, const StudyCase& c, const std::string& config_path,
+                                 const std::string& error);
 
 }  // namespace pendular

@@ -27,6 +27,9 @@ struct StudyOptions {
 // (/sys/fs/cgroup/cpu.max), as scripts/cpu-count.sh computes it.
 int usable_cpus();
 
+// The progress line's ETA: "25 min", "0 s" for a negative or zero estimate (never "-0 s").
+std::string eta_text(double seconds);
+
 // Returns the exit code: 0 every case done, 1 some case failed (the others ran),
 // 2 bad study file or a changed case refused. Throws InputError for bad input.
 int run_study(const StudyOptions& options);
