@@ -233,6 +233,42 @@ TEST(StudyCollation, SameSceneSentenceAndLogWarnings) {
   EXPECT_EQ(log_warnings(log), (std::vector<std::string>{"stages[2] shears at friction 0.5", "another"}));
 }
 
+// `study --mpi`: what it refuses and warns about, without mpirun (the session-21 audit:
+// "--jobs 1 --threads 2 asks for 2 threads on 1 usable CPUs" under OpenMPI's binding,
+// --jobs silently ignored, 3 cases on 2 CPUs without a word).
+TEST(StudyMpi, OptionsCpuSetsAndOversubscriptionAreSaid) {
+  StudyOptions o;
+  o.mpi = true;
+  EXPECT_EQ(mpi_option_refusal(o), "");
+  o.jobs = 2;
+  EXPECT_NE(mpi_option_refusal(o).find("--jobs 2 is refused with --mpi: each worker rank runs one case at a time"),
+            std::string::npos);
+  o.mpi = false;
+  EXPECT_EQ(mpi_option_refusal(o), "");
+
+  const std::vector<RankCpus> bound{{1, "h", 1, 2}, {2, "h", 1, 2}};
+  const std::string refusal = mpi_cpu_set_refusal(2, bound);
+  EXPECT_NE(refusal.find("--mpi --threads 2 asks for 2 threads per case, and the CPU set mpirun gave ranks 1 (h: 1 CPU), "
+                         "2 (h: 1 CPU) holds fewer"),
+            std::string::npos)
+      << refusal;
+  EXPECT_NE(refusal.find("mpirun --bind-to none, or --map-by slot:PE=2"), std::string::npos) << refusal;
+  EXPECT_EQ(refusal.find("--jobs"), std::string::npos) << refusal;
+  EXPECT_EQ(mpi_cpu_set_refusal(1, bound), "");
+  EXPECT_EQ(mpi_cpu_set_refusal(2, {{1, "h", 2, 2}}), "");
+
+  // -np 4 on 2 CPUs: 3 worker ranks x 1 thread on one host.
+  const std::vector<RankCpus> three{{1, "h", 2, 2}, {2, "h", 2, 2}, {3, "h", 2, 2}};
+  const std::string warning = mpi_oversubscription_warning(1, three);
+  EXPECT_NE(warning.find("the 3 worker ranks on h run 3 cases of 1 thread at once, 3 threads on its 2 CPUs"),
+            std::string::npos)
+      << warning;
+  EXPECT_EQ(mpi_oversubscription_warning(1, {{1, "h", 2, 2}, {2, "h", 2, 2}}), "");
+  EXPECT_EQ(mpi_oversubscription_warning(2, {{1, "a", 2, 2}, {2, "b", 2, 2}}), "");  // one per host
+  EXPECT_NE(mpi_oversubscription_warning(2, {{1, "a", 2, 2}, {2, "a", 2, 2}}).find("4 threads on its 2 CPUs"),
+            std::string::npos);
+}
+
 TEST(StudyProgress, TheEtaIsNeverNegative) {
   EXPECT_EQ(eta_text(-1e-12), "0 s");  // costs subtracted in floating point
   EXPECT_EQ(eta_text(-0.0), "0 s");

@@ -411,6 +411,32 @@ TEST(StudyCli, MpiRunGivesTheLocalMetrics) {
 }
 #endif
 
+#ifdef PENDULAR_MPIEXEC
+// Under mpirun the refusals are rank 0's, said once, naming what the user gave (the
+// session-21 audit: "--jobs 1 --threads 2 asks for 2 threads on 1 usable CPUs", twice).
+TEST(StudyCli, MpiRefusesThreadsAboveARanksCpuSetAndJobsOnce) {
+  const std::string mpirun = "env ASAN_OPTIONS=detect_leaks=0 " + std::string(PENDULAR_MPIEXEC) +
+                             " -n 2 --oversubscribe --allow-run-as-root --bind-to core ";
+  const std::string study = (data / "tiny-study.yaml").string();
+  for (const auto& [args, text] :
+       {std::pair{std::string("--threads 2"), std::string("--mpi --threads 2 asks for 2 threads per case, and the CPU set "
+                                                          "mpirun gave rank 1 (")},
+        std::pair{std::string("--jobs 2"), std::string("--jobs 2 is refused with --mpi")}}) {
+    const std::string cmd = mpirun + PENDULAR_BIN + " study " + study + " --out " + (tmp / "mpi-refused").string() +
+                            " --mpi --list " + args + " 2>" + (tmp / "mpi-refused.err").string();
+    EXPECT_NE(std::system(cmd.c_str()), 0);
+    const std::string err = slurp(tmp / "mpi-refused.err");
+    const size_t at = err.find("error: " + text);
+    EXPECT_NE(at, std::string::npos) << err;
+    EXPECT_EQ(err.find("error: ", at + 1), std::string::npos) << err;  // once
+    if (args == "--threads 2") {
+      EXPECT_NE(err.find("--bind-to none, or --map-by slot:PE=2"), std::string::npos) << err;
+    }
+    EXPECT_EQ(err.find("--jobs 1"), std::string::npos) << err;
+  }
+}
+#endif
+
 // studies/paper.yaml: its 14 cases are the scenes of configs/paper/*.yaml, exactly
 // (the same resolved config), and each passes --check.
 TEST(StudyCli, PaperStudyCasesAreThePaperConfigs) {

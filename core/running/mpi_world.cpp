@@ -8,7 +8,9 @@
 #define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <vector>
 #endif
 
@@ -39,7 +41,14 @@ void MpiWorld::send(int to, const std::string& message) const {
 
 std::string MpiWorld::receive(int& from) const {
   MPI_Status status;
-  check(MPI_Probe(MPI_ANY_SOURCE, 0, MPI_COMM_WORLD, &status), "MPI_Probe");
+  // Not MPI_Probe: OpenMPI polls in it, a core at 100 % for as long as it waits, and
+  // rank 0 waits the whole study through (the workers before their first case): cores
+  // the cases need. A message every few seconds needs no faster answer than 20 ms.
+  for (int arrived = 0;;) {
+    check(MPI_Iprobe(MPI_ANY_SOURCE, 0, MPI_COMM_WORLD, &arrived, &status), "MPI_Iprobe");
+    if (arrived) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   int count = 0;
   check(MPI_Get_count(&status, MPI_CHAR, &count), "MPI_Get_count");
   std::vector<char> buf(static_cast<size_t>(count));

@@ -291,6 +291,20 @@ double wall_time_of(const fs::path& dir) {
   }
 }
 
+int cgroup_cpu_limit() {
+  std::ifstream quota("/sys/fs/cgroup/cpu.max");
+  std::string q;
+  long period = 0;
+  if (quota >> q >> period && q != "max" && period > 0) return static_cast<int>((std::stol(q) + period - 1) / period);
+  return 0;
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "?";
+  return buf;
+}
+
 void validate_split(int jobs, int threads, int cpus) {
   if (jobs < 1) throw InputError("--jobs " + std::to_string(jobs) + " is refused; allowed: 1 or more.");
   if (threads < 1) throw InputError("--threads " + std::to_string(threads) + " is refused; allowed: 1 or more.");
@@ -344,14 +358,66 @@ int usable_cpus() {
   int n = static_cast<int>(std::thread::hardware_concurrency());
   cpu_set_t set;
   if (::sched_getaffinity(0, sizeof set, &set) == 0) n = CPU_COUNT(&set);
-  std::ifstream quota("/sys/fs/cgroup/cpu.max");
-  std::string q;
-  long period = 0;
-  if (quota >> q >> period && q != "max" && period > 0) {
-    const long limit = (std::stol(q) + period - 1) / period;
-    if (limit < n) n = static_cast<int>(limit);
-  }
+  const int limit = cgroup_cpu_limit();
+  if (limit > 0 && limit < n) n = limit;
   return std::max(n, 1);
+}
+
+int host_cpus() {
+  int n = static_cast<int>(std::thread::hardware_concurrency());
+  const int limit = cgroup_cpu_limit();
+  if (limit > 0 && (n <= 0 || limit < n)) n = limit;
+  return std::max(n, 1);
+}
+
+std::string mpi_option_refusal(const StudyOptions& o) {
+  if (o.mpi && o.jobs != 0)
+    return "--jobs " + std::to_string(o.jobs) +
+           " is refused with --mpi: each worker rank runs one case at a time, so mpirun -n K runs K - 1 cases at once; "
+           "allowed: leave --jobs out and choose the ranks (K).";
+  return "";
+}
+
+std::string mpi_cpu_set_refusal(int threads, const std::vector<RankCpus>& workers) {
+  std::string ranks;
+  int fewest = threads;
+  size_t short_of = 0;
+  for (const auto& w : workers) {
+    if (w.cpus >= threads) continue;
+    ++short_of;
+    fewest = std::min(fewest, w.cpus);
+    if (short_of <= 4)
+      ranks += (ranks.empty() ? "" : ", ") + std::to_string(w.rank) + " (" + w.host + ": " + std::to_string(w.cpus) +
+               (w.cpus == 1 ? " CPU" : " CPUs") + ")";
+  }
+  if (short_of == 0) return "";
+  if (short_of > 4) ranks += " and " + std::to_string(short_of - 4) + " more";
+  const std::string t = std::to_string(threads);
+  return "--mpi --threads " + t + " asks for " + t + " threads per case, and the CPU set mpirun gave rank" +
+         (short_of == 1 ? " " : "s ") + ranks + " holds fewer (mpirun binds each rank to CPUs; OpenMPI to one core by " +
+         "default); allowed: --threads " + std::to_string(fewest) + " or fewer, or give each rank " + t +
+         " CPUs: with OpenMPI mpirun --bind-to none, or --map-by slot:PE=" + t + ".";
+}
+
+std::string mpi_oversubscription_warning(int threads, const std::vector<RankCpus>& workers) {
+  std::map<std::string, std::pair<int, int>> per_host;  // host -> (worker ranks, its CPUs)
+  for (const auto& w : workers) {
+    auto& [n, cpus] = per_host[w.host];
+    ++n;
+    cpus = std::max(cpus, w.host_cpus);
+  }
+  std::string out;
+  for (const auto& [host, nc] : per_host) {
+    const auto [n, cpus] = nc;
+    if (n * threads <= cpus) continue;
+    out += std::string(out.empty() ? "" : "; ") + "the " + std::to_string(n) + " worker rank" + (n == 1 ? "" : "s") +
+           " on " + host + " run " + std::to_string(n) + " case" + (n == 1 ? "" : "s") + " of " + std::to_string(threads) +
+           (threads == 1 ? " thread" : " threads") + " at once, " + std::to_string(n * threads) + " threads on its " +
+           std::to_string(cpus) + " CPUs: they share the CPUs, so each case runs slower (its wall time and the ETA " +
+           "with it); allowed without sharing: at most " + std::to_string(std::max(cpus / threads, 1)) +
+           " worker ranks there (mpirun -n K counts rank 0 too)";
+  }
+  return out;
 }
 
 int run_study(const StudyOptions& o) {
@@ -366,9 +432,33 @@ int run_study(const StudyOptions& o) {
   const int cpus = usable_cpus();
   int jobs = o.jobs, threads = o.threads;
   if (o.mpi) {
-    // One case at a time per rank; the ranks are placed by mpirun.
+    // Every rank finds the same refusal; rank 0 says it, once.
+    if (const std::string refusal = mpi_option_refusal(o); !refusal.empty()) {
+      if (world->rank() == 0) throw InputError(refusal);
+      return 2;
+    }
+    // One case at a time per worker rank; the ranks are placed by mpirun, so whether a
+    // rank's CPU set holds --threads is the workers' to report (rank 0 runs no case).
     if (threads == 0) threads = 1;
-    validate_split(1, threads, cpus);
+    if (world->rank() != 0) {
+      world->send(0, "cpus " + std::to_string(cpus) + " " + std::to_string(host_cpus()) + " " + host_name());
+    } else {
+      std::vector<RankCpus> workers;
+      for (int k = 1; k < world->size(); ++k) {
+        RankCpus w;
+        std::istringstream in(world->receive(w.rank));
+        std::string word;
+        in >> word >> w.cpus >> w.host_cpus >> w.host;
+        workers.push_back(w);
+      }
+      std::sort(workers.begin(), workers.end(), [](const RankCpus& a, const RankCpus& b) { return a.rank < b.rank; });
+      if (const std::string refusal = mpi_cpu_set_refusal(threads, workers); !refusal.empty()) {
+        for (int r = 1; r < world->size(); ++r) world->send(r, "stop");
+        throw InputError(refusal);
+      }
+      if (const std::string warning = mpi_oversubscription_warning(threads, workers); !warning.empty())
+        spdlog::warn("study --mpi: {}", warning);
+    }
   } else {
     // The default split: measured on the 2-core VM, see README "Studies".
     if (jobs == 0 && threads == 0) {

@@ -17,7 +17,7 @@ class MpiWorld {
   int rank() const { return rank_; }
   int size() const { return size_; }
   void send(int to, const std::string& message) const;
-  // Blocks until a message from any rank arrives; sets `from`.
+  // Waits (asleep, polling every 20 ms) until a message from any rank arrives; sets `from`.
   std::string receive(int& from) const;
 
  private:
