@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -132,13 +133,20 @@ double expected_cost(const std::string& resolved_text) {
   }
 }
 
-std::string duration_text(double s) {
+}  // namespace
+
+std::string eta_text(double s) {
+  // The estimate left can end a hair below zero (costs subtracted in floating point),
+  // and "%.0f" prints that (and -0.0) as "-0".
+  if (!(s > 0)) s = 0;
   char buf[64];
   if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
   else if (s < 5400) std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
   else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
   return buf;
 }
+
+namespace {
 
 enum class State { Fresh, Done, Resume, Changed, Invalid };
 
@@ -148,6 +156,7 @@ struct Plan {
   int threads = 1;
   double cost = 1;
   std::string ran_at_threads;  // Changed: the other thread count its finished run had, if that is what differs
+  int same_scene_as = -1;      // an earlier case whose resolved config is this one's
 };
 
 struct Layout {
@@ -163,7 +172,7 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
   std::vector<Plan> plans(st.cases.size());
   // Cases whose resolved configurations are one (a value spelled two ways: "20 kPa"
   // and 20000): said, since they run the same scene twice.
-  std::map<std::string, std::string> case_of_config;
+  std::map<std::string, size_t> case_of_config;
   fs::create_directories(config_dir);
   const fs::path scratch = config_dir / ".check";
   fs::create_directories(scratch);
@@ -188,16 +197,18 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
               out, err));
     if (!succeeded(status)) {
       p.state = State::Invalid;
-      p.reason = failure_of(status, err);
+      // Named where the study file gave the value, not by a line of the composed config
+      // (which --check writes into a folder it then removes).
+      p.reason = attribute_case_error(st, c, cfg.string(), failure_of(status, err));
       continue;
     }
     const std::string resolved = read_text(out);
     p.cost = expected_cost(resolved);
-    const auto [same, fresh] = case_of_config.emplace(normalised_yaml(resolved), c.name);
-    if (!fresh)
-      spdlog::warn("study: cases {} and {} are one scene (their resolved configurations are identical: a value given "
-                   "in two spellings?); both run",
-                   same->second, c.name);
+    const auto [same, fresh] = case_of_config.emplace(normalised_yaml(resolved), i);
+    if (!fresh) {
+      p.same_scene_as = static_cast<int>(same->second);
+      spdlog::warn("study: {}; both run", same_scene_sentence(st, same->second, i, "resolved configurations"));
+    }
     const fs::path dir = L.cases / c.name;
     const fs::path old = dir / "config.resolved.yaml";
     if (!fs::exists(old)) continue;  // never started (or nothing kept): a fresh run
@@ -265,7 +276,7 @@ struct Progress {
     last = now;
     const size_t left = total - done - failed - running;
     std::string eta = "ETA: after the first case";
-    if (done_cost > 0 && done_wall > 0) eta = "ETA " + duration_text(left_cost * (done_wall / done_cost) / jobs);
+    if (done_cost > 0 && done_wall > 0) eta = "ETA " + eta_text(left_cost * (done_wall / done_cost) / jobs);
     std::cerr << "study: " << done << " done, " << running << " running, " << left << " left, " << failed << " failed; "
               << eta << std::endl;
   }
@@ -280,6 +291,20 @@ double wall_time_of(const fs::path& dir) {
   }
 }
 
+int cgroup_cpu_limit() {
+  std::ifstream quota("/sys/fs/cgroup/cpu.max");
+  std::string q;
+  long period = 0;
+  if (quota >> q >> period && q != "max" && period > 0) return static_cast<int>((std::stol(q) + period - 1) / period);
+  return 0;
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "?";
+  return buf;
+}
+
 void validate_split(int jobs, int threads, int cpus) {
   if (jobs < 1) throw InputError("--jobs " + std::to_string(jobs) + " is refused; allowed: 1 or more.");
   if (threads < 1) throw InputError("--threads " + std::to_string(threads) + " is refused; allowed: 1 or more.");
@@ -290,6 +315,20 @@ void validate_split(int jobs, int threads, int cpus) {
 }
 
 int list_cases(const Study& st, const Layout& L) {
+  // Cases that compose to one scene, found without a check (cheap); --check compares
+  // their resolved configurations, which also finds a value given in two spellings.
+  std::vector<std::string> same(st.cases.size());
+  std::map<std::string, size_t> first_of;
+  for (size_t i = 0; i < st.cases.size(); ++i) {
+    try {
+      YAML::Emitter e;
+      e << compose_case(st, st.cases[i]).root();
+      const auto [it, fresh] = first_of.emplace(normalised_yaml(e.c_str()), i);
+      if (!fresh) same[i] = same_scene_sentence(st, it->second, i, "composed scenes");
+    } catch (const InputError&) {
+      // (--check names it)
+    }
+  }
   std::cout << st.cases.size() << " cases of " << st.path << " (base " << st.base_path << ")";
   if (st.reference >= 0) std::cout << "; reference: " << st.cases[st.reference].name;
   std::cout << "; [state] is what each case's folder holds (--check says whether it is still this study's case)\n";
@@ -306,6 +345,8 @@ int list_cases(const Study& st, const Layout& L) {
     for (size_t a = 0; a < st.axes.size(); ++a)
       if (!c.values[a].IsNull()) std::cout << "  " << st.axes[a] << "=" << value_text(c.values[a]);
     if (c.seed) std::cout << "  seed=" << *c.seed;
+    if (c.full_name != c.name) std::cout << "  (shortened; in full: " << c.full_name << ")";
+    if (!same[i].empty()) std::cout << "  (" << same[i] << ")";
     std::cout << "\n";
   }
   return 0;
@@ -317,14 +358,66 @@ int usable_cpus() {
   int n = static_cast<int>(std::thread::hardware_concurrency());
   cpu_set_t set;
   if (::sched_getaffinity(0, sizeof set, &set) == 0) n = CPU_COUNT(&set);
-  std::ifstream quota("/sys/fs/cgroup/cpu.max");
-  std::string q;
-  long period = 0;
-  if (quota >> q >> period && q != "max" && period > 0) {
-    const long limit = (std::stol(q) + period - 1) / period;
-    if (limit < n) n = static_cast<int>(limit);
-  }
+  const int limit = cgroup_cpu_limit();
+  if (limit > 0 && limit < n) n = limit;
   return std::max(n, 1);
+}
+
+int host_cpus() {
+  int n = static_cast<int>(std::thread::hardware_concurrency());
+  const int limit = cgroup_cpu_limit();
+  if (limit > 0 && (n <= 0 || limit < n)) n = limit;
+  return std::max(n, 1);
+}
+
+std::string mpi_option_refusal(const StudyOptions& o) {
+  if (o.mpi && o.jobs != 0)
+    return "--jobs " + std::to_string(o.jobs) +
+           " is refused with --mpi: each worker rank runs one case at a time, so mpirun -n K runs K - 1 cases at once; "
+           "allowed: leave --jobs out and choose the ranks (K).";
+  return "";
+}
+
+std::string mpi_cpu_set_refusal(int threads, const std::vector<RankCpus>& workers) {
+  std::string ranks;
+  int fewest = threads;
+  size_t short_of = 0;
+  for (const auto& w : workers) {
+    if (w.cpus >= threads) continue;
+    ++short_of;
+    fewest = std::min(fewest, w.cpus);
+    if (short_of <= 4)
+      ranks += (ranks.empty() ? "" : ", ") + std::to_string(w.rank) + " (" + w.host + ": " + std::to_string(w.cpus) +
+               (w.cpus == 1 ? " CPU" : " CPUs") + ")";
+  }
+  if (short_of == 0) return "";
+  if (short_of > 4) ranks += " and " + std::to_string(short_of - 4) + " more";
+  const std::string t = std::to_string(threads);
+  return "--mpi --threads " + t + " asks for " + t + " threads per case, and the CPU set mpirun gave rank" +
+         (short_of == 1 ? " " : "s ") + ranks + " holds fewer (mpirun binds each rank to CPUs; OpenMPI to one core by " +
+         "default); allowed: --threads " + std::to_string(fewest) + " or fewer, or give each rank " + t +
+         " CPUs: with OpenMPI mpirun --bind-to none, or --map-by slot:PE=" + t + ".";
+}
+
+std::string mpi_oversubscription_warning(int threads, const std::vector<RankCpus>& workers) {
+  std::map<std::string, std::pair<int, int>> per_host;  // host -> (worker ranks, its CPUs)
+  for (const auto& w : workers) {
+    auto& [n, cpus] = per_host[w.host];
+    ++n;
+    cpus = std::max(cpus, w.host_cpus);
+  }
+  std::string out;
+  for (const auto& [host, nc] : per_host) {
+    const auto [n, cpus] = nc;
+    if (n * threads <= cpus) continue;
+    out += std::string(out.empty() ? "" : "; ") + "the " + std::to_string(n) + " worker rank" + (n == 1 ? "" : "s") +
+           " on " + host + " run " + std::to_string(n) + " case" + (n == 1 ? "" : "s") + " of " + std::to_string(threads) +
+           (threads == 1 ? " thread" : " threads") + " at once, " + std::to_string(n * threads) + " threads on its " +
+           std::to_string(cpus) + " CPUs: they share the CPUs, so each case runs slower (its wall time and the ETA " +
+           "with it); allowed without sharing: at most " + std::to_string(std::max(cpus / threads, 1)) +
+           " worker ranks there (mpirun -n K counts rank 0 too)";
+  }
+  return out;
 }
 
 int run_study(const StudyOptions& o) {
@@ -339,9 +432,33 @@ int run_study(const StudyOptions& o) {
   const int cpus = usable_cpus();
   int jobs = o.jobs, threads = o.threads;
   if (o.mpi) {
-    // One case at a time per rank; the ranks are placed by mpirun.
+    // Every rank finds the same refusal; rank 0 says it, once.
+    if (const std::string refusal = mpi_option_refusal(o); !refusal.empty()) {
+      if (world->rank() == 0) throw InputError(refusal);
+      return 2;
+    }
+    // One case at a time per worker rank; the ranks are placed by mpirun, so whether a
+    // rank's CPU set holds --threads is the workers' to report (rank 0 runs no case).
     if (threads == 0) threads = 1;
-    validate_split(1, threads, cpus);
+    if (world->rank() != 0) {
+      world->send(0, "cpus " + std::to_string(cpus) + " " + std::to_string(host_cpus()) + " " + host_name());
+    } else {
+      std::vector<RankCpus> workers;
+      for (int k = 1; k < world->size(); ++k) {
+        RankCpus w;
+        std::istringstream in(world->receive(w.rank));
+        std::string word;
+        in >> word >> w.cpus >> w.host_cpus >> w.host;
+        workers.push_back(w);
+      }
+      std::sort(workers.begin(), workers.end(), [](const RankCpus& a, const RankCpus& b) { return a.rank < b.rank; });
+      if (const std::string refusal = mpi_cpu_set_refusal(threads, workers); !refusal.empty()) {
+        for (int r = 1; r < world->size(); ++r) world->send(r, "stop");
+        throw InputError(refusal);
+      }
+      if (const std::string warning = mpi_oversubscription_warning(threads, workers); !warning.empty())
+        spdlog::warn("study --mpi: {}", warning);
+    }
   } else {
     // The default split: measured on the 2-core VM, see README "Studies".
     if (jobs == 0 && threads == 0) {
@@ -455,6 +572,9 @@ int run_study(const StudyOptions& o) {
                                                                       : "changed: refused without --force: ") +
                                                       p.reason
                                                 : std::string("valid, ") + state_name(p.state))
+                << (p.same_scene_as >= 0
+                        ? "; " + same_scene_sentence(st, static_cast<size_t>(p.same_scene_as), i, "resolved configurations")
+                        : std::string())
                 << "\n";
     }
     stop_workers();
@@ -474,7 +594,7 @@ int run_study(const StudyOptions& o) {
           while (!first.empty() && (first.back() == '.' || first.back() == '\n')) first.pop_back();
         }
       }
-    throw InputError(o.study + ": " + std::to_string(invalid) + " case(s) have a config that `pendular run --check` refuses (" + list + "; the first: " + first +
+    throw InputError(o.study + ": " + std::to_string(invalid) + " case(s) have a config that the study or `pendular run --check` refuses (" + list + "; the first: " + first +
                      "); nothing ran: fix the study file's values (or its base scene); --check lists every case");
   }
   if (!changed.empty() && !o.force) {
@@ -491,6 +611,10 @@ int run_study(const StudyOptions& o) {
   }
 
   std::vector<CaseOutcome> outcomes(st.cases.size());
+  for (size_t i = 0; i < st.cases.size(); ++i)
+    if (plans[i].same_scene_as >= 0)
+      outcomes[i].notes.push_back(
+          same_scene_sentence(st, static_cast<size_t>(plans[i].same_scene_as), i, "resolved configurations"));
   Progress progress;
   progress.total = st.cases.size();
   progress.jobs = world ? world->size() - 1 : jobs;
