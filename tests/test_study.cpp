@@ -13,6 +13,7 @@
 #include "pendular/study_runner.hpp"
 
 using namespace pendular;
+using test_support::slurp;
 namespace fs = std::filesystem;
 
 namespace {
@@ -146,22 +147,7 @@ TEST(StudyMetrics, InterpolatedAtAStrainAtThePeakAndOverTheCriticalWindow) {
 // Case names over a file name's 255 bytes (the session-21 audit's s7.yaml: a zip of 13
 // paths, names of 274 and 284 bytes): shortened, readable, stable, distinct.
 TEST(StudyFile, LongCaseNamesAreShortenedStablyAndKeepTheirFullName) {
-  const std::string text = "base: " + tiny +
-                           "\nvary:\n  zip:\n"
-                           "    stages.1.unbalanced_force_tolerance: [0.3, 0.31]\n"
-                           "    stages.1.kinetic_energy_tolerance: [0.01, 0.011]\n"
-                           "    stages.1.stress_tolerance: [0.1, 0.11]\n"
-                           "    stages.1.max_strain_rate: [3000, 3001]\n"
-                           "    stages.1.check_interval: [200, 201]\n"
-                           "    stages.0.growth_steps: [1000, 1001]\n"
-                           "    stages.0.relax_steps: [200, 201]\n"
-                           "    stages.2.lateral_stress: [10 kPa, 10.1 kPa]\n"
-                           "    stages.2.max_axial_strain: [0.01, 0.0101]\n"
-                           "    material.youngs_modulus: [70 GPa, 70.1 GPa]\n"
-                           "    material.poisson_ratio: [0.25, 0.251]\n"
-                           "    material.density: [2500 kg/m^3, 2501 kg/m^3]\n"
-                           "    stages.2.strain_rate: [1000, 1001]\n"
-                           "metrics: [peak_q]\n";
+  const std::string text = "base: " + tiny + "\n" + slurp(fs::path(tiny).parent_path() / "long-case-names.vary.yaml");
   const Study s = load_study(write("s7.yaml", text));
   ASSERT_EQ(s.cases.size(), 2u);
   for (const auto& c : s.cases) {

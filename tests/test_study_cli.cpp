@@ -238,21 +238,7 @@ TEST(StudyCli, LongCaseNamesRunListAndCheckUnderOneShortName) {
          "     check_interval: 200, hold_samples: 2, max_steps: 2000}\n"
          "  - {type: triaxial-compression, lateral_stress: 10 kPa, strain_rate: 1000, max_axial_strain: 0.01}\n";
   const fs::path study = tmp / "s7.yaml";
-  std::ofstream(study) << "base: s7-base.yaml\nvary:\n  zip:\n"
-                          "    stages.1.unbalanced_force_tolerance: [0.3, 0.31]\n"
-                          "    stages.1.kinetic_energy_tolerance: [0.01, 0.011]\n"
-                          "    stages.1.stress_tolerance: [0.1, 0.11]\n"
-                          "    stages.1.max_strain_rate: [3000, 3001]\n"
-                          "    stages.1.check_interval: [200, 201]\n"
-                          "    stages.0.growth_steps: [1000, 1001]\n"
-                          "    stages.0.relax_steps: [200, 201]\n"
-                          "    stages.2.lateral_stress: [10 kPa, 10.1 kPa]\n"
-                          "    stages.2.max_axial_strain: [0.01, 0.0101]\n"
-                          "    material.youngs_modulus: [70 GPa, 70.1 GPa]\n"
-                          "    material.poisson_ratio: [0.25, 0.251]\n"
-                          "    material.density: [2500 kg/m^3, 2501 kg/m^3]\n"
-                          "    stages.2.strain_rate: [1000, 1001]\n"
-                          "metrics: [peak_q]\n";
+  std::ofstream(study) << "base: s7-base.yaml\n" << slurp(data / "long-case-names.vary.yaml");
   const pendular::Study st = pendular::load_study(study.string());
   ASSERT_EQ(st.cases.size(), 2u);
   const std::string name = st.cases[0].name, full = st.cases[0].full_name;
