@@ -194,9 +194,9 @@ TEST(Statistics, InteractionsCsvRoundTrips) {
   InteractionRecord wall;
   wall.i = 3;
   wall.j = -2;
-  wall.xi = {1, 2, 3};
+  wall.xi = s.records[2].xj;  // particle 3 of the star: one centre per particle (the reader refuses two)
   wall.ri = 1e-5;
-  wall.point = {1, 2, 3 + 1e-5};
+  wall.point = {wall.xi[0], wall.xi[1], wall.xi[2] + 1e-5};
   wall.fc = {0, 0, -1e-3};
   wall.in_contact = true;
   s.records.push_back(wall);
@@ -561,4 +561,102 @@ TEST(Statistics, LiggghtsPairDumpConvertsToAnInteractionsCsv) {
   // sigma_xx = (x_i - x_j) f_x / V = (-1.99e-5)(-2e-3) / 1e-12 Pa.
   const StatisticsSet set = modules("[stress-decomposition]");
   EXPECT_NEAR(set.compute(s)[0].tensors[2].values[0], 1.99e-5 * 2e-3 / 1e-12, 1e-6);
+}
+
+// Audit 21, item 6: a '# key = value' line is one of the known keys or refused; before,
+// '# n = 1000' left N at the distinct indices and '# boundary-stress' dropped the
+// boundary stress, both with exit 0.
+TEST(Statistics, InteractionsCsvRefusesUnknownHeaderKeys) {
+  const std::string tail = kCsvHeader + kPairRow;
+  const std::string allowed = "allowed: the keys V, N and boundary_stress";
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"# V = 1e-12\n# n = 1000\n" + tail, ":2: '# n = 1000' names the unknown key 'n'; " + allowed},
+           {"# V = 1e-12\n# boundary-stress = 1 2 3\n" + tail, ":2: '# boundary-stress = 1 2 3' names the unknown key"},
+           {"# foo = 3\n# V = 1e-12\n" + tail, ":1: '# foo = 3' names the unknown key 'foo'; " + allowed},
+           {"# v = 1e-12\n" + tail, ":1: '# v = 1e-12' names the unknown key 'v'"}}) {
+    const std::string e = csv_error(text);
+    EXPECT_NE(e.find(expected), std::string::npos) << "expected '" << expected << "' in '" << e << "'";
+  }
+  // Free text stays free: a comment without '=', or one whose text before its first
+  // '=' is not one word (a converter's line naming a study case's folder).
+  EXPECT_EQ(csv_error("# Pendular interactions\n# V=1e-12\n# converted from cases/friction=0.3/dump\n" + tail), "");
+}
+
+// Audit 21, item 7: one centre and one radius per particle, whichever row names it.
+TEST(Statistics, InteractionsCsvRefusesTwoCentresOrRadiiForOneParticle) {
+  const std::string head = "# V = 1e-12\n" + kCsvHeader;
+  // Particle 1 at (1.99e-5, 0, 0) in the first row.
+  const std::string moved = "1,2,5e-5,0,0,6.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n";
+  const std::string grown = "1,2,1.99e-5,0,0,4.99e-5,0,0,2e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n";
+  const std::string wall = "1,-3,3e-5,0,0,,,,1e-5,,1,-1e-3,0,0,0,0,0,4e-5,0,0\n";
+  EXPECT_NE(csv_error(head + kPairRow + moved)
+                .find(":4: particle 1 has the centre (5e-05, 0, 0) m and the radius 1e-05 m here but (1.99e-05, 0, 0) m "
+                      "and 1e-05 m at line 3; allowed: one centre and one radius per particle"),
+            std::string::npos);
+  EXPECT_NE(csv_error(head + kPairRow + grown).find(":4: particle 1 has the centre (1.99e-05, 0, 0) m and the radius 2e-05 m"),
+            std::string::npos);
+  EXPECT_NE(csv_error(head + kPairRow + wall).find(":4: particle 1 has the centre (3e-05, 0, 0) m"), std::string::npos);
+  // The same centre recomputed by a converter (x_i + d, rounded) is one centre.
+  const double x1 = 1.99e-5 * (1 + 1e-15);
+  char row[200];
+  std::snprintf(row, sizeof row, "1,2,%.17g,0,0,4.99e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n", x1);
+  EXPECT_EQ(csv_error(head + kPairRow + row), "");
+}
+
+// Audit 21, item 7: a flag that the row's own force or geometry contradicts is said
+// once, with the count and the first line (the numbers are computed as flagged).
+TEST(Statistics, InteractionsCsvWarnsOnceAboutContradictedContactFlags) {
+  fs::create_directories(dir);
+  // Rows 4-6: in_contact = 0 with a contact force (row 4 overlaps, row 6 has a gap);
+  // row 7: in_contact = 1 at a gap of 1e-7 m.
+  std::ofstream(dir / "flags.csv") << "# V = 1e-12\n" + kCsvHeader + kPairRow +
+                                          "1,2,1.99e-5,0,0,3.98e-5,0,0,1e-5,1e-5,0,-1e-3,0,0,0,0,0,,,\n"
+                                          "2,3,3.98e-5,0,0,5.97e-5,0,0,1e-5,1e-5,0,0,-1e-3,0,0,0,0,,,\n"
+                                          "3,4,5.97e-5,0,0,7.99e-5,0,0,1e-5,1e-5,0,-1e-3,0,0,0,0,0,,,\n"
+                                          "4,5,7.99e-5,0,0,10.01e-5,0,0,1e-5,1e-5,1,-1e-3,0,0,0,0,0,,,\n";
+  const auto r = test_support::run_pendular("sff --json " + (dir / "flags.csv").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  auto count = [&](const std::string& needle) {
+    size_t n = 0;
+    for (size_t at = 0; (at = r.err.find(needle, at)) != std::string::npos; ++at) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("in_contact flag that"), 2u) << r.err;
+  EXPECT_NE(r.err.find("flags.csv:4: 3 rows with an in_contact flag that their force or geometry contradicts (the first: "
+                       "in_contact = 0 with the contact force (-0.001, 0, 0) N): Eq. (4) counts the contact force"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("flags.csv:7: 1 row with an in_contact flag that its force or geometry contradicts (the first: "
+                       "in_contact = 1 at the gap 1"),
+            std::string::npos)
+      << r.err;
+  // A state Pendular wrote (contacts flagged by D < 0, exact centres) says nothing.
+  write_interactions_csv((dir / "own.csv").string(), star(2.0, 1.0, 3.0, 0.25));
+  const auto own = test_support::run_pendular("sff --json " + (dir / "own.csv").string());
+  EXPECT_EQ(own.exit_code, 0);
+  EXPECT_EQ(own.err, "");
+}
+
+// Audit 21, item 7: finite forces whose stress overflows are refused (exit 2) naming the
+// row; before, `--json` wrote "p": null and the text "inf", with exit 0.
+TEST(Statistics, InteractionsCsvRefusesAStressThatOverflows) {
+  const std::string head = "# V = 1e-12\n" + kCsvHeader;
+  const std::string expected = "the stress of Eq. (4) (v f / V summed up to this row) overflows the largest number";
+  EXPECT_NE(csv_error(head + "0,1,0,0,0,1.99e-5,0,0,1e-5,1e-5,1,-1e308,0,0,0,0,0,,,\n").find(":3: " + expected),
+            std::string::npos);
+  // Each row's term is finite (9.95e-6 m x 1e300 N / 1e-12 m^3 = 1e307 Pa, twice per row); their sum is not.
+  std::string rows;
+  for (int k = 0; k < 12; ++k) {
+    char row[200];
+    std::snprintf(row, sizeof row, "%d,%d,%g,0,0,%g,0,0,1e-5,1e-5,1,-1e300,0,0,0,0,0,,,\n", 2 * k, 2 * k + 1, 1e-4 * k,
+                  1e-4 * k + 1.99e-5);
+    rows += row;
+  }
+  const std::string e = csv_error(head + rows);
+  EXPECT_NE(e.find(expected), std::string::npos) << e;
+  EXPECT_EQ(e.find(":3: "), std::string::npos) << e;  // not the first row: the row where the sum overflows
+  std::ofstream(dir / "input.csv") << head + rows;
+  const auto r = test_support::run_pendular("sff --json " + (dir / "input.csv").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
 }

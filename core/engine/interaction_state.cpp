@@ -3,15 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 #include <utility>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
 #include "pendular/atomic_file.hpp"
 #include "pendular/error.hpp"
+#include "pendular/internal_stress.hpp"
 #include "pendular/simulation.hpp"
 #include "pendular/statistics_module.hpp"
 #include "pendular/walls.hpp"
@@ -148,6 +151,45 @@ bool parse_whole(const std::string& text, long& v) {
   return true;
 }
 
+// One particle as the rows give it: a state has one centre and one radius per
+// particle, so every row naming the particle must agree. "Agree" allows 1e-9 of its
+// radius: far below any overlap that Eq. (4) or the fabric could feel (1e-6..1e-2 of
+// R), far above the rounding of a converter that recomputes a centre as x_i + d.
+struct ParticleSeen {
+  Vec3 centre{};
+  double radius = 0.0;
+  long line = 0;
+};
+constexpr double kParticleAgreement = 1e-9;
+
+// The shortest text that reads back as v: a value in a message as the file wrote it
+// (9.95e-06, not 9.9500000000000013e-06).
+std::string shortest(double v) {
+  char buf[32];
+  for (int digits = 1; digits < 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) return buf;
+  }
+  return g(v);
+}
+
+std::string vec_text(const Vec3& v) {
+  std::string s = "(";  // appended, not "(" + ...: g++ 12 warns falsely (-Wrestrict) on that form
+  for (int a = 0; a < 3; ++a) s.append(shortest(v[a])).append(a < 2 ? ", " : ")");
+  return s;
+}
+
+// A row whose in_contact flag disagrees with its own force or geometry, kept to be
+// said once with the count and the first line (see read_interactions_csv).
+struct FlagDisagreement {
+  long rows = 0, first_line = 0;
+  std::string first;
+  template <class Describe>
+  void add(long line, Describe describe) {  // the text made for the first row only
+    if (rows++ == 0) first_line = line, first = describe();
+  }
+};
+
 }  // namespace
 
 InteractionState read_interactions_csv(const std::string& path) {
@@ -159,7 +201,9 @@ InteractionState read_interactions_csv(const std::string& path) {
   std::map<std::string, size_t> col;
   std::string line;
   long lineno = 0;
-  std::set<long> seen;
+  std::map<long, ParticleSeen> seen;  // index -> its centre, radius and first line
+  std::vector<long> record_line;      // the line of each record, for errors found after the rows
+  FlagDisagreement force_off_contact, contact_at_gap;
   long max_index = -1, max_index_line = 0;
   std::map<std::pair<long, long>, long> pairs;  // (min, max) or (i, wall) -> first line
   auto fail = [&](const std::string& why) { throw InputError(path + ":" + std::to_string(lineno) + ": " + why); };
@@ -177,6 +221,11 @@ InteractionState read_interactions_csv(const std::string& path) {
       const auto eq = t.find('=');
       if (eq == std::string::npos) continue;
       const std::string key = trim(t.substr(1, eq - 1)), value = trim(t.substr(eq + 1));
+      // A key is one word before '='; text with spaces before its first '=' is a free
+      // comment (a converter's "# converted from cases/friction=0.3/dump"). A one-word
+      // key that is not known is refused: '# n = 1000' or '# boundary-stress = ...'
+      // would otherwise change N or drop the boundary stress without a word.
+      if (key.find_first_of(" \t") != std::string::npos) continue;
       if (key == "V") {
         once(v_line, key);
         if (!parse_finite(value, s.volume) || !(s.volume > 0))
@@ -195,6 +244,9 @@ InteractionState read_interactions_csv(const std::string& path) {
             !parse_finite(cell[2], b[2][2]))
           fail("# boundary_stress = '" + value + "' is refused; allowed: three finite normal stresses sxx syy szz in Pa.");
         s.boundary_stress = b;
+      } else {
+        fail("'# " + key + " = " + value + "' names the unknown key '" + key +
+             "'; allowed: the keys V, N and boundary_stress (a comment line without '=' is free text).");
       }
       continue;
     }
@@ -248,7 +300,19 @@ InteractionState read_interactions_csv(const std::string& path) {
     r.in_contact = contact == 1.0;
     r.fc = {num("fcx"), num("fcy"), num("fcz")};
     r.fw = {num("fwx"), num("fwy"), num("fwz")};
-    seen.insert(r.i);
+    // Conflicting particle data has no reading under which the state exists (which
+    // centre does Eq. 4's branch vector start from?): refused, naming both lines.
+    auto particle = [&](long k, const Vec3& centre, double radius) {
+      const auto [it, fresh] = seen.emplace(k, ParticleSeen{centre, radius, lineno});
+      if (fresh) return;
+      const ParticleSeen& first = it->second;
+      const double d = std::hypot(centre[0] - first.centre[0], centre[1] - first.centre[1], centre[2] - first.centre[2]);
+      if (d > kParticleAgreement * first.radius || std::fabs(radius - first.radius) > kParticleAgreement * first.radius)
+        fail("particle " + std::to_string(k) + " has the centre " + vec_text(centre) + " m and the radius " + shortest(radius) +
+             " m here but " + vec_text(first.centre) + " m and " + shortest(first.radius) + " m at line " +
+             std::to_string(first.line) + "; allowed: one centre and one radius per particle (to 1e-9 of its radius).");
+    };
+    particle(r.i, r.xi, r.ri);
     if (r.j >= 0) {
       r.xj = {num("xj"), num("yj"), num("zj")};
       r.rj = num("rj");
@@ -257,7 +321,7 @@ InteractionState read_interactions_csv(const std::string& path) {
         fail("particles " + std::to_string(r.i) + " and " + std::to_string(r.j) +
              " have the same centre (a zero branch vector, no direction for Eq. 4); allowed: distinct centres.");
       r.point = pair_point_of_action(r.xi, r.xj, r.ri, r.rj);
-      seen.insert(r.j);
+      particle(r.j, r.xj, r.rj);
     } else {
       if (!col.count("px") || !col.count("py") || !col.count("pz"))
         fail("a wall row (j < 0) needs the point of action in the columns px, py, pz, which the header lacks.");
@@ -271,7 +335,23 @@ InteractionState read_interactions_csv(const std::string& path) {
       fail("the interaction " + std::to_string(r.i) + "-" + std::to_string(r.j) + " is listed again (first at line " +
            std::to_string(it->second) + "); allowed: each interaction once.");
     r.bridge = r.fw[0] != 0.0 || r.fw[1] != 0.0 || r.fw[2] != 0.0;
+    // The flag against the row's own force and geometry. Eq. (4) sums fc whatever the
+    // flag, while coordination and the contact statistics (Eqs. 17-25) take the flag:
+    // a disagreement makes sff_*_error compare two different sets of contacts. Yet it
+    // is warned about, not refused: codes differ in what "in contact" means (a contact
+    // kept until its force vanishes, a detection skin, cohesive forces beyond touch, a
+    // converter that sets the flag from printed, rounded positions), so the row has a
+    // reading, and the user is the one to decide which. The gap allows 1e-12 of the
+    // radii, the rounding of |x_j - x_i| - R_i - R_j on exact centres.
+    if (!r.in_contact && (r.fc[0] != 0.0 || r.fc[1] != 0.0 || r.fc[2] != 0.0))
+      force_off_contact.add(lineno, [&] { return "in_contact = 0 with the contact force " + vec_text(r.fc) + " N"; });
+    if (r.in_contact && r.j >= 0) {
+      const double gap = std::hypot(r.xj[0] - r.xi[0], r.xj[1] - r.xi[1], r.xj[2] - r.xi[2]) - r.ri - r.rj;
+      if (gap > 1e-12 * (r.ri + r.rj))
+        contact_at_gap.add(lineno, [&] { return "in_contact = 1 at the gap " + shortest(gap) + " m"; });
+    }
     s.records.push_back(r);
+    record_line.push_back(lineno);
   }
   if (col.empty()) throw InputError(path + " has no header row; expected an interactions CSV.");
   if (!v_line) throw InputError(path + " lacks the line '# V = <volume in m^3>', which is required.");
@@ -290,6 +370,24 @@ InteractionState read_interactions_csv(const std::string& path) {
                        std::to_string(s.particle_count) +
                        " distinct indices, and indices must lie in 0..N-1; add the '# N' line.");
   }
+  // A finite force can still give a stress beyond the largest double (1e308 N over a
+  // 1e-5 m branch in 1e-12 m^3): refused like a non-finite value in the file (exit 2),
+  // for the file is what is wrong and no run could give another answer; written as
+  // null with exit 0 it passed for an undefined quantity.
+  if (const auto k = first_nonfinite_stress_record(s))
+    throw InputError(path + ":" + std::to_string(record_line[*k]) +
+                     ": the stress of Eq. (4) (v f / V summed up to this row) overflows the largest number, 1.8e308 Pa; "
+                     "allowed: forces, branch vectors and a volume whose stress is finite.");
+  const std::pair<const FlagDisagreement*, const char*> disagreements[] = {
+      {&force_off_contact,
+       "Eq. (4) counts the contact force, the coordination and the contact statistics (Eqs. 17-25) do not, so "
+       "sff_*_error compares two sets of contacts"},
+      {&contact_at_gap, "the coordination and the contact statistics count as a contact two spheres that do not touch"}};
+  for (const auto& [d, why] : disagreements)
+    if (d->rows > 0)
+      spdlog::warn("{}:{}: {} row{} with an in_contact flag that {} force or geometry contradicts (the first: {}): {}; "
+                   "check how the flag was made.",
+                   path, d->first_line, d->rows, d->rows == 1 ? "" : "s", d->rows == 1 ? "its" : "their", d->first, why);
   return s;
 }
 

@@ -7,7 +7,9 @@
 //
 // Interactions CSV: comment lines `# V = <m^3>` (required), `# N = <particles>`
 // (optional; else the number of distinct particle indices), optionally
-// `# boundary_stress = sxx syy szz` [Pa], each at most once; then a header naming
+// `# boundary_stress = sxx syy szz` [Pa], each at most once; any other one-word
+// `# key = value` is refused (a comment without '=', or with more than one word
+// before its first '=', is free text); then a header naming
 // each column once, at least
 //   i, j, xi, yi, zi, xj, yj, zj, ri, rj, in_contact, fcx, fcy, fcz, fwx, fwy, fwz
 // (fc, fw: contact and capillary force on i from j [N]); j < 0 marks a wall, whose
@@ -15,7 +17,10 @@
 // row has one cell per column, empty where unused (px, py, pz of a pair; xj, yj,
 // zj, rj of a wall). Refused: no rows, an index that is not a whole number in
 // 0..N-1 (N <= 1e8), i = j, a pair whose centres coincide, a wall contact acting
-// at the centre, in_contact other than 0 or 1, one interaction listed twice.
+// at the centre, in_contact other than 0 or 1, one interaction listed twice, one
+// particle given two centres or radii (beyond 1e-9 of its radius), a stress (Eq. 4)
+// that overflows. Warned about, once each with the count and the first line: rows with
+// in_contact = 0 and a contact force, and rows with in_contact = 1 at a gap.
 #include <any>
 #include <map>
 #include <optional>

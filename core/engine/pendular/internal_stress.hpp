@@ -4,6 +4,9 @@
 // v from the point of action to the particle's centre and f the force on that
 // particle. Not symmetrised. The one implementation: the runner's timeseries columns
 // and the statistics modules both call it.
+#include <cstddef>
+#include <optional>
+
 #include "pendular/interaction_state.hpp"
 #include "pendular/tensor.hpp"
 
@@ -27,5 +30,10 @@ struct StressParts {
   Tensor3 pairs() const;      // particle-particle part of the total
 };
 StressParts stress_parts(const InteractionState& state);
+
+// The record (an index into state.records) after which Eq. (4) summed so far is no
+// longer finite in some part; none when the whole sum is finite. Finite forces can
+// overflow it (1e308 N x 1e-5 m / 1e-12 m^3): the interactions CSV reader names the row.
+std::optional<size_t> first_nonfinite_stress_record(const InteractionState& state);
 
 }  // namespace pendular
