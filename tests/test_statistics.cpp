@@ -5,10 +5,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "anchor.hpp"
@@ -659,4 +662,92 @@ TEST(Statistics, InteractionsCsvRefusesAStressThatOverflows) {
   const auto r = test_support::run_pendular("sff --json " + (dir / "input.csv").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
+}
+
+namespace {
+// Audit 21's E_neg_density: 9 contacts along z, 1 along x, F = 1e-3 N each: N_s =
+// diag(0.1, 0, 0.9), D_s = diag(-1.75, -2.5, 4.25), so 1 + D:nn = -0.75 at the x samples.
+InteractionState negative_density_state() {
+  return read_interactions_csv(std::string(PENDULAR_SOURCE_DIR) + "/tests/bad_inputs/sff_negative_density.csv");
+}
+}  // namespace
+
+// Audit 21, item 5: the density cap of Eqs. (21)/(24) is counted, its minimum reported,
+// and said on the log once per run; states above the cap are untouched.
+TEST(Statistics, DensityCapIsCountedReportedAndSaidOnce) {
+  const InteractionState s = negative_density_state();
+  auto v = scalars(s, "[force-fabric]");
+  EXPECT_EQ(v["K_sf_capped_samples"], 2.0);  // the two samples of the x contact
+  EXPECT_NEAR(v["E_s_min"], 1.0 - 2.5, 1e-12);  // 1 + the smallest eigenvalue of D_s (along y)
+  EXPECT_EQ(v["K_wf_capped_samples"], 0.0);
+  EXPECT_TRUE(std::isnan(v["E_w_min"]));  // no bridges: no density
+  // The documented floor, as the README states it: (1/10)(9 F / 5.25 + F / 0.05).
+  EXPECT_NEAR(v["f_cont0"], 0.1 * (9 * 1e-3 / 5.25 + 1e-3 / statistics::kMinimumDensity), 1e-15);
+  // An isotropic state: E_s_min = 1, nothing capped, nothing said.
+  const InteractionState iso = star(1.0, 1.0, 1.0, 0.0);
+  auto w = scalars(iso, "[force-fabric]");
+  EXPECT_NEAR(w["E_s_min"], 1.0, 1e-12);
+  EXPECT_EQ(w["K_sf_capped_samples"], 0.0);
+  std::atomic<bool> said{false};
+  EXPECT_FALSE(statistics::warn_if_density_capped(iso, said));
+  // Once per flag (a module's: the rows of one run), and once per state (two modules).
+  const InteractionState row = negative_density_state();  // not yet seen by a module
+  EXPECT_TRUE(statistics::warn_if_density_capped(row, said));
+  std::atomic<bool> other{false};
+  EXPECT_FALSE(statistics::warn_if_density_capped(row, other));  // the same state, the other module
+  EXPECT_FALSE(statistics::warn_if_density_capped(negative_density_state(), said));  // the next row
+  // Through the program, with force-fabric and sff both computed: one warning.
+  const auto r = test_support::run_pendular(std::string("sff --json ") + PENDULAR_SOURCE_DIR +
+                                            "/tests/bad_inputs/sff_negative_density.csv");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("E_s_min = -1.5 (negative there) and 2 of 20 samples of K^sf and K^sv"), std::string::npos) << r.err;
+  const YAML::Node j = YAML::Load(r.out);
+  EXPECT_EQ(j["K_sf_capped_samples"].as<double>(), 2.0);
+  EXPECT_NEAR(j["E_s_min"].as<double>(), -1.5, 1e-12);
+}
+
+// Audit 21, item 8: what no sample defines is null in JSON, an empty cell in
+// timeseries.csv, 'undefined' in sff's text and absent from the VTU field data; never 0.
+TEST(Statistics, UndefinedQuantitiesAreNullNotZero) {
+  const double r = 1e-5, d = 2 * r - 1e-7;
+  InteractionState contact_only;  // one contact along z, no bridges: both particles rattlers
+  contact_only.volume = 1e-12;
+  contact_only.particle_count = 2;
+  contact_only.records.push_back(pair_record(0, 1, {0, 0, 0}, {0, 0, d}, r, {0, 0, -1e-3}, {0, 0, 0}, true));
+  InteractionState bridge_only = contact_only;  // one bridge, no contacts
+  bridge_only.records[0] = pair_record(0, 1, {0, 0, 0}, {0, 0, 2 * r + 1e-6}, r, {0, 0, 0}, {0, 0, 1e-6}, false);
+  const StatisticsSet set = modules("[stress-decomposition, coordination, fabric, force-fabric, independence, sff]");
+  auto json_of = [&](const InteractionState& s) { return nlohmann::json::parse(set.json(s, set.compute(s))); };
+  auto tensor_names = [&](const InteractionState& s) {
+    std::set<std::string> names;
+    for (const auto& t : set.tensors(set.compute(s))) names.insert(t.name);
+    return names;
+  };
+  {
+    const auto j = json_of(contact_only);
+    for (const char* k : {"D_w_1", "D_w_2", "D_w_3", "N_w", "D_w", "G_wf", "G_wv", "DG_w", "D_w_principal_directions",
+                          "omega_s_nonrattler", "omega_w_nonrattler", "E_w_min"})
+      EXPECT_TRUE(j.at(k).is_null()) << k << " = " << j.at(k);
+    for (const char* k : {"D_s", "G_sf", "K_sf", "G_sf_sym_1", "f_cont0"}) EXPECT_FALSE(j.at(k).is_null()) << k;
+    const auto names = tensor_names(contact_only);
+    EXPECT_EQ(names.count("D_w"), 0u);  // VTK's ASCII reader has no NaN
+    EXPECT_EQ(names.count("D_s"), 1u);
+    // timeseries.csv: the non-rattler coordination cells are empty.
+    const auto headers = set.headers(true);
+    const auto cells = set.row_cells(contact_only, 0, true);
+    ASSERT_EQ(headers.size(), cells.size());
+    for (const char* h : {"omega_s_nonrattler", "omega_w_nonrattler"}) {
+      const size_t k = std::find(headers.begin(), headers.end(), h) - headers.begin();
+      ASSERT_LT(k, headers.size()) << h;
+      EXPECT_EQ(cells[k], "") << h;
+    }
+  }
+  {
+    const auto j = json_of(bridge_only);
+    for (const char* k : {"G_sf_sym_1", "G_sf_sym_2", "G_sf_sym_3", "K_sf", "G_sf", "G_sv", "DG_s", "G_sf3", "G_sf_sym",
+                          "G_sf_sym_principal_directions", "N_s", "D_s", "D_s_1", "D_s_principal_directions", "E_s_min"})
+      EXPECT_TRUE(j.at(k).is_null()) << k << " = " << j.at(k);
+    for (const char* k : {"D_w", "G_wf", "f_cap0"}) EXPECT_FALSE(j.at(k).is_null()) << k;
+  }
 }

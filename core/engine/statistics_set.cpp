@@ -59,13 +59,20 @@ std::vector<std::string> StatisticsSet::row_cells(const InteractionState& state,
 
 std::vector<NamedTensor> StatisticsSet::tensors(const std::vector<StatisticsResult>& results) const {
   std::vector<NamedTensor> t;
-  for (const auto& r : results) t.insert(t.end(), r.tensors.begin(), r.tensors.end());
+  // An undefined tensor (a component NaN: no bridges in a dry state, say) is left out:
+  // VTK's ASCII reader cannot read "nan", and the JSON beside the VTU has it as null.
+  for (const auto& r : results)
+    for (const auto& n : r.tensors)
+      if (std::all_of(n.values.begin(), n.values.end(), [](double v) { return std::isfinite(v); })) t.push_back(n);
   return t;
 }
 
 namespace {
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 nlohmann::json tensor_json(const NamedTensor& t) {
+  // A tensor that no sample defines (every component NaN: D_w without bridges) is one
+  // null, as an undefined scalar is; a single undefined component is a null in place.
+  if (std::none_of(t.values.begin(), t.values.end(), [](double v) { return std::isfinite(v); })) return nullptr;
   if (t.shape == std::vector<int>{3, 3}) {
     nlohmann::json rows = nlohmann::json::array();
     for (int a = 0; a < 3; ++a) rows.push_back({number(t.values[a * 3]), number(t.values[a * 3 + 1]), number(t.values[a * 3 + 2])});

@@ -1,7 +1,10 @@
 #include "directional_statistics.hpp"
 
 #include <algorithm>
+#include <spdlog/spdlog.h>
+
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace pendular::statistics {
@@ -67,6 +70,23 @@ Tensor3 direction_tensor(const Tensor3& moment) {
 
 double inverse_density(const Tensor3& D, const Vec3& n) {
   return 1.0 / std::max(1.0 + quadratic_form(D, n), kMinimumDensity);
+}
+
+double density_minimum(const Tensor3& D) { return 1.0 + principal_axes(D).values[2]; }
+
+Tensor3 undefined_tensor() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {{{nan, nan, nan}, {nan, nan, nan}, {nan, nan, nan}}};
+}
+
+PrincipalAxes principal_axes_where_defined(const Tensor3& t) {
+  for (const auto& row : t)
+    for (double v : row)
+      if (!std::isfinite(v)) {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        return {{nan, nan, nan}, undefined_tensor()};
+      }
+  return principal_axes(t);
 }
 
 DirectionalFit directional_fit(const std::vector<DirectionalSample>& samples, const Tensor3& D, Quantity q) {
@@ -189,10 +209,10 @@ Coordination coordination(const InteractionState& state) {
   }
   const long kept = n - rattlers;
   c.rattler_fraction = static_cast<double>(rattlers) / static_cast<double>(n);
-  if (kept > 0) {
-    c.omega_s_nonrattler = 2.0 * static_cast<double>(s_pairs) / static_cast<double>(kept);
-    c.omega_w_nonrattler = 2.0 * static_cast<double>(w_pairs) / static_cast<double>(kept);
-  }
+  // Every particle a rattler: a mean over no particles (0/0), undefined, not 0.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  c.omega_s_nonrattler = kept > 0 ? 2.0 * static_cast<double>(s_pairs) / static_cast<double>(kept) : nan;
+  c.omega_w_nonrattler = kept > 0 ? 2.0 * static_cast<double>(w_pairs) / static_cast<double>(kept) : nan;
   return c;
 }
 
@@ -279,12 +299,38 @@ const DirectionalSummary& directional_summary(const InteractionState& state) {
     d.capillary_samples = s.capillary.size();
     d.D_s = direction_tensor(moment_tensor(s.contact));
     d.D_w = direction_tensor(moment_tensor(s.capillary));
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    d.E_s_min = s.contact.empty() ? nan : density_minimum(d.D_s);
+    d.E_w_min = s.capillary.empty() ? nan : density_minimum(d.D_w);
     d.sf = directional_fit(s.contact, d.D_s, Quantity::force);
     d.sv = directional_fit(s.contact, d.D_s, Quantity::vector);
     d.wf = directional_fit(s.capillary, d.D_w, Quantity::force);
     d.wv = directional_fit(s.capillary, d.D_w, Quantity::vector);
     return d;
   });
+}
+
+bool warn_if_density_capped(const InteractionState& state, std::atomic<bool>& said) {
+  const DirectionalSummary& d = directional_summary(state);
+  // E_min < 0 is false for NaN (no samples): nothing to say then.
+  const bool contacts = d.sf.capped > 0 || d.E_s_min < 0, bridges = d.wf.capped > 0 || d.E_w_min < 0;
+  if (!contacts && !bridges) return false;
+  if (!state.shared.emplace("density_cap_warned", true).second || said.exchange(true)) return false;
+  std::string why, keys;
+  auto part = [&](const char* what, const char* eq, const char* s_or_w, double e_min, const DirectionalFit& fit) {
+    why += fmt::format("{}the {} density 1 + D:nn of Eq. ({}) has its minimum E_{}_min = {:.4g}{} and {} of {} samples "
+                       "of K^{}f and K^{}v (Eqs. 21, 24) are weighted 1/{:g} instead of 1/(1 + D:nn)",
+                       why.empty() ? "" : "; ", what, eq, s_or_w, e_min, e_min < 0 ? " (negative there)" : "",
+                       fit.capped, fit.samples, s_or_w, s_or_w, kMinimumDensity);
+    keys += fmt::format("{}E_{}_min and K_{}f_capped_samples", keys.empty() ? "" : ", ", s_or_w, s_or_w);
+  };
+  if (contacts) part("contact", "6", "s", d.E_s_min, d.sf);
+  if (bridges) part("capillary", "7", "w", d.E_w_min, d.wf);
+  spdlog::warn("{}: {}: a 2nd-rank density cannot describe so few or so aligned directions, so the directional means, "
+               "the G tensors and the SFF prediction of this state are not the paper's ({} in the statistics JSON; "
+               "later states are not said again).",
+               state.source.empty() ? "a sampled state of the run" : state.source, why, keys);
+  return true;
 }
 
 SffInputs sff_inputs(const InteractionState& state) {

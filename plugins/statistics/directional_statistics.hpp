@@ -13,6 +13,7 @@
 // + G_ji1i2i3 n_i1 n_i2 n_i3) (Eq. 9), so the first index of G (and of K, Eq. 21) is
 // the component of the force and the second the direction.
 #include <array>
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -40,10 +41,26 @@ const SampleSets& directional_samples(const InteractionState& state);
 Tensor3 moment_tensor(const std::vector<DirectionalSample>& samples);
 Tensor3 direction_tensor(const Tensor3& moment);
 
-// The weight 1 / (E0 E(n)) = 1 / (1 + D:nn) of Eqs. (21) and (24). Where a fitted
-// density is (nearly) negative the weight is capped at 1/kMinimumDensity.
+// The weight 1 / (E0 E(n)) = 1 / (1 + D:nn) of Eqs. (21) and (24). The 2nd-rank
+// density of Eq. (6) (or 7) is negative wherever D:nn < -1, which a state with few or
+// strongly aligned samples reaches (one contact along z: D = diag(-2.5, -2.5, 5)); the
+// paper's weight is then negative or infinite and K, f0 and G have no meaning. The
+// weight is capped at 1/kMinimumDensity there, a floor that keeps the numbers finite
+// but is not the paper's: DirectionalFit::capped counts the samples it touched, the
+// outputs report them with the density's minimum (E_s_min, K_sf_capped_samples, ...),
+// and warn_if_density_capped says so on the log. Realistic packings stay far above
+// it (a 300-particle wet run's 30-contact early state has 1 + D:nn >= 0.33), and
+// there the weights are exactly the paper's.
 inline constexpr double kMinimumDensity = 0.05;
 double inverse_density(const Tensor3& D, const Vec3& n);
+// min over the sphere of E0 E(n) = 1 + D:nn, i.e. 1 + the smallest eigenvalue of D
+// (D is symmetric); negative where Eq. (6)'s density is.
+double density_minimum(const Tensor3& D);
+// A tensor that no sample defines (no contacts, no bridges): NaN in every component,
+// written null in JSON (DESIGN.md), never a zero tensor that reads as a measurement.
+Tensor3 undefined_tensor();
+// The principal axes of `t`, or NaN values and directions where `t` is undefined.
+PrincipalAxes principal_axes_where_defined(const Tensor3& t);
 
 using Tensor4 = std::array<double, 81>;  // T_jabc at j*27 + a*9 + b*3 + c
 inline int index4(int j, int a, int b, int c) { return ((j * 3 + a) * 3 + b) * 3 + c; }
@@ -67,10 +84,18 @@ DirectionalFit directional_fit(const std::vector<DirectionalSample>& samples, co
 struct DirectionalSummary {
   size_t contact_samples = 0, capillary_samples = 0;  // of directional_samples(state)
   Tensor3 D_s{}, D_w{};
+  double E_s_min = 0.0, E_w_min = 0.0;  // density_minimum of D_s, D_w; NaN without samples
   DirectionalFit sf, sv, wf, wv;
 };
 // Made once per state (InteractionState::shared), like the samples.
 const DirectionalSummary& directional_summary(const InteractionState& state);
+
+// A warning on the log where this state's fits leave the paper's Eqs. (21)-(25):
+// a weight capped at 1/kMinimumDensity, or a density of Eq. (6)/(7) negative
+// somewhere (E_min < 0, the smallest eigenvalue of D below -1). Said once per `said`
+// (a module's own flag: the rows of a run repeat the condition) and once per state
+// (force-fabric and sff read the same fits). True when it warned.
+bool warn_if_density_capped(const InteractionState& state, std::atomic<bool>& said);
 
 // times_transposed (the joint tensor D_im G_jm of Eq. 11) and transposed: pendular/tensor.hpp.
 
@@ -100,7 +125,7 @@ double independence_coefficient(const std::vector<DirectionalSample>& samples, c
 
 struct Coordination {
   double omega_s = 0.0, omega_w = 0.0;  // 2 x pairs / N
-  double omega_s_nonrattler = 0.0, omega_w_nonrattler = 0.0;  // among non-rattlers
+  double omega_s_nonrattler = 0.0, omega_w_nonrattler = 0.0;  // among non-rattlers; NaN where there are none
   double rattler_fraction = 0.0;        // particles with fewer than 2 contacts / N
   long contacts = 0, bridges = 0;
 };

@@ -1,6 +1,7 @@
 #include "fabric.hpp"
 
-#include <limits>
+#include <utility>
+#include <vector>
 
 #include "directional_statistics.hpp"
 #include "pendular/registry.hpp"
@@ -22,16 +23,20 @@ std::vector<StatisticsColumn> Fabric::columns() const {
 
 StatisticsResult Fabric::compute(const InteractionState& state) const {
   const SampleSets& s = directional_samples(state);
-  const Tensor3 Ns = moment_tensor(s.contact), Nw = moment_tensor(s.capillary);
-  const Tensor3 Ds = direction_tensor(Ns), Dw = direction_tensor(Nw);
+  // No contacts, or no bridges: no fabric. Its tensors, their principal values and
+  // directions and the anisotropy are undefined (NaN: an empty cell, null in JSON),
+  // never the zero tensor that direction_tensor keeps internally for no samples.
+  auto fabric = [](const std::vector<DirectionalSample>& samples) {
+    const Tensor3 N = moment_tensor(samples);
+    return samples.empty() ? std::pair{undefined_tensor(), undefined_tensor()} : std::pair{N, direction_tensor(N)};
+  };
+  const auto [Ns, Ds] = fabric(s.contact);
+  const auto [Nw, Dw] = fabric(s.capillary);
   StatisticsResult r;
-  // No contacts, or no bridges: no fabric, an anisotropy undefined (NaN: an empty cell,
-  // null in JSON), never 0.
-  const double none = std::numeric_limits<double>::quiet_NaN();
-  r.scalars = {s.contact.empty() ? none : anisotropy_of(Ds), s.capillary.empty() ? none : anisotropy_of(Dw)};
+  r.scalars = {anisotropy_of(Ds), anisotropy_of(Dw)};
   r.tensors = {named_tensor("N_s", Ns), named_tensor("N_w", Nw), named_tensor("D_s", Ds), named_tensor("D_w", Dw)};
-  append_principal(r, "D_s", principal_axes(Ds));
-  append_principal(r, "D_w", principal_axes(Dw));
+  append_principal(r, "D_s", principal_axes_where_defined(Ds));
+  append_principal(r, "D_w", principal_axes_where_defined(Dw));
   return r;
 }
 

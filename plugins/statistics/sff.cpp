@@ -35,6 +35,9 @@ double relative_error(double predicted, double measured) {
 }  // namespace
 
 StatisticsResult Sff::compute(const InteractionState& state) const {
+  // Eq. (11) takes f_cont0, G^sf, ... from the capped fits where the density is not
+  // positive: said on the log, as force-fabric does (once between them).
+  warn_if_density_capped(state, density_warned_);
   const SffInputs in = sff_inputs(state);
   const SffPrediction sff = sff_prediction(in, capillary_force_anisotropy_);
   // Beyond Eq. (11): the 3rd-rank force term it drops, and the prediction with it.

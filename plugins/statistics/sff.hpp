@@ -6,6 +6,8 @@
 // what the SFF statistics see) and against the boundary stress. Beyond the paper: the
 // 3rd-rank force term that Eq. (11) drops (sff_p_third_rank, sff_q_third_rank), and
 // the errors of the prediction that keeps it (sff3_*).
+#include <atomic>
+
 #include "pendular/parameters.hpp"
 #include "pendular/statistics_module.hpp"
 
@@ -21,6 +23,7 @@ class Sff : public StatisticsModule {
 
  private:
   bool capillary_force_anisotropy_;
+  mutable std::atomic<bool> density_warned_{false};  // warn_if_density_capped: once per run
 };
 
 }  // namespace pendular::statistics

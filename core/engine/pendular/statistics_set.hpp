@@ -36,8 +36,11 @@ struct StatisticsSet {
   // is a cell whose value is undefined (not finite) at this row.
   std::vector<std::string> row_cells(const InteractionState& state, long row, bool wet) const;
   // {"module": name, scalars by name, tensors by name (3x3: nested arrays)} merged
-  // into one object, plus "V", "N" and "source".
+  // into one object, plus "V", "N" and "source". Undefined (NaN) values are null: a
+  // scalar, a tensor component, or a whole tensor where no component is defined.
   std::string json(const InteractionState& state, const std::vector<StatisticsResult>& results) const;
+  // The tensors for the particles VTU's FieldData: those with every component finite
+  // (an undefined one is null in the JSON and absent from the VTU).
   std::vector<NamedTensor> tensors(const std::vector<StatisticsResult>& results) const;
 
  private:
