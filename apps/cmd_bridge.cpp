@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "flag_value.hpp"
 #include "pendular/bridge_model.hpp"
 #include "pendular/error.hpp"
 #include "pendular/registry.hpp"
@@ -32,12 +33,8 @@ struct BridgeArgs {
 };
 
 // The flags share the scene's parameter tables (capillary: suction, surface_tension,
-// contact_angle), so that they accept and refuse exactly what a scene does.
-double flag_value(const std::string& flag, const std::string& text, ParameterSpec spec) {
-  spec.name = flag;
-  return std::get<double>(parse_parameter_value(spec, text, InputLocation{"", 0, flag}));
-}
-
+// contact_angle) through flag_value, so that they accept and refuse exactly what a
+// scene does.
 const ParameterSpec& capillary_spec(const std::string& name) {
   static const std::vector<ParameterSpec> specs = capillary_parameters();
   for (const auto& s : specs)
@@ -122,8 +119,8 @@ Command add_bridge_command(CLI::App& app) {
     const double theta_deg = c.contact_angle * 180.0 / std::numbers::pi;
     int curve = 0;
     if (!a->curve.empty()) {
-      ParameterSpec spec = ParameterSpec::integer("--curve").at_least(0).at_most(kMaxCurvePoints);
-      curve = static_cast<int>(std::get<long long>(parse_parameter_value(spec, a->curve, InputLocation{"", 0, "--curve"})));
+      curve = static_cast<int>(
+          flag_integer("--curve", a->curve, ParameterSpec::integer("--curve").at_least(0).at_most(kMaxCurvePoints)));
     }
     std::vector<double> gaps;
     for (const auto& g : a->gaps) gaps.push_back(flag_value("--gap", g, gap_spec()));

@@ -1,16 +1,21 @@
-// `pendular sff RUN_DIR_OR_SNAPSHOT [--json]`: every statistics module on one saved
+// `pendular sff RUN_DIR_OR_SNAPSHOT [--json]`: every built-in statistics module on one saved
 // state: a run directory (its latest snapshot), a snapshot file, or an interactions
 // CSV from any code (format: pendular/interaction_state.hpp, README).
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
+#include <tuple>
 
 #include "commands.hpp"
+#include "flag_value.hpp"
 #include "pendular/error.hpp"
 #include "pendular/interaction_state.hpp"
+#include "pendular/registry.hpp"
 #include "pendular/statistics_set.hpp"
 
 namespace fs = std::filesystem;
@@ -69,6 +74,28 @@ std::string resolve_state_file(const std::string& arg) {
   return s;
 }
 
+// The independence module's own parameter (bands, sectors): --bands accepts and
+// refuses what `bands:` in a scene does, and its error names --bands.
+const ParameterSpec& independence_spec(const std::string& name) {
+  for (const auto& spec : Registry::global().info("statistics", "independence").parameters)
+    if (spec.name == name) return spec;
+  throw std::logic_error("the independence module has no parameter " + name);
+}
+
+std::string option_help(const std::string& what, const std::string& name) {
+  const ParameterSpec& spec = independence_spec(name);
+  return "independence: " + what + ", an integer in " + spec.range_text() + " (" + spec.default_description() + ")";
+}
+
+// A value as sff's text output writes it: 'undefined' where --json has null ('-' for
+// one component of a tensor).
+std::string text_value(double v, const char* format, const char* undefined = "undefined") {
+  if (!std::isfinite(v)) return undefined;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
 }  // namespace
 
 Command add_sff_command(CLI::App& app) {
@@ -76,7 +103,7 @@ Command add_sff_command(CLI::App& app) {
   struct Opts {
     std::string path;
     bool json = false;
-    int bands = 20, sectors = 40;
+    std::string bands, sectors;  // read by the independence module's table (flag_integer), not by CLI11
     bool capillary_force_anisotropy = false;
   };
   auto o = std::make_shared<Opts>();
@@ -85,20 +112,20 @@ Command add_sff_command(CLI::App& app) {
                   "interactions CSV with '# V = <m^3>' and the columns i, j, xi..zj, ri, rj, in_contact, fcx..fwz")
       ->required();
   cmd->add_flag("--json", o->json, "print every scalar and tensor as JSON, under the names of timeseries.csv");
-  cmd->add_option("--bands", o->bands, "independence: bands of the equal-area partition (default 20)");
-  cmd->add_option("--sectors", o->sectors, "independence: azimuth sectors per band (default 40)");
+  const CLI::Option* bands = cmd->add_option("--bands", o->bands, option_help("bands of the equal-area partition", "bands"));
+  const CLI::Option* sectors = cmd->add_option("--sectors", o->sectors, option_help("azimuth sectors per band", "sectors"));
   cmd->add_flag("--capillary-force-anisotropy", o->capillary_force_anisotropy,
                 "sff: keep G^wf in the capillary part (the paper assumes it zero)");
-  return [o]() {
+  return [o, bands, sectors]() {
+    YAML::Node ind(YAML::NodeType::Map);
+    ind["type"] = "independence";
+    for (const auto& [option, name, text] : {std::tuple{bands, "bands", o->bands}, std::tuple{sectors, "sectors", o->sectors}})
+      if (option->count() > 0) ind[name] = flag_integer(option->get_name(), text, independence_spec(name));
     const std::string file = resolve_state_file(o->path);
     InteractionState state = read_interactions_csv(file);
     state.source = file;
     YAML::Node list(YAML::NodeType::Sequence);
     for (const std::string name : {"stress-decomposition", "coordination", "fabric", "force-fabric"}) list.push_back(name);
-    YAML::Node ind(YAML::NodeType::Map);
-    ind["type"] = "independence";
-    ind["bands"] = o->bands;
-    ind["sectors"] = o->sectors;
     list.push_back(ind);
     YAML::Node sff(YAML::NodeType::Map);
     sff["type"] = "sff";
@@ -116,15 +143,21 @@ Command add_sff_command(CLI::App& app) {
       std::printf("\n[%s]\n", set.names[k].c_str());
       const auto cols = set.modules[k]->columns();
       for (size_t c = 0; c < cols.size(); ++c)
-        std::printf("  %-36s % .6g %s\n", cols[c].name.c_str(), results[k].scalars[c], cols[c].unit.c_str());
+        std::printf("  %-36s %s %s\n", cols[c].name.c_str(), text_value(results[k].scalars[c], "% .6g").c_str(),
+                    cols[c].unit.c_str());
       for (const auto& t : results[k].tensors) {
+        if (std::none_of(t.values.begin(), t.values.end(), [](double v) { return std::isfinite(v); })) {
+          std::printf("  %-36s undefined\n", t.name.c_str());
+          continue;
+        }
         if (t.shape != std::vector<int>{3, 3}) {
           std::printf("  %-36s (%zu components: see --json)\n", t.name.c_str(), t.values.size());
           continue;
         }
         for (int a = 0; a < 3; ++a)
-          std::printf("  %-36s [% .5g % .5g % .5g]\n", a == 0 ? t.name.c_str() : "", t.values[a * 3], t.values[a * 3 + 1],
-                      t.values[a * 3 + 2]);
+          std::printf("  %-36s [%s %s %s]\n", a == 0 ? t.name.c_str() : "", text_value(t.values[a * 3], "% .5g", "-").c_str(),
+                      text_value(t.values[a * 3 + 1], "% .5g", "-").c_str(),
+                      text_value(t.values[a * 3 + 2], "% .5g", "-").c_str());
       }
     }
     return 0;

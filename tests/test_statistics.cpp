@@ -750,4 +750,12 @@ TEST(Statistics, UndefinedQuantitiesAreNullNotZero) {
       EXPECT_TRUE(j.at(k).is_null()) << k << " = " << j.at(k);
     for (const char* k : {"D_w", "G_wf", "f_cap0"}) EXPECT_FALSE(j.at(k).is_null()) << k;
   }
+  // The text output of `pendular sff`.
+  fs::create_directories(dir);
+  write_interactions_csv((dir / "contact_only.csv").string(), contact_only);
+  const auto t = test_support::run_pendular("sff " + (dir / "contact_only.csv").string());
+  EXPECT_EQ(t.exit_code, 0);
+  EXPECT_NE(t.out.find("D_w_1                                undefined"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("  D_w                                  undefined\n"), std::string::npos) << t.out;
+  EXPECT_EQ(t.out.find("nan"), std::string::npos) << t.out;
 }
