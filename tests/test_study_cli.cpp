@@ -306,7 +306,7 @@ TEST(StudyCli, AFailingCaseIsReportedAndTheOthersRun) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto rows = table(out / "study.csv");
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0].at("status"), "done") << rows[0].at("reason");
+  EXPECT_EQ(rows[0].at("status"), "done") << rows[0].at("reason") << r.err;
   EXPECT_EQ(rows[1].at("status"), "failed");
   EXPECT_NE(rows[1].at("reason").find("blew up"), std::string::npos) << rows[1].at("reason");
   EXPECT_TRUE(rows[1].at("stages.0.p").empty());

@@ -512,7 +512,8 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     const double ref_wall = st.reference >= 0 && rows[st.reference].wall ? *rows[st.reference].wall : 0.0;
     const double ref_cpu = st.reference >= 0 && rows[st.reference].cpu ? *rows[st.reference].cpu : 0.0;
     for (size_t i : members) {
-      const bool same_as_reference = static_cast<int>(i) != st.reference && rows[i].timeseries &&
+      // (A study without a reference has none to compare with: st.reference is -1.)
+      const bool same_as_reference = st.reference >= 0 && static_cast<int>(i) != st.reference && rows[i].timeseries &&
                                      rows[st.reference].timeseries && *rows[i].timeseries == *rows[st.reference].timeseries;
       md += "| " + value_text(st.cases[i].values[a]) + (static_cast<int>(i) == st.reference ? " (reference)" : "") +
             (same_as_reference ? " (the reference's run byte for byte: see Notes)" : "") + " | " +
