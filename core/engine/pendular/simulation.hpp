@@ -277,7 +277,6 @@ class Simulation {
   // whichever thread makes them.
   std::vector<size_t> particle_split_;
   double min_radius_ = 0.0;
-  RadiusRange bridge_radii_;
   bool wet_ = false;
   bool bridges_active_ = true;
   bool want_interactions_ = false;
@@ -358,6 +357,8 @@ class Simulation {
   bool keep_sums_ = false;
   bool time_phases_ = false;
   std::vector<ThreadPhaseTimes> phase_times_;
+  // (Last: a member added among the hot ones above moves them in their cache lines.)
+  RadiusRange bridge_radii_;
 };
 
 }  // namespace pendular
