@@ -164,8 +164,8 @@ Command add_bridge_command(CLI::App& app) {
       throw BridgeError(os.str());
     }
     {
-      const std::string& origin = reg.info("bridge", a->model).origin;
-      check_bridge_model(*model, "bridge model '" + a->model + "'" + (origin == "built-in" ? "" : " (from " + origin + ")"),
+      const PluginInfo& info = reg.info("bridge", a->model);
+      check_bridge_model(*model, "bridge model '" + a->model + "'" + (info.built_in() ? "" : " (" + info.origin_phrase() + ")"),
                          RadiusRange{std::min(r1, r2), std::max(r1, r2)});
     }
     out["rupture_distance"] = pair.rupture_distance;

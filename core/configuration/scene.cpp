@@ -371,9 +371,9 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
                df.particles.size(), out.contact_model, out.bridge_model, dt, dt / out.rayleigh_time_step);
   out.simulation = std::make_unique<Simulation>(std::move(df.particles), walls, material, std::move(models), cap, opt);
   if (const BridgeModel* bridge = out.simulation->bridge_model()) {
-    const std::string& origin = Registry::global().info("bridge", out.bridge_model).origin;
+    const PluginInfo& info = Registry::global().info("bridge", out.bridge_model);
     check_bridge_model(*bridge,
-                       "bridge model '" + out.bridge_model + "'" + (origin == "built-in" ? "" : " (from " + origin + ")"),
+                       "bridge model '" + out.bridge_model + "'" + (info.built_in() ? "" : " (" + info.origin_phrase() + ")"),
                        out.simulation->bridge_radii());
   }
   // A law with a stiffness of its own (a linear spring of given kn) against the step,

@@ -25,15 +25,16 @@ std::vector<std::string> StatisticsSet::headers(bool wet) const {
   return h;
 }
 
+std::string StatisticsSet::describe(size_t k) const {
+  const Registry& reg = Registry::global();
+  return "statistics module '" + names[k] + "' (" +
+         (reg.contains("statistics", names[k]) ? reg.info("statistics", names[k]).origin_phrase() : "built-in") + ")";
+}
+
 StatisticsResult StatisticsSet::compute_one(size_t k, const InteractionState& state) const {
   // The module by name and origin in any failure of its own: a library's exception
   // came out as a bare sentence, and one that is not a std::exception ended the program.
-  const auto who = [&] {
-    const std::string& origin = Registry::global().contains("statistics", names[k])
-                                    ? Registry::global().info("statistics", names[k]).origin
-                                    : std::string("built-in");
-    return "statistics module '" + names[k] + "' (" + (origin == "built-in" ? origin : "from " + origin) + ")";
-  };
+  const auto who = [&] { return describe(k); };
   StatisticsResult r;
   try {
     r = modules[k]->compute(state);

@@ -80,7 +80,7 @@ InputLocation Registry::model_location(const std::string& file, const YAML::Node
 
 std::string Registry::failed_to_build(const InputLocation& where, const std::string& name, const PluginInfo& plugin,
                                       const std::string& why) {
-  return where.describe() + " = '" + name + "' (" + (plugin.origin == "built-in" ? "built-in" : "from " + plugin.origin) +
+  return where.describe() + " = '" + name + "' (" + plugin.origin_phrase() +
          ") could not be built: " + why;
 }
 

@@ -46,7 +46,9 @@ std::string csv_cell(double v) {
   return buf;
 }
 
-std::vector<std::string> timeseries_columns(bool wet, const StatisticsSet& statistics) {
+namespace {
+// The state's own columns (before the statistics modules'), of a wet or a dry scene.
+std::vector<std::string> state_columns(bool wet) {
   std::vector<std::string> c = kStateColumns;
   if (wet) c.insert(c.end(), kCapillaryStressColumns.begin(), kCapillaryStressColumns.end());
   c.insert(c.end(), {"p_contact [Pa]", "q_contact [Pa]"});
@@ -56,28 +58,28 @@ std::vector<std::string> timeseries_columns(bool wet, const StatisticsSet& stati
   c.push_back("n_contacts");
   if (wet) c.push_back("n_bridges");
   c.insert(c.end(), {"inertial_number", "unbalanced_force_ratio", "kinetic_energy [J]"});
-  check_statistics_columns(c, statistics);
+  return c;
+}
+}  // namespace
+
+std::vector<std::string> timeseries_columns(bool wet, const StatisticsSet& statistics) {
+  check_statistics_columns(statistics);
+  std::vector<std::string> c = state_columns(wet);
   for (const auto& h : statistics.headers(wet)) c.push_back(h);
   return c;
 }
 
-void check_statistics_columns(const std::vector<std::string>& state_columns, const StatisticsSet& statistics) {
+void check_statistics_columns(const StatisticsSet& statistics) {
   // A column is found by its name (pendular study's metrics, a user's script): a name
   // two columns share gives the first one's values, and a comma, quote or line break in
-  // a name shifts every cell after it. Checked over the wet columns too, so that the
-  // same set of modules is refused or accepted dry and wet.
+  // a name shifts every cell after it. Checked against a wet scene's columns, so that
+  // the same set of modules is refused or accepted dry and wet.
   const auto bare = [](const std::string& header) { return header.substr(0, header.find(" [")); };
   std::vector<std::pair<std::string, std::string>> taken;  // name, whose
-  for (const auto& h : state_columns) taken.emplace_back(bare(h), "the state's columns");
-  for (const auto& h : kCapillaryStressColumns) taken.emplace_back(bare(h), "the state's columns");
-  for (const std::string extra : {"p_capillary", "q_capillary", "omega_w", "n_bridges"})
-    taken.emplace_back(extra, "the state's columns");
+  for (const auto& h : state_columns(true)) taken.emplace_back(bare(h), "the state's columns");
   for (size_t k = 0; k < statistics.modules.size(); ++k) {
     const std::string& module = statistics.names[k];
-    const Registry& reg = Registry::global();
-    const std::string origin =
-        reg.contains("statistics", module) ? reg.info("statistics", module).origin : std::string("built-in");
-    const std::string who = "statistics module '" + module + "' (" + (origin == "built-in" ? origin : "from " + origin) + ")";
+    const std::string who = statistics.describe(k);
     for (const auto& col : statistics.modules[k]->columns()) {
       const bool bad_text = col.name.empty() || col.name.find_first_of(",\"\r\n[]") != std::string::npos ||
                             col.name.front() == ' ' || col.name.back() == ' ' ||

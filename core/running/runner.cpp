@@ -657,8 +657,9 @@ RunResult run_scene(const RunOptions& opt) {
         {"contact", &scene.contact_model}, {"bridge", &scene.bridge_model}, {"integrator", &scene.integrator_model}};
     for (const auto& [kind, name] : models) {
       if (name->empty() || !Registry::global().contains(kind, *name)) continue;
-      const std::string& origin = Registry::global().info(kind, *name).origin;
-      if (origin != "built-in") plugins += (plugins.empty() ? "" : ", ") + std::string(kind) + " '" + *name + "' from " + origin;
+      const PluginInfo& info = Registry::global().info(kind, *name);
+      if (!info.built_in())
+        plugins += (plugins.empty() ? "" : ", ") + std::string(kind) + " '" + *name + "' " + info.origin_phrase();
     }
     const std::string what =
         plugins.empty() ? std::string(e.what())

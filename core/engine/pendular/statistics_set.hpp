@@ -31,6 +31,8 @@ struct StatisticsSet {
   // (`wet` false) leaves out the capillary columns, which could only be zero or empty.
   std::vector<std::string> headers(bool wet) const;
   std::vector<StatisticsResult> compute(const InteractionState& state) const;
+  // "statistics module 'name' (built-in)" or "(from /abs/lib.so)": module k in sentences.
+  std::string describe(size_t k) const;
   // The cells of row `row` (0-based) of timeseries.csv, aligned with headers(wet),
   // computing only the modules due on it; the cells of the others are empty, and so
   // is a cell whose value is undefined (not finite) at this row.

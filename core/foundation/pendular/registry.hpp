@@ -30,6 +30,9 @@ struct PluginInfo {
   std::string summary;  // one line
   std::vector<ParameterSpec> parameters;
   std::string origin = "built-in";  // or the path of the shared library
+  bool built_in() const { return origin == "built-in"; }
+  // "built-in" or "from /abs/lib.so", for the sentences that name a plugin.
+  std::string origin_phrase() const { return built_in() ? origin : "from " + origin; }
 };
 
 class Registry {

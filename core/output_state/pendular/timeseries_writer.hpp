@@ -20,8 +20,8 @@ std::string csv_cell(double v);
 std::vector<std::string> timeseries_columns(bool wet, const StatisticsSet& statistics);
 // Refuses (InputError) a statistics module's column whose name another column has (the
 // state's or another module's) or that a CSV header cannot hold, naming the module and
-// the library it came from.
-void check_statistics_columns(const std::vector<std::string>& state_columns, const StatisticsSet& statistics);
+// the library it came from (timeseries_columns calls it).
+void check_statistics_columns(const StatisticsSet& statistics);
 
 // What one row holds besides the simulation's own state.
 struct TimeseriesRowInputs {
