@@ -23,6 +23,7 @@ set(PENDULAR_CORE_WINGS ${PENDULAR_CORE_WINGS} PARENT_SCOPE)
 add_library(pendular SHARED
   foundation/units.cpp
   foundation/parameters.cpp
+  foundation/node_origins.cpp
   foundation/registry.cpp
   foundation/plugin_loader.cpp
   foundation/logging.cpp

@@ -6,6 +6,7 @@
 
 #include "anchor.hpp"
 #include "pendular/error.hpp"
+#include "pendular/parameters.hpp"
 #include "pendular/registry.hpp"
 #include "pendular/scene_file.hpp"
 #include "file_helpers.hpp"
@@ -135,6 +136,43 @@ TEST(SceneFileComposition, BaseChainDeepMergesRelativeToEachFile) {
   g.make_paths_absolute();
   EXPECT_EQ(g.section("particles")["data_file"].as<std::string>(),
             (std::filesystem::absolute(dir) / "sub" / "deeper" / "packing.data").lexically_normal().string());
+}
+
+// Each node of a composed scene is named with the file and line it was written at:
+// the base's values with the base's file (they were named with the scene's file at the
+// base's line), a key the scene adds to its base's section with the scene's line (it
+// was named `--set`), a value of a `set:` section with that line (it was line 1), a
+// rewritten data_file path where it was written, and a `--set` value with the flag.
+TEST(SceneFileComposition, EveryNodeIsNamedWithItsOwnFileAndLine) {
+  const auto dir = test_support::fresh_temp_dir("pendular_compose_origins");
+  std::filesystem::create_directories(dir / "sub");
+  const std::string root = (dir / "sub" / "root.yaml").string(), top = (dir / "top.yaml").string();
+  std::ofstream(root) << "particles:\n  data_file: packing.data\nmaterial:\n  density: 2500 kg/m^3\n"
+                         "  friction: 0.5\nthreads: 2\n";
+  std::ofstream(top) << "base: sub/root.yaml\n"          // 1
+                        "material:\n"                    // 2
+                        "  friction: 0.3\n"              // 3: over the base's line 5
+                        "  restitution: 0.4\n"           // 4: a key the base's section lacks
+                        "set:\n"                         // 5
+                        "  material.poisson_ratio: 0.2\n";  // 6
+  auto f = SceneFile::load(top);
+  f.set("threads=3");
+  const YAML::Node m = f.section("material"), p = f.section("particles");
+  auto at = [](const YAML::Node& n) { return locate("scene.yaml", n, "x").describe(); };
+  EXPECT_EQ(at(m["density"]), root + ":4: x");
+  EXPECT_EQ(at(m["friction"]), top + ":3: x");
+  EXPECT_EQ(at(m["restitution"]), top + ":4: x");
+  EXPECT_EQ(at(m["poisson_ratio"]), top + ":6: x");
+  EXPECT_EQ(at(p["data_file"]), root + ":2: x");
+  EXPECT_EQ(at(f.section("threads")), "--set x");
+  for (const auto& kv : m)
+    if (kv.first.Scalar() == "restitution") {
+      EXPECT_EQ(at(kv.first), top + ":4: x");
+    }
+  f.make_paths_absolute();
+  EXPECT_EQ(at(f.section("particles")["data_file"]), root + ":2: x");
+  // A key the scene adds is found by every lookup (yaml-cpp's hidden entries aside).
+  EXPECT_EQ(f.section("material")["restitution"].as<double>(), 0.4);
 }
 
 TEST(SceneFileComposition, CyclesAndMissingBasesAreRefusedWithTheLine) {

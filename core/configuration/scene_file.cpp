@@ -4,10 +4,12 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
 #include "pendular/error.hpp"
+#include "pendular/node_origins.hpp"
 #include "pendular/plugin_loader.hpp"
 
 namespace pendular {
@@ -47,14 +49,27 @@ std::string rebased(const std::string& p, const std::filesystem::path& from, con
   return rel.empty() ? abs.string() : rel.string();
 }
 
-// The scene's own relative paths (particles.data_file, plugins[i]) rewritten.
-void rebase_paths(YAML::Node root, const std::filesystem::path& from, const std::filesystem::path& to) {
-  if (YAML::Node particles = root["particles"]; particles && particles.IsMap()) {
-    if (YAML::Node d = particles["data_file"]; d && d.IsScalar()) particles["data_file"] = rebased(d.Scalar(), from, to);
+// The scene's own relative paths (particles.data_file, plugins[i]) rewritten. The
+// rewritten value is a node of its own, remembered where the path was written (else it
+// would read as a `--set` one in errors); `file` names the scene for nodes not
+// remembered otherwise.
+void rebase_paths(YAML::Node root, const std::filesystem::path& from, const std::filesystem::path& to,
+                  const std::string& file, std::vector<RememberedNodes>& remembered) {
+  auto rewrite = [&](YAML::Node written) {
+    YAML::Node made(rebased(written.Scalar(), from, to));
+    if (const std::optional<NodeOrigin> o = remembered_origin(written))
+      remembered.push_back(remember_made_node(made, *o));
+    else if (!written.Mark().is_null())
+      remembered.push_back(remember_made_node(made, {file, written.Mark().line + 1}));
+    return made;
+  };
+  // Looked up const: a non-const lookup of a missing key leaves a hidden empty entry.
+  if (YAML::Node particles = std::as_const(root)["particles"]; particles && particles.IsMap()) {
+    if (YAML::Node d = std::as_const(particles)["data_file"]; d && d.IsScalar()) particles["data_file"] = rewrite(d);
   }
-  if (YAML::Node plugins = root["plugins"]; plugins && plugins.IsSequence()) {
+  if (YAML::Node plugins = std::as_const(root)["plugins"]; plugins && plugins.IsSequence()) {
     for (size_t i = 0; i < plugins.size(); ++i)
-      if (plugins[i].IsScalar()) plugins[i] = rebased(plugins[i].Scalar(), from, to);
+      if (plugins[i].IsScalar()) plugins[i] = rewrite(plugins[i]);
   }
 }
 
@@ -84,13 +99,15 @@ void merge_into(YAML::Node base, const YAML::Node& over, const std::string& wher
     if (value.IsNull()) {
       // `capillary: ~` removes what the base set; so does a key left empty. Said, since
       // a required key removed so is reported missing later where the base set it.
-      if (base[key])
+      if (std::as_const(base)[key])
         spdlog::info("{}:{}: {} is null (~ or empty): the value its base gave is removed", where,
                      kv.first.Mark().line + 1, path);
       base.remove(key);
       continue;
     }
-    YAML::Node old = base[key];
+    // Looked up without writing: a non-const operator[] enters a hidden empty entry
+    // for a missing key, which force_insert below would then sit beside.
+    YAML::Node old = std::as_const(base)[key];
     if (old && old.IsMap() && value.IsMap()) {
       const std::string old_model = model_of(old), new_model = model_of(value);
       if (new_model.empty() || new_model == old_model) {
@@ -102,8 +119,15 @@ void merge_into(YAML::Node base, const YAML::Node& over, const std::string& wher
       const std::string old_model = model_of(old), new_model = model_of(value);
       if (old.IsMap() && !old_model.empty() && !new_model.empty() && old_model != new_model)
         log_model_reset(where, path, old_model, new_model, parameter_keys(old));
+      base[key] = value;
+    } else {
+      // The scene's own key node, with its position: a key made here would have none,
+      // and errors about it would name `--set`. A hidden empty entry that an earlier
+      // non-const lookup of the key left (yaml-cpp makes one) goes first, else lookups
+      // would find it before this one.
+      base.remove(key);
+      base.force_insert(kv.first, value);
     }
-    base[key] = value;
   }
 }
 
@@ -163,6 +187,7 @@ SceneFile SceneFile::load(const std::string& path, const std::vector<std::string
   if (!f.root_.IsMap())
     throw InputError(path + ": the top level must be a map of sections (bridge:, capillary:, ...).");
   refuse_repeated_keys(f.root_, path, "");
+  f.remembered_.push_back(remember_nodes_of_file(f.root_, path));
   f.compose(chain);
   return f;
 }
@@ -190,7 +215,8 @@ void SceneFile::compose(std::vector<std::string> chain) {
       throw InputError(where + " = " + b.Scalar() + ": " + base_path.string() +
                        " does not exist; allowed: the path of a scene file, relative to " + path_ + ".");
     SceneFile base = load(base_path.string(), chain);
-    rebase_paths(base.root_, base_path.parent_path(), dir);
+    remembered_.insert(remembered_.end(), base.remembered_.begin(), base.remembered_.end());
+    rebase_paths(base.root_, base_path.parent_path(), dir, base.path_, remembered_);
     const YAML::Node own_set = root_["set"];
     root_.remove("set");
     root_.remove("base");
@@ -250,6 +276,10 @@ void SceneFile::set_value(const std::string& path, const YAML::Node& given, cons
   // (YAML::Clone would give a --set value a position, line 1 of no file: copy it
   // without one, so that errors name the flag.)
   const YAML::Node value = given.Mark().is_null() ? without_marks(given) : YAML::Clone(given);
+  // A copy of a value a scene file wrote (its `set:` section) names that file.
+  if (!given.Mark().is_null())
+    if (const std::optional<NodeOrigin> o = remembered_origin(given))
+      remembered_.push_back(remember_copy(value, *o));
   std::vector<std::string> keys;
   size_t start = 0;
   for (size_t dot; (dot = path.find('.', start)) != std::string::npos; start = dot + 1) keys.push_back(path.substr(start, dot - start));
@@ -317,7 +347,9 @@ void SceneFile::set_value(const std::string& path, const YAML::Node& given, cons
   parent[key] = value;
 }
 
-void SceneFile::make_paths_absolute() { rebase_paths(root_, std::filesystem::path(path_).parent_path(), ""); }
+void SceneFile::make_paths_absolute() {
+  rebase_paths(root_, std::filesystem::path(path_).parent_path(), "", path_, remembered_);
+}
 
 std::vector<std::string> SceneFile::load_plugins() const {
   std::vector<std::string> names;

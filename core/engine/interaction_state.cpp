@@ -1,6 +1,7 @@
 #include "pendular/interaction_state.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -225,7 +226,20 @@ InteractionState read_interactions_csv(const std::string& path) {
       // comment (a converter's "# converted from cases/friction=0.3/dump"). A one-word
       // key that is not known is refused: '# n = 1000' or '# boundary-stress = ...'
       // would otherwise change N or drop the boundary stress without a word.
-      if (key.find_first_of(" \t") != std::string::npos) continue;
+      // Except the known key with spaces in place of its underscore ('# boundary stress
+      // = ...'), which as a comment would drop the boundary stress without a word.
+      if (key.find_first_of(" \t") != std::string::npos) {
+        std::string joined;
+        for (char c : key) {
+          const bool blank = c == ' ' || c == '\t';
+          if (blank && (joined.empty() || joined.back() == '_')) continue;
+          joined += blank ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        }
+        if (joined == "boundary_stress")
+          fail("'# " + key + " = " + value + "' is refused: the key is boundary_stress, one word; allowed: '# "
+               "boundary_stress = sxx syy szz' (a comment whose text before its first '=' has spaces is free text).");
+        continue;
+      }
       if (key == "V") {
         once(v_line, key);
         if (!parse_finite(value, s.volume) || !(s.volume > 0))

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pendular/error.hpp"
+#include "pendular/node_origins.hpp"
 #include "pendular/units.hpp"
 
 namespace pendular {
@@ -20,6 +21,9 @@ std::string number_text(double v) {
 }
 
 InputLocation locate(const std::string& file, const YAML::Node& node, const std::string& path) {
+  // A node of a scene's base file (or one the program made in place of one written
+  // there) names that file.
+  if (const std::optional<NodeOrigin> o = remembered_origin(node)) return InputLocation{o->file, o->line, path};
   // Only values and keys come from `--set`; a map without a position may also be one
   // the program made (a missing section filled with defaults): name the file then.
   if (node.IsDefined() && node.IsScalar() && node.Mark().is_null() && !file.empty())

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "pendular/bridge_model.hpp"
+#include "pendular/node_origins.hpp"
 #include "pendular/parameters.hpp"
 
 namespace pendular {
@@ -63,6 +64,9 @@ class SceneFile {
 
   std::string path_;
   YAML::Node root_;
+  // The files of root_'s nodes (this file's, its bases', their rewritten paths), for
+  // locate(): kept while any copy of the scene lives.
+  std::vector<RememberedNodes> remembered_;
 };
 
 // yaml-cpp keeps every entry of a map with a repeated key and accepts keys that are
