@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <new>
+#include <string>
 
 #include "commands.hpp"
 #include "pendular/error.hpp"
@@ -33,6 +34,16 @@ void make_idle_threads_sleep(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
   if (::setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0) return;
   ::execv("/proc/self/exe", argv);
+}
+// A bad input (a flag, a study file) is the same on every rank of an mpirun: rank 0
+// says it, the other ranks exit with the same code in silence (their copies of the
+// sentence were the audit's "printed by every rank"). Read from the launcher's
+// environment, since the error may come before MPI_Init; the study's cases, which are
+// no ranks, start without these variables (study_runner.cpp).
+bool another_ranks_bad_input() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+    if (const char* v = std::getenv(name)) return std::string(v) != "0";
+  return false;
 }
 }  // namespace
 
@@ -81,12 +92,13 @@ int main(int argc, char** argv) {
       bool known = false;
       for (const auto* sub : app.get_subcommands({})) known = known || sub->get_name() == a;
       if (!known) {
+        if (another_ranks_bad_input()) return 2;
         std::cerr << "error: '" << a << "' is not a pendular command; allowed: " << names << " (see pendular --help).\n";
         return 2;
       }
       break;
     }
-    std::cerr << "error: " << e.what() << " (see pendular --help)\n";
+    if (!another_ranks_bad_input()) std::cerr << "error: " << e.what() << " (see pendular --help)\n";
     return 2;
   }
   try {
@@ -108,7 +120,7 @@ int main(int argc, char** argv) {
       return rc;
     }
   } catch (const pendular::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    if (!another_ranks_bad_input()) std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     // A size the program should have refused with its limit; never the raw "std::bad_alloc".

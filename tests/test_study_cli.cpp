@@ -2,6 +2,7 @@
 // skip / resume / refuse-changed / --force, a failing case, --list / --check, bad
 // study files, and (when built with MPI) the same study under mpirun.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -419,6 +420,29 @@ TEST(StudyCli, MpiRefusesThreadsAboveARanksCpuSetAndJobsOnce) {
       EXPECT_NE(err.find("--bind-to none, or --map-by slot:PE=2"), std::string::npos) << err;
     }
     EXPECT_EQ(err.find("--jobs 1"), std::string::npos) << err;
+  }
+}
+#endif
+
+#ifdef PENDULAR_MPIEXEC
+// A bad input found before MPI_Init (a study file that is not there, a flag's value)
+// is said once, by rank 0, with every rank's exit code 2 (it was said by every rank).
+TEST(StudyCli, MpiBadInputBeforeMpiInitIsSaidOnce) {
+  const std::string mpirun = "env ASAN_OPTIONS=detect_leaks=0 " + std::string(PENDULAR_MPIEXEC) +
+                             " -n 2 --oversubscribe --allow-run-as-root ";
+  const std::string study = (data / "tiny-study.yaml").string();
+  for (const auto& [args, text] :
+       {std::pair{"study " + (tmp / "no-such-study.yaml").string() + " --mpi --out " + (tmp / "x").string(),
+                  std::string("no-such-study.yaml")},
+        std::pair{"study " + study + " --mpi --jobs abc --out " + (tmp / "x").string(), std::string("--jobs")}}) {
+    const std::string cmd = mpirun + PENDULAR_BIN + " " + args + " 2>" + (tmp / "mpi-bad.err").string();
+    const int rc = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << args << " gave " << rc;
+    const std::string err = slurp(tmp / "mpi-bad.err");
+    const size_t at = err.find("error: ");
+    ASSERT_NE(at, std::string::npos) << err;
+    EXPECT_NE(err.find(text, at), std::string::npos) << err;
+    EXPECT_EQ(err.find("error: ", at + 1), std::string::npos) << err;  // once
   }
 }
 #endif
