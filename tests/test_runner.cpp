@@ -3,7 +3,9 @@
 // uninterrupted one.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -255,7 +257,9 @@ TEST(Runner, AResumedRunRecordsExactlyWhatAnUninterruptedOneDoesAtEveryBoundary)
       {"between_stages", 0, 1},
       {"between_stages_before_shearing", 0, 2},
       {"in_shearing", end1 + (end2 - end1) / 2, 0},
-      {"last_step_of_the_run", end2, 0},  // before summary.json
+      // A stop on the run's last step: the run finishes (its end row and snapshot need
+      // that step's records, which no checkpoint holds).
+      {"last_step_of_the_run", end2, 0},
   };
   for (const auto& b : boundaries) {
     RunOptions part;
@@ -264,6 +268,13 @@ TEST(Runner, AResumedRunRecordsExactlyWhatAnUninterruptedOneDoesAtEveryBoundary)
     part.stop_after_steps = b.steps;
     part.stop_after_stages = b.stages;
     const RunResult stopped = run_scene(part);
+    if (b.steps == end2) {
+      ASSERT_EQ(stopped.end, RunEnd::finished) << b.name;
+      EXPECT_EQ(without_wall_time(nlohmann::json::parse(slurp(fs::path(part.out_dir) / "summary.json"))).dump(2),
+                reference.dump(2));
+      EXPECT_EQ(slurp(fs::path(part.out_dir) / "timeseries.csv"), reference_csv);
+      continue;
+    }
     ASSERT_EQ(stopped.end, RunEnd::stopped) << b.name;
     EXPECT_FALSE(fs::exists(fs::path(part.out_dir) / "summary.json")) << b.name;
     part.stop_after_steps = 0;
@@ -274,6 +285,59 @@ TEST(Runner, AResumedRunRecordsExactlyWhatAnUninterruptedOneDoesAtEveryBoundary)
     EXPECT_EQ(resumed.dump(2), reference.dump(2)) << b.name;
     EXPECT_EQ(slurp(fs::path(part.out_dir) / "timeseries.csv"), reference_csv) << b.name;
   }
+}
+
+// A stage's end is its last step, with that step's own records: the end snapshot's
+// boundary stress is the last row's (and summary.json's), and the next stage's first
+// row is the end snapshot's state. Before, both were evaluated again after the step,
+// with the damping at the end-of-step velocities: the snapshot's boundary stress
+// differed from the row's by ~1e-4 while the walls moved, and the rows put the step's
+// boundary stress beside a re-evaluated internal stress.
+TEST(Runner, AStagesEndSnapshotAndRowsHoldItsLastStepsForces) {
+  RunOptions o;
+  o.config = write("stage_end.yaml", boundary_scene());
+  o.out_dir = (dir / "stage_end").string();
+  o.sets = {"output.snapshot_interval=1000000", "statistics=[stress-decomposition]"};
+  ASSERT_TRUE(run_scene(o));
+  const auto summary = nlohmann::json::parse(slurp(dir / "stage_end" / "summary.json"));
+  const auto rows = csv(dir / "stage_end" / "timeseries.csv");
+  const auto& h = rows[0];
+  const int step = column(h, "step"), p_int = column(h, "p_internal [Pa]");
+  const int sig[3] = {column(h, "sigma_xx [Pa]"), column(h, "sigma_yy [Pa]"), column(h, "sigma_zz [Pa]")};
+  // The snapshot's '# boundary_stress' line and its statistics' p_internal.
+  auto snapshot = [&](const std::string& stage, long at) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%010ld", stage.c_str(), at);
+    const fs::path base = dir / "stage_end" / "snapshots" / name;
+    std::ifstream in(base.string() + "_interactions.csv");
+    std::array<double, 4> v{};
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("# boundary_stress = ", 0) == 0) {
+        std::istringstream is(line.substr(20));
+        is >> v[0] >> v[1] >> v[2];
+      }
+    v[3] = nlohmann::json::parse(slurp(fs::path(base.string() + "_statistics.json")))["p_internal"];
+    return v;
+  };
+  // Every row at the step (a stage's end row and the next stage's first row) against it.
+  auto agree = [&](const std::array<double, 4>& s, long at, const std::string& what) {
+    int found = 0;
+    for (size_t k = 1; k < rows.size(); ++k) {
+      if (std::stol(rows[k][step]) != at) continue;
+      ++found;
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(std::stod(rows[k][sig[a]]) / s[a], 1.0, 1e-8) << what << " axis " << a;
+      EXPECT_NEAR(std::stod(rows[k][p_int]) / s[3], 1.0, 1e-8) << what;
+    }
+    EXPECT_GE(found, 1) << what;
+  };
+  const auto& st = summary["stages"];
+  const long end1 = st[1]["end_step"], end2 = st[2]["end_step"];
+  const auto iso = snapshot("isotropic-compression", end1);
+  agree(iso, end1, "the shearing's first row against the consolidation's end snapshot");
+  const auto tri = snapshot("triaxial-compression", end2);
+  agree(tri, end2, "the run's last row against its end snapshot");
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(st[2]["sigma"][a].get<double>() / tri[a], 1.0, 1e-12) << a;
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(st[1]["sigma"][a].get<double>() / iso[a], 1.0, 1e-12) << a;
 }
 
 TEST(Runner, BadStageListsAreRefused) {

@@ -520,11 +520,16 @@ RunResult run_scene(const RunOptions& opt) {
     spdlog::info("stage {} ({} of {}) begins at step {}", stage_names[static_cast<size_t>(k)], k + 1, stages.size(),
                  sim.step_count());
     // The state the stage starts from as its first row (for shearing: the consolidated
-    // state, before the first step). The first stage starts from a state whose forces
-    // are not computed yet: its first row is after its first sample interval.
+    // state, before the first step): the previous stage's last step with its own records
+    // (Stage::ends_with_next_step), the state of that stage's end snapshot; evaluated
+    // again only where that stage could not tell its last step. The first stage starts
+    // from a state whose forces are not computed yet: its first row is after its first
+    // sample interval.
     if (sim.step_count() > 0) {
-      sim.request_interactions();
-      sim.evaluate_forces();  // leaves the trajectory as it is
+      if (sim.interactions_step() != sim.step_count()) {
+        sim.request_interactions();
+        sim.evaluate_forces();  // leaves the trajectory as it is
+      }
       write_row(stage, stage_names[static_cast<size_t>(k)]);
     }
     // Bridges switched on (or off) after the start row: that row is the state the
@@ -557,20 +562,29 @@ RunResult run_scene(const RunOptions& opt) {
                      "velocity-verlet for shearing",
                      sname, sim.integrator().description());
       stage_fraction = 0.0;
-      while (!stage.done(ctx)) {
+      // done() once per step (a stage may log from it).
+      bool stage_over = stage.done(ctx);
+      while (!stage_over) {
         // ctx.now describes the state after the last step (measured once per step).
         stage.control(ctx);
         const bool sample = schedule.due(sim.step_count() + 1, stage_start_step, stage.is_shearing());
-        // A scheduled snapshot takes the step's own records, as a row does.
+        // A scheduled snapshot takes the step's own records, as a row does; so does the
+        // stage's last step, for its end row and snapshot and the next stage's first row.
         const bool snapshot = snapshot_interval > 0 && (sim.step_count() + 1) % snapshot_interval == 0;
-        if (sample || snapshot) sim.request_interactions();
+        if (sample || snapshot || stage.ends_with_next_step(ctx)) sim.request_interactions();
         sim.step();
         ++steps_this_invocation;
         ++steps_since_report;
         ctx.now = measure_state(sim);
+        stage_over = stage.done(ctx);
         if (sample) write_row(stage, sname);
         if (snapshot) snapshots.write(sim, "step");
-        if (checkpoint_policy.due(sim.step_count())) write_checkpoint_now();
+        // No checkpoint and no stop on a stage's last step: its records live only in
+        // memory, and a run resumed from there would evaluate its end again (another
+        // boundary stress than the uninterrupted run's). The stage's end follows at once,
+        // then the checkpoint between stages, where a stop is honoured; on the run's
+        // last step the run finishes.
+        if (!stage_over && checkpoint_policy.due(sim.step_count())) write_checkpoint_now();
         const auto now = std::chrono::steady_clock::now();
         stage_fraction = std::max(stage_fraction, std::clamp(stage.progress(ctx), 0.0, 1.0));
         if (opt.progress && now - last_progress > std::chrono::milliseconds(200)) {
@@ -593,6 +607,7 @@ RunResult run_scene(const RunOptions& opt) {
             steps_since_report = 0;
           }
         }
+        if (stage_over) break;  // the stage's end, then a stop (above)
         // A signal or the test hook: the state after this step is what a resume continues.
         if (stop_signal() != 0) return stop_here(RunEnd::interrupted, stop_signal());
         if (opt.stop_after_steps > 0 && steps_this_invocation >= opt.stop_after_steps) return stop_here(RunEnd::stopped, 0);
@@ -602,14 +617,16 @@ RunResult run_scene(const RunOptions& opt) {
       // at its target strain, in timeseries.csv and in the curve of summary.json.
       if (stage_index + 1 == static_cast<int>(stages.size()) && sim.step_count() > stage_start_step &&
           !schedule.due(sim.step_count(), stage_start_step, stage.is_shearing())) {
-        // The interactions evaluated for the row's statistics (it leaves the trajectory
-        // as it is); its measures are the step's own, as every row's (measure_state after
-        // a diagnostic evaluation would mix the step's particle sums with its forces, and
-        // a resumed run's with the restored ones). The stage's end snapshot evaluates the
-        // state again: its boundary stress differs from the row's by the damping's share
-        // at the end-of-step velocities (~1e-4 while the walls move).
-        sim.request_interactions();
-        sim.evaluate_forces();
+        // The last step's own records (Stage::ends_with_next_step): the row, the end
+        // snapshot and summary.json's end state are of the forces the run applied, as
+        // every row. Evaluated again (leaving the trajectory as it is) only for a stage
+        // that cannot tell its last step; the row's measures are the step's own all the
+        // same (measure_state after a diagnostic evaluation would mix the step's particle
+        // sums with its forces).
+        if (sim.interactions_step() != sim.step_count()) {
+          sim.request_interactions();
+          sim.evaluate_forces();
+        }
         write_row(stage, sname);
       }
       // ctx.now: the state after the stage's last step (restored with a checkpoint).
@@ -645,6 +662,9 @@ RunResult run_scene(const RunOptions& opt) {
         if (stop_signal() != 0) return stop_here(RunEnd::interrupted, stop_signal());
         if (opt.stop_after_stages > 0 && stages_this_invocation >= opt.stop_after_stages)
           return stop_here(RunEnd::stopped, 0);
+        // A stop asked for on the stage's last step, honoured here (see the loop).
+        if (opt.stop_after_steps > 0 && steps_this_invocation >= opt.stop_after_steps)
+          return stop_here(RunEnd::stopped, 0);
         --stage_index;
       }
     }
@@ -672,6 +692,9 @@ RunResult run_scene(const RunOptions& opt) {
     throw;
   }
 
+  if (stop_signal() != 0)
+    spdlog::info("a stop asked for on the run's last step: the run finished instead (its end needs that step's "
+                 "records, which a checkpoint does not hold)");
   // Everything written and logged before summary.json marks the run finished.
   csv->sync();
   const double wall_s = elapsed_wall_s();

@@ -152,6 +152,11 @@ bool IsotropicCompression::done(const StageContext& ctx) const {
   return false;
 }
 
+bool IsotropicCompression::ends_with_next_step(const StageContext& ctx) const {
+  // control() found the equilibrium (phase 2) or the budget ends with this step.
+  return phase_ == 2 || ctx.sim.step_count() + 1 - start_step_ >= max_steps_;
+}
+
 double IsotropicCompression::progress(const StageContext& ctx) const {
   // Unknown length: the stress error is the best guide, capped by the step budget.
   const double by_steps = static_cast<double>(ctx.sim.step_count() - start_step_) / static_cast<double>(max_steps_);

@@ -21,6 +21,7 @@ class IsotropicCompression : public Stage {
   void begin(StageContext& ctx) override;
   void control(StageContext& ctx) override;
   bool done(const StageContext& ctx) const override;
+  bool ends_with_next_step(const StageContext& ctx) const override;
   double progress(const StageContext& ctx) const override;
   bool progress_is_exact() const override { return false; }
   long steps_left_at_most(const StageContext& ctx) const override;

@@ -68,6 +68,10 @@ bool RadiusExpansion::done(const StageContext& ctx) const {
   return ctx.sim.step_count() - start_step_ >= growth_steps_ + relax_steps_;
 }
 
+bool RadiusExpansion::ends_with_next_step(const StageContext& ctx) const {
+  return ctx.sim.step_count() + 1 - start_step_ >= growth_steps_ + relax_steps_;
+}
+
 double RadiusExpansion::progress(const StageContext& ctx) const {
   return std::min(1.0, static_cast<double>(ctx.sim.step_count() - start_step_) /
                            static_cast<double>(growth_steps_ + relax_steps_));

@@ -17,6 +17,7 @@ class RadiusExpansion : public Stage {
   void begin(StageContext& ctx) override;
   void control(StageContext& ctx) override;
   bool done(const StageContext& ctx) const override;
+  bool ends_with_next_step(const StageContext& ctx) const override;
   double progress(const StageContext& ctx) const override;
   long steps_left_at_most(const StageContext& ctx) const override;
   // Not reached where the particles at full size overlap deeply (more than 5 % of the

@@ -86,6 +86,14 @@ double TriaxialCompression::volumetric_strain(const StageContext& ctx) const {
 
 bool TriaxialCompression::done(const StageContext& ctx) const { return axial_strain(ctx) >= max_strain_; }
 
+bool TriaxialCompression::ends_with_next_step(const StageContext& ctx) const {
+  // The walls after the step: the step moves them by velocity x time step, the same
+  // operation as here, so the prediction is done()'s own test of that state.
+  WallBox next = ctx.sim.walls();
+  next.advance(ctx.sim.time_step());
+  return l0_ > 0 && (l0_ - next.length(2)) / l0_ >= max_strain_;
+}
+
 double TriaxialCompression::progress(const StageContext& ctx) const {
   return std::clamp(axial_strain(ctx) / max_strain_, 0.0, 1.0);
 }

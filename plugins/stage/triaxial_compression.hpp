@@ -20,6 +20,7 @@ class TriaxialCompression : public Stage {
   void begin(StageContext& ctx) override;
   void control(StageContext& ctx) override;
   bool done(const StageContext& ctx) const override;
+  bool ends_with_next_step(const StageContext& ctx) const override;
   double progress(const StageContext& ctx) const override;
   bool bridges() const override { return bridges_; }
   bool moves_walls() const override { return true; }

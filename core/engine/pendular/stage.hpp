@@ -34,6 +34,14 @@ class Stage : public Plugin {
   virtual void begin(StageContext& ctx) = 0;
   virtual void control(StageContext& ctx) = 0;
   virtual bool done(const StageContext& ctx) const = 0;
+  // Called after control(): whether done() will hold after the step about to be taken.
+  // The runner then asks that step for its interaction records, so that the stage's
+  // end (its last row, its end snapshot, the next stage's first row) holds the forces
+  // the run applied, as every other row does. false where a stage cannot tell: its end
+  // is then evaluated again, with the damping at the end-of-step velocities, which
+  // moves the boundary stress by ~1e-4 while the walls move (and mixes two evaluations
+  // in the row: the step's boundary stress beside the re-evaluated internal stress).
+  virtual bool ends_with_next_step(const StageContext&) const { return false; }
   // Fraction of the stage done, for progress and ETA.
   virtual double progress(const StageContext& ctx) const = 0;
   // Whether progress() measures the work done (steps, strain) rather than estimating
