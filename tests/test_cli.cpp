@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "cli_runner.hpp"
 #include "file_helpers.hpp"
@@ -88,6 +89,33 @@ TEST(Cli, BadInputIsOneSentenceAndExitCodeTwo) {
     EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+// --only PREFIX keeps exactly the checks whose id starts with PREFIX, whichever group
+// records them: the engine group's sliding sphere is a contact.hertz-mindlin check, and
+// `--only contact` missed it while `--only contact.hertz-mindlin.peak-overlap` gave the
+// whole contact group (audit 22). A prefix that no id has is bad input.
+TEST(Cli, VerifyOnlyKeepsExactlyTheChecksItsPrefixNames) {
+  const auto dir = test_support::fresh_temp_dir("pendular_verify_only");
+  const auto r = run_pendular("verify --quick --only contact.hertz-mindlin --out " + (dir / "a").string(), "OMP_NUM_THREADS=1 ");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test_support::slurp(dir / "a" / "verification.json"));
+  std::set<std::string> ids;
+  for (const auto& c : j["checks"]) ids.insert(c["id"].get<std::string>());
+  for (const auto& id : ids) EXPECT_EQ(id.rfind("contact.hertz-mindlin", 0), 0u) << id;
+  for (const char* id : {"contact.hertz-mindlin.sliding-to-rolling.velocity", "contact.hertz-mindlin.wall-impact-restitution",
+                         "contact.hertz-mindlin.peak-overlap", "contact.hertz-mindlin.tangential-stiffness"})
+    EXPECT_EQ(ids.count(id), 1u) << id;
+
+  const auto one = run_pendular("verify --quick --only contact.hertz-mindlin.peak-overlap --out " + (dir / "b").string());
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const auto jb = nlohmann::json::parse(test_support::slurp(dir / "b" / "verification.json"));
+  ASSERT_EQ(jb["checks"].size(), 1u) << jb.dump();
+  EXPECT_EQ(jb["checks"][0]["id"], "contact.hertz-mindlin.peak-overlap");
+
+  const auto none = run_pendular("verify --quick --only contact.hertz-mindlin.nonsense --out " + (dir / "c").string());
+  EXPECT_EQ(none.exit_code, 2) << none.err;
+  EXPECT_NE(none.err.find("--only 'contact.hertz-mindlin.nonsense' matches no check id"), std::string::npos) << none.err;
 }
 
 TEST(Cli, PluginsListsEveryKindAndParameter) {

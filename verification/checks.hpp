@@ -8,7 +8,12 @@
 namespace pendular::verification {
 
 struct CheckGroup {
-  std::string prefix;  // id prefix of its checks, for --only
+  std::string prefix;  // the group's name (log lines)
+  // Id prefixes of every check it records, for --only: some groups record checks of
+  // another area (the engine group's sliding sphere is a contact.hertz-mindlin check,
+  // the sff group's DEM sample a statistics.stress-decomposition one), so that the
+  // group's name alone would miss them.
+  std::vector<std::string> records;
   void (*run)(Suite&);
 };
 

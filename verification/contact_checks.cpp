@@ -169,6 +169,25 @@ Impact averaged_impact(const contact::ElasticContactLaw& law, const Integrator& 
   return m;
 }
 
+// The pair of two equal paper particles as Hertz and Mindlin define it, written out
+// from the material here rather than read from the law's pair constants: a reference
+// built from the law's own E*, R* and m* could not see those constants wrong (a law
+// with E* = E / (1 - nu^2), twice the right value, passed the peak-overlap and
+// duration checks: audit 22).
+struct HertzPair {
+  double e_star, g_star, r_star, m_star;
+};
+HertzPair hertz_pair(const Material& m) {
+  const double nu = m.poisson_ratio, g = m.youngs_modulus / (2.0 * (1.0 + nu));
+  // Identical spheres: 1/E* = 2 (1 - nu^2) / E, 1/G* = 2 (2 - nu) / G, R* = R/2, m* = m/2.
+  return {m.youngs_modulus / (2.0 * (1.0 - nu * nu)), g / (2.0 * (2.0 - nu)), R / 2.0,
+          m.density * 4.0 / 3.0 * std::numbers::pi * R * R * R / 2.0};
+}
+
+double hertz_peak_overlap(const HertzPair& h, double v) {
+  return std::pow(15.0 * h.m_star * v * v / (16.0 * h.e_star * std::sqrt(h.r_star)), 0.4);
+}
+
 struct Reference {
   double restitution = 0.0, duration = 0.0, peak_overlap = 0.0;
   long steps = 0;
@@ -182,7 +201,9 @@ Reference cvode_impact(const contact::ElasticContactLaw& law, double v) {
   const auto t0 = std::chrono::steady_clock::now();
   const double m = particle_mass();
   const contact::ElasticPairConstants pc = law.pair_constants(R, R, m, m);
-  const double L = std::pow(15.0 * pc.m_eff * v * v / (16.0 * pc.e_eff * std::sqrt(pc.r_eff)), 0.4);
+  // The two bodies' reduced mass written out (the law's m* only enters its damping).
+  const HertzPair hp = hertz_pair(Material{});
+  const double L = hertz_peak_overlap(hp, v);
   const double T = L / v;
   auto rhs = [&](double, const double* y, double* yd) {
     yd[0] = y[1];
@@ -198,7 +219,7 @@ Reference cvode_impact(const contact::ElasticContactLaw& law, double v) {
     double h[3] = {0, 0, 0};
     ContactForce f;
     law.compute(pc, k, h, f);
-    yd[1] = -f.fn / pc.m_eff * T * T / L;
+    yd[1] = -f.fn / hp.m_star * T * T / L;
   };
   numerics::CvodeOptions opt;
   opt.rel_tol = 1e-12;
@@ -258,8 +279,28 @@ double time_impact(const contact::ElasticContactLaw& law, const Integrator& inte
   return elapsed / n;
 }
 
-double hertz_peak_overlap(const contact::ElasticPairConstants& pc, double v) {
-  return std::pow(15.0 * pc.m_eff * v * v / (16.0 * pc.e_eff * std::sqrt(pc.r_eff)), 0.4);
+// Mindlin's tangential stiffness k_t = 8 G* sqrt(R* delta) (no slip), measured from the
+// law: one step of tangential velocity at a fixed overlap, spring force over the
+// displacement, undamped (e = 1) so that only the spring answers. Largest relative
+// error over overlaps from 1e-6 to 1e-3 R*.
+double tangential_stiffness_error(const contact::ElasticContactLaw& law, const HertzPair& h) {
+  const double m = particle_mass();
+  const contact::ElasticPairConstants pc = law.pair_constants(R, R, m, m);
+  double worst = 0.0;
+  for (double rel : {1e-6, 1e-5, 1e-4, 1e-3}) {
+    const double delta = rel * h.r_star, dt = 1e-9, vt = 1e-6;  // a displacement of 1e-15 m: far from sliding
+    ContactKinematics k;
+    k.overlap = delta;
+    k.n[2] = 1.0;
+    k.v_rel[0] = vt;
+    k.dt = dt;
+    double history[contact::kTangentialHistory] = {0, 0, 0};
+    ContactForce f;
+    law.compute(pc, k, history, f);
+    const double kt = std::hypot(f.f[0], f.f[1]) / (vt * dt);
+    worst = std::max(worst, std::fabs(kt / (8.0 * h.g_star * std::sqrt(h.r_star * delta)) - 1));
+  }
+  return worst;
 }
 
 // --- hertz-mindlin -------------------------------------------------------------------
@@ -272,6 +313,7 @@ void hertz_impacts(Suite& suite, const Integrator& integ) {
   auto elastic = make_law("hertz-mindlin", 1.0);
   auto liggghts = make_law("hertz-mindlin", mat.restitution, {"damping=liggghts"});
   const auto pc = elastic->pair_constants(R, R, m, m);
+  const HertzPair hp = hertz_pair(mat);
   std::ostringstream md;
   md << "Two paper particles (R = 0.01 mm, Table 1: E = 70 GPa, nu = 0.25, rho = 2500 kg/m^3), head-on, "
      << "velocity-verlet at dt = 0.05 x Rayleigh = " << fmt(dt * 1e9, 4) << " ns; each value the mean over 16 "
@@ -287,7 +329,7 @@ void hertz_impacts(Suite& suite, const Integrator& integ) {
     const Impact b = averaged_impact(*elastic, integ, v, dt);
     const Impact l = averaged_impact(*liggghts, integ, v, dt);
     const Impact c = averaged_impact(*damped, integ, v, dt, true);
-    const double dmax = hertz_peak_overlap(pc, v), tc = 2.9432 * dmax / v;
+    const double dmax = hertz_peak_overlap(hp, v), tc = 2.9432 * dmax / v;
     const double de = a.restitution / mat.restitution - 1, dd = b.peak_overlap / dmax - 1, dtc = b.duration / tc - 1;
     // Pass/fail over the quasi-static to moderate speeds; 10 m/s is checked below at a
     // step short enough for its shorter contact.
@@ -323,6 +365,14 @@ void hertz_impacts(Suite& suite, const Integrator& integ) {
                     "undamped (e = 1): largest |delta_max / Hertz - 1| over 0.01-10 m/s");
   suite.check_below("contact.hertz-mindlin.contact-duration", worst_t, 0.01, "relative",
                     "undamped (e = 1): largest |t_c / (2.9432 delta_max / v) - 1| over 0.01-10 m/s");
+  // No impact along the normal depends on the tangential spring, and the sliding
+  // checks (engine group) slide: a law with twice Mindlin's stiffness passed every check
+  // of the suite (audit 22). Measured against 8 G* sqrt(R* delta) at round-off.
+  suite.check_below("contact.hertz-mindlin.tangential-stiffness", tangential_stiffness_error(*elastic, hp), 1e-12,
+                    "relative",
+                    "largest |k_t / (8 G* sqrt(R* delta)) - 1| at delta = 1e-6 ... 1e-3 R* (Mindlin, no slip; G* = G / "
+                    "(2 (2 - nu)) from Table 1, k_t / k_n = 2 (1 - nu) / (2 - nu) = " +
+                        fmt(2.0 * (1.0 - mat.poisson_ratio) / (2.0 - mat.poisson_ratio), 4) + ")");
 
   // The damping prefactor: calibrated against LIGGGHTS' formula.
   md << "\nDamping prefactor A (gamma_n = A sqrt(S_n m*)) of the two modes; `exact-restitution` calibrates A by "
@@ -369,9 +419,12 @@ void linear_impacts(Suite& suite, const Integrator& integ) {
   auto elastic = make_law("linear", 1.0);
   // kn of the default (Hertz secant stiffness at delta_ref = 1e-3 R*), from the constants.
   const auto pc = damped->pair_constants(R, R, m, m);
-  const double kn = 4.0 / 3.0 * pc.e_eff * pc.r_eff * std::sqrt(1e-3);
-  const double w0 = std::sqrt(kn / pc.m_eff);
-  const double zw = pc.damping / (2.0 * pc.m_eff), wd = std::sqrt(w0 * w0 - zw * zw);
+  // E*, R* and m* written out (hertz_pair), not the law's: only its damping coefficient,
+  // the quantity the restitution checks judge, is taken from it.
+  const HertzPair hp = hertz_pair(mat);
+  const double kn = 4.0 / 3.0 * hp.e_star * hp.r_star * std::sqrt(1e-3);
+  const double w0 = std::sqrt(kn / hp.m_star);
+  const double zw = pc.damping / (2.0 * hp.m_star), wd = std::sqrt(w0 * w0 - zw * zw);
   const double tc_damped = std::numbers::pi / wd, tm = std::atan2(wd, zw) / wd;
   std::ostringstream md;
   md << "Linear spring-dashpot, kn = " << fmt(kn, 5) << " N/m (the default: Hertz secant stiffness at 1e-3 R*), "

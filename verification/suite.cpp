@@ -1,5 +1,6 @@
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +16,7 @@ namespace pendular::verification {
 
 void Suite::check_close(const std::string& id, double measured, double reference, double tolerance,
                         const std::string& unit, const std::string& note) {
+  if (!wanted(id)) return;
   const bool ok = std::isfinite(measured) && std::fabs(measured - reference) <= tolerance;
   checks_.push_back({id, ok, measured, reference, tolerance, unit, note});
   spdlog::log(ok ? spdlog::level::info : spdlog::level::err, "{} {}: measured {:.6g}, reference {:.6g}, tolerance {:.3g} {}", ok ? "PASS" : "FAIL",
@@ -23,6 +25,7 @@ void Suite::check_close(const std::string& id, double measured, double reference
 
 void Suite::check_below(const std::string& id, double measured, double bound, const std::string& unit,
                         const std::string& note) {
+  if (!wanted(id)) return;
   const bool ok = std::isfinite(measured) && std::fabs(measured) <= bound;
   checks_.push_back({id, ok, measured, 0.0, bound, unit, note});
   spdlog::log(ok ? spdlog::level::info : spdlog::level::err, "{} {}: measured {:.6g}, bound {:.6g} {}", ok ? "PASS" : "FAIL", id, measured,
@@ -30,6 +33,7 @@ void Suite::check_below(const std::string& id, double measured, double bound, co
 }
 
 void Suite::check_true(const std::string& id, bool ok, const std::string& note) {
+  if (!wanted(id)) return;
   checks_.push_back({id, ok, ok ? 1.0 : 0.0, 1.0, 0.0, "", note});
   spdlog::log(ok ? spdlog::level::info : spdlog::level::err, "{} {}: {}", ok ? "PASS" : "FAIL", id, note);
 }
@@ -110,19 +114,28 @@ int Suite::write_outputs() const {
 }
 
 int run_suite(const std::string& out_dir, bool quick, const std::string& filter) {
+  // A group runs when one of the id prefixes it records and the filter are prefixes of
+  // one another ("contact" and "contact.hertz-mindlin.peak-overlap" both select the
+  // engine group's contact.hertz-mindlin checks); the suite then keeps only the ids
+  // that start with the filter.
+  auto compatible = [&](const std::string& p) { return p.rfind(filter, 0) == 0 || filter.rfind(p, 0) == 0; };
   auto selected = [&](const CheckGroup& g) {
-    return filter.empty() || g.prefix.rfind(filter, 0) == 0 || filter.rfind(g.prefix, 0) == 0;
+    return filter.empty() || std::any_of(g.records.begin(), g.records.end(), compatible);
   };
-  std::string prefixes;
+  std::vector<std::string> areas;
   bool any = false;
   for (const auto& g : check_groups()) {
     any = any || selected(g);
-    prefixes += (prefixes.empty() ? "" : ", ") + g.prefix;
+    for (const auto& p : g.records) {
+      const std::string area = p.substr(0, p.find('.'));
+      if (std::find(areas.begin(), areas.end(), area) == areas.end()) areas.push_back(area);
+    }
   }
-  if (!any)
-    throw InputError("--only '" + filter + "' selects no check; allowed: a prefix of a check id, starting with one of " +
-                     prefixes + ".");
-  Suite suite(out_dir, quick);
+  std::string prefixes;
+  for (const auto& a : areas) prefixes += (prefixes.empty() ? "" : ", ") + a;
+  const std::string allowed = "allowed: a prefix of a check id, starting with one of " + prefixes + ".";
+  if (!any) throw InputError("--only '" + filter + "' selects no check; " + allowed);
+  Suite suite(out_dir, quick, filter);
   std::filesystem::create_directories(out_dir);
   int groups = 0;
   for (const auto& g : check_groups()) {
@@ -131,6 +144,9 @@ int run_suite(const std::string& out_dir, bool quick, const std::string& filter)
     ++groups;
     g.run(suite);
   }
+  // A prefix that names a group but none of its ids ("bridge.toroidal.nonsense").
+  if (suite.checks().empty())
+    throw InputError("--only '" + filter + "' matches no check id of the groups it ran; " + allowed);
   const int failed = suite.write_outputs();
   spdlog::info("verification: {} checks in {} groups, {} failed; report in {}/report.md", suite.checks().size(),
                groups, failed, out_dir);

@@ -20,7 +20,9 @@ struct Check {
 
 class Suite {
  public:
-  Suite(std::string out_dir, bool quick) : out_dir_(std::move(out_dir)), quick_(quick) {}
+  // filter: record only the checks whose id starts with it (empty: all), --only.
+  Suite(std::string out_dir, bool quick, std::string filter = "")
+      : out_dir_(std::move(out_dir)), quick_(quick), filter_(std::move(filter)) {}
   bool quick() const { return quick_; }
   const std::string& out_dir() const { return out_dir_; }
 
@@ -48,15 +50,19 @@ class Suite {
   int write_outputs() const;  // report.md + verification.json; returns failed count
 
  private:
+  bool wanted(const std::string& id) const { return filter_.empty() || id.rfind(filter_, 0) == 0; }
+
   std::string out_dir_;
   bool quick_;
+  std::string filter_;
   std::vector<Check> checks_;
   std::vector<std::pair<std::string, std::string>> sections_;
   std::vector<std::string> plots_;
 };
 
-// Runs every check group whose id prefix matches `filter` (empty: all). Returns the
-// exit code: 0 if every check passed, 1 otherwise.
+// Runs every check group that records a check whose id starts with `filter` (empty:
+// all) and keeps only those checks. Returns the exit code: 0 if every check passed, 1
+// otherwise; a filter that matches no check id is bad input.
 int run_suite(const std::string& out_dir, bool quick, const std::string& filter);
 
 }  // namespace pendular::verification
