@@ -4,6 +4,7 @@
 // the tabulated model's error, and stability at the extremes.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -107,6 +108,80 @@ void toroidal_vs_young_laplace(Suite& suite) {
   suite.check_below("bridge.toroidal.rupture-vs-young-laplace", worst_rupture, 0.25, "relative",
                     "largest |D_rup,toroidal / D_rup,YL - 1| over 20-700 kPa (the toroid ruptures early)");
   suite.section("Toroidal against Young-Laplace", md.str());
+}
+
+// The toroid written out independently of the model's own solution, parameterised by
+// its neck radius r_int rather than by the filling angle the model solves for (audit
+// 22: a toroid with its tension term 2 % too large passed every other bridge check, the
+// Young-Laplace bounds being a few per cent wide). Eq. (2) gives the meridian radius
+// r_ext = 1 / (S/T + 1/r_int); the meridian circle's centre is at r_int + r_ext from the
+// axis; a sphere of radius R_i meeting that circle at contact angle theta has its centre
+// at rho_i^2 = R_i^2 + r_ext^2 + 2 R_i r_ext cos(theta) from the circle's centre (the
+// law of cosines at the contact point), so at L_i = sqrt(rho_i^2 - (r_int + r_ext)^2)
+// from the neck plane: D(r_int) = L_1 + L_2 - R_1 - R_2, explicit. Eq. (3) gives the
+// force at the neck. D(r_int) rises from 0 (r_int -> 0) to its maximum, the rupture
+// distance (the toroid's fold), and falls to 0 again at the touching bridge; the model's
+// bridges are the larger-neck branch.
+struct ClosedFormToroid {
+  double S, theta, r1, r2;
+  double gap(double r_int) const {
+    const double r_ext = 1.0 / (S / T + 1.0 / r_int), yc = r_int + r_ext, c = std::cos(theta);
+    auto L = [&](double r) { return std::sqrt(r * r + r_ext * r_ext + 2.0 * r * r_ext * c - yc * yc); };
+    return L(r1) + L(r2) - r1 - r2;
+  }
+  double force(double r_int) const { return S * PI * r_int * r_int + T * 2.0 * PI * r_int; }
+  // The neck of the touching bridge (D = 0 on the larger-neck branch) and of the fold.
+  double touching_neck() const {
+    double lo = 1e-3 * std::min(r1, r2), hi = std::min(r1, r2);
+    while (gap(hi) >= 0 || std::isnan(gap(hi))) hi *= 0.999;  // hi: past D = 0
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (gap(mid) > 0 ? lo : hi) = mid;
+    }
+    return lo;
+  }
+  double fold_neck(double r0) const {
+    double a = 1e-6 * r0, b = r0;  // golden section: D(r_int) is unimodal on (0, r0)
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    for (int i = 0; i < 200; ++i) {
+      const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+      (gap(x1) < gap(x2) ? a : b) = gap(x1) < gap(x2) ? x1 : x2;
+    }
+    return 0.5 * (a + b);
+  }
+};
+
+void toroidal_closed_form(Suite& suite) {
+  double worst_f = 0, worst_d = 0;
+  int bridges = 0;
+  const struct {
+    double r1, r2;
+    std::vector<std::string> sets;
+  } pairs[] = {{R, R, {}}, {R, R, {"solver=paper"}}, {0.9e-5, 1.1e-5, {"radius_rule=exact"}}};
+  for (double S : paper_suctions)
+    for (double theta_deg : {0.0, 30.0})
+      for (const auto& pr : pairs) {
+        const ClosedFormToroid cf{S, theta_deg * PI / 180.0, pr.r1, pr.r2};
+        auto m = make_bridge("toroidal", pr.sets, S, T, theta_deg, std::min(pr.r1, pr.r2), std::max(pr.r1, pr.r2));
+        const auto p = m->pair(pr.r1, pr.r2);
+        const double r0 = cf.touching_neck(), rf = cf.fold_neck(r0);
+        worst_d = std::max(worst_d, std::fabs(p.rupture_distance / cf.gap(rf) - 1));
+        // From 0.99 of the rupture distance (the fold's own ill-conditioning aside) to contact.
+        for (int k = 1; k <= 20; ++k) {
+          const double r_int = rf + (r0 - rf) * (0.05 + 0.95 * k / 20.0);
+          const double D = std::max(0.0, cf.gap(r_int));
+          worst_f = std::max(worst_f, std::fabs(m->evaluate(p, D).force / cf.force(r_int) - 1));
+          ++bridges;
+        }
+      }
+  const std::string where = std::to_string(bridges) +
+                            " bridges: 20-700 kPa, theta 0 and 30 deg, R1 = R2 = 0.01 mm (gsl and the paper iteration) "
+                            "and 0.009/0.011 mm (radius_rule=exact), from ~0.99 D_rup to contact";
+  suite.check_below("bridge.toroidal.force-vs-closed-form", worst_f, 1e-9, "relative",
+                    "largest |F / F_closed - 1| against the toroid parameterised by its neck radius (Eqs. 2-3, "
+                    "the geometry written out), " + where);
+  suite.check_below("bridge.toroidal.rupture-vs-closed-form", worst_d, 1e-9, "relative",
+                    "largest |D_rup / max_r D(r_int) - 1|, the same pairs");
 }
 
 void paper_figure3(Suite& suite) {
@@ -319,6 +394,7 @@ void per_pair_representations(Suite& suite) {
 void bridge_checks(Suite& suite) {
   small_bridge_limit(suite);
   toroidal_vs_young_laplace(suite);
+  toroidal_closed_form(suite);
   paper_figure3(suite);
   paper_iteration(suite);
   radius_rule(suite);
