@@ -340,6 +340,32 @@ TEST(Runner, AStagesEndSnapshotAndRowsHoldItsLastStepsForces) {
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(st[1]["sigma"][a].get<double>() / iso[a], 1.0, 1e-12) << a;
 }
 
+// The lateral stress a triaxial stage held, in its summary entry: the largest error over
+// its steps bounds every shearing row's (each row's state is one its servo saw, the last
+// row's aside: no step follows it), and the mean lies within the largest.
+TEST(Runner, ATriaxialStageSaysHowWellItHeldItsLateralStress) {
+  RunOptions o;
+  o.config = write("lateral.yaml", boundary_scene());
+  o.out_dir = (dir / "lateral").string();
+  o.sets = {"stages.2.max_axial_strain=0.01"};
+  ASSERT_TRUE(run_scene(o));
+  const auto stage = nlohmann::json::parse(slurp(dir / "lateral" / "summary.json"))["stages"][2];
+  ASSERT_TRUE(stage.contains("lateral_stress_error_mean") && stage.contains("lateral_stress_error_max")) << stage;
+  const double mean = stage["lateral_stress_error_mean"], largest = stage["lateral_stress_error_max"];
+  EXPECT_LE(std::fabs(mean), largest);
+  const auto rows = csv(dir / "lateral" / "timeseries.csv");
+  const int name = column(rows[0], "stage"), sx = column(rows[0], "sigma_xx [Pa]"), sy = column(rows[0], "sigma_yy [Pa]");
+  int seen = 0;
+  for (size_t k = 1; k + 1 < rows.size(); ++k) {
+    if (rows[k][name] != "triaxial-compression") continue;
+    const double err = (0.5 * (std::stod(rows[k][sx]) + std::stod(rows[k][sy])) - 10e3) / 10e3;
+    EXPECT_LE(std::fabs(err), largest * (1 + 1e-9)) << "row " << k;
+    ++seen;
+  }
+  EXPECT_GE(seen, 5);
+  EXPECT_GT(largest, 0.0);
+}
+
 TEST(Runner, BadStageListsAreRefused) {
   RunOptions o;
   o.out_dir = (dir / "bad").string();

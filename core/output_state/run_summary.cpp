@@ -88,7 +88,9 @@ const std::vector<std::string> kTopNumbers = {"particles",  "steps",      "time_
 const std::vector<std::string> kWindowNumbers = {"axial_strain_from", "axial_strain_to", "samples"};
 const std::vector<std::string> kStageNumbers = {"end_step", "end_time", "void_ratio", "p", "q", "omega_s", "omega_w",
                                                 "unbalanced_force_ratio", "friction", "axial_strain", "steps",
-                                                "elapsed_wall_s", "elapsed_cpu_s"};
+                                                "elapsed_wall_s", "elapsed_cpu_s",
+                                                // triaxial-compression's StageOutcome figures
+                                                "lateral_stress_error_mean", "lateral_stress_error_max"};
 
 bool one_of(const std::string& s, const std::vector<std::string>& list) {
   return std::find(list.begin(), list.end(), s) != list.end();

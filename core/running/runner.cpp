@@ -637,6 +637,8 @@ RunResult run_scene(const RunOptions& opt) {
       const StageOutcome outcome = stage.outcome(ctx);
       stage_ends.back()["target_reached"] = outcome.target_reached;
       if (!outcome.target_reached) stage_ends.back()["why_not"] = outcome.why_not;
+      for (const auto& [name, value] : outcome.figures) stage_ends.back()[name] = value;
+      if (!outcome.warning.empty()) spdlog::warn("stage {}: {}", sname, outcome.warning);
       if (prior_times_known) {
         stage_ends.back()["elapsed_wall_s"] = elapsed_wall_s();
         stage_ends.back()["elapsed_cpu_s"] = elapsed_cpu_s();

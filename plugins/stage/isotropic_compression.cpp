@@ -177,7 +177,10 @@ StageOutcome IsotropicCompression::outcome(const StageContext&) const {
                 : phase_ == 1    ? " (the second, after friction_after)"
                                  : "",
                 best_error_);
-  return {false, why};
+  StageOutcome o;
+  o.target_reached = false;
+  o.why_not = why;
+  return o;
 }
 
 std::string IsotropicCompression::save_state() const {

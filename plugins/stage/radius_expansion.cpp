@@ -91,7 +91,10 @@ StageOutcome RadiusExpansion::outcome(const StageContext& ctx) const {
                 "(growth_steps) or undamped (restitution 1)",
                 d.deep(), 100 * kDeepOverlap, 100 * d.worst(), ctx.now.p);
   spdlog::warn("radius-expansion: {}; the next stage starts from forces Hertz-Mindlin is not meant for", why);
-  return {false, why};
+  StageOutcome o;
+  o.target_reached = false;
+  o.why_not = why;
+  return o;
 }
 
 std::string RadiusExpansion::save_state() const {

@@ -1,6 +1,8 @@
 #include "triaxial_compression.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "pendular/error.hpp"
 #include "pendular/registry.hpp"
@@ -61,6 +63,7 @@ void TriaxialCompression::begin(StageContext& ctx) {
   t0_ = ctx.sim.time();
   filter_ = StressFilter{};
   integral_[0] = integral_[1] = 0.0;
+  lateral_error_sum_ = lateral_error_max_ = lateral_error_steps_ = 0.0;
 }
 
 void TriaxialCompression::control(StageContext& ctx) {
@@ -71,6 +74,13 @@ void TriaxialCompression::control(StageContext& ctx) {
   if (ramp_time_ > 0.0) rate *= std::clamp((ctx.sim.time() - t0_) / ramp_time_, 0.0, 1.0);
   w.upper(2).velocity = -0.5 * rate * l0_;
   w.lower(2).velocity = 0.5 * rate * l0_;
+  // The lateral stress the walls held at the state after the last step (a constant
+  // lateral stress is the test's premise: a proportional servo holds a dilating sample
+  // a few per cent high, audit 22; summary.json says by how much).
+  const double lateral_error = (0.5 * (ctx.now.sigma[0] + ctx.now.sigma[1]) - lateral_stress_) / lateral_stress_;
+  lateral_error_sum_ += lateral_error;
+  lateral_error_max_ = std::max(lateral_error_max_, std::fabs(lateral_error));
+  lateral_error_steps_ += 1.0;
   filter_.update(ctx.now.sigma, smoothing_);
   for (int a = 0; a < 2; ++a)
     servo_axis_pi(w, a, filter_.value[a], lateral_stress_, lateral_rate_max_, gain_, integral_steps_, integral_[a]);
@@ -98,10 +108,30 @@ double TriaxialCompression::progress(const StageContext& ctx) const {
   return std::clamp(axial_strain(ctx) / max_strain_, 0.0, 1.0);
 }
 
+StageOutcome TriaxialCompression::outcome(const StageContext&) const {
+  StageOutcome o;
+  const double mean = lateral_error_steps_ > 0 ? lateral_error_sum_ / lateral_error_steps_ : 0.0;
+  o.figures = {{"lateral_stress_error_mean", mean}, {"lateral_stress_error_max", lateral_error_max_}};
+  // 2 %: beyond what the servo's smoothing and the sample's own fluctuation explain
+  // (integral action holds the paper-scale runs within ~0.7 %, audit 22).
+  if (std::fabs(mean) > 0.02) {
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "the lateral stress averaged %+.2f %% off its target %.6g Pa over the stage (largest %.2f %%)%s", 100 * mean,
+                  lateral_stress_, 100 * lateral_error_max_,
+                  integral_steps_ > 0 ? ""
+                                      : " (the servo is proportional only: servo_integral_steps, e.g. 20000, removes "
+                                        "a steady offset)");
+    o.warning = text;
+  }
+  return o;
+}
+
 std::string TriaxialCompression::save_state() const {
   return encode_state({{"l0", l0_}, {"v0", v0_}, {"f0", filter_.value[0]}, {"f1", filter_.value[1]},
                        {"f2", filter_.value[2]}, {"primed", filter_.primed ? 1.0 : 0.0},
-                       {"i0", integral_[0]}, {"i1", integral_[1]}, {"t0", t0_}});
+                       {"i0", integral_[0]}, {"i1", integral_[1]}, {"t0", t0_}, {"lsum", lateral_error_sum_},
+                       {"lmax", lateral_error_max_}, {"lsteps", lateral_error_steps_}});
 }
 
 void TriaxialCompression::load_state(const std::string& s) {
@@ -111,6 +141,10 @@ void TriaxialCompression::load_state(const std::string& s) {
   integral_[0] = kv["i0"];
   integral_[1] = kv["i1"];
   t0_ = kv["t0"];  // absent in states saved before the ramp existed: 0, unused (their ramp_strain is 0)
+  // Absent in states saved before session 22: the figures then cover the steps after the resume.
+  lateral_error_sum_ = kv["lsum"];
+  lateral_error_max_ = kv["lmax"];
+  lateral_error_steps_ = kv["lsteps"];
   const char* keys[3] = {"f0", "f1", "f2"};
   for (int a = 0; a < 3; ++a) filter_.value[a] = kv[keys[a]];
   filter_.primed = kv["primed"] != 0.0;

@@ -22,6 +22,7 @@ class TriaxialCompression : public Stage {
   bool done(const StageContext& ctx) const override;
   bool ends_with_next_step(const StageContext& ctx) const override;
   double progress(const StageContext& ctx) const override;
+  StageOutcome outcome(const StageContext& ctx) const override;
   bool bridges() const override { return bridges_; }
   bool moves_walls() const override { return true; }
   double axial_strain(const StageContext& ctx) const override;
@@ -43,6 +44,9 @@ class TriaxialCompression : public Stage {
   // (= 2 ramp_strain / rate, so that the ramp ends at ramp_strain), from t0_.
   double ramp_time_ = 0.0, t0_ = 0.0;
   StressFilter filter_;
+  // The lateral stress held, over the stage's steps: the sum and the largest magnitude
+  // of (sigma_r - target) / target, sigma_r the mean of the two lateral walls' stress.
+  double lateral_error_sum_ = 0.0, lateral_error_max_ = 0.0, lateral_error_steps_ = 0.0;
 };
 
 }  // namespace pendular::stage

@@ -4,6 +4,7 @@
 // scene. The runner calls begin() once when the stage starts, control() before every
 // step (wall velocities, radius growth, friction changes), and done() after it.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pendular/measurements.hpp"
@@ -18,6 +19,11 @@ namespace pendular {
 struct StageOutcome {
   bool target_reached = true;
   std::string why_not;
+  // Figures of how well the stage held its controls, written into its entry as they
+  // are named (e.g. a servo's stress error), and a warning the runner logs once with
+  // the stage's name where one of them is poor ("" when none).
+  std::vector<std::pair<std::string, double>> figures;
+  std::string warning;
 };
 
 struct StageContext {
