@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <array>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -105,7 +106,29 @@ struct alignas(64) PairChunk {
   }
 };
 
-// Neighbour entries per reach pass: whole rows (a longer row alone, in blocks). Measured
+// What each part of a force pass tells the others and the caller, in slots of its own
+// kept from pass to pass, each a whole 128-byte block (the adjacent-line prefetcher
+// fetches lines in pairs). Made per pass, these were small vectors the caller allocated
+// and zeroed and each thread wrote its element of: every pass moved their lines between
+// the cores three times (the caller's zeroing, the part's write, the caller's read), a
+// remote miss each on distant cores. The flags are written only where they change, so
+// that in a pass without an event their lines stay shared by both cores and move not
+// at all; the results move once, to the caller.
+struct alignas(128) PassFlags {
+  std::exception_ptr first_error, pair_error, kick_error;
+  unsigned char moved = 0;  // a particle of the part beyond half the skin
+};
+struct alignas(128) PassResults {
+  StepCounts counts;
+  std::array<double, 18> wall{};  // 6 walls x 3 force components
+  ParticleSums sums;
+};
+struct PassSlots {
+  std::vector<PassFlags> flags;
+  std::vector<PassResults> results;
+};
+
+// Neighbour entries per reach pass: whole rows// Neighbour entries per reach pass: whole rows (a longer row alone, in blocks). Measured
 // on the dense 10k scene against one row per pass: 32 entries 1.045x, 64 1.056x, 128 1.066x;
 // 256 against 128 (bench/engine-ab.sh, 9 x 1500 steps), once the wet blocks evaluated
 // their bridges in place: dry 1.009, wet 1.018 (fewer, longer bridge batches); 512
@@ -176,6 +199,10 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
   auto chunks = std::make_shared<std::vector<std::unique_ptr<PairChunk>>>();
   for (int t = 0; t < threads_; ++t) chunks->push_back(std::make_unique<PairChunk>());
   pass_chunks_ = chunks;
+  auto slots = std::make_shared<PassSlots>();
+  slots->flags.resize(static_cast<size_t>(threads_));
+  slots->results.resize(static_cast<size_t>(threads_));
+  pass_slots_ = slots;
   buffers_.assign(threads_, std::vector<double>(p_.size() * kBuf, 0.0));
   if (wet_) {
     bridge_buffers_.assign(threads_, std::vector<double>(p_.size() * kBridgeBuf + kBridgeBuf, 0.0));
@@ -650,15 +677,12 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
   }
 
   std::vector<std::vector<Interaction>> thread_records(records ? threads_ : 0);
-  std::vector<StepCounts> thread_counts(threads_);
-  std::vector<std::exception_ptr> thread_errors(threads_), kick_errors(kick ? threads_ : 0);
   const bool sums = kick && keep_sums_;
-  std::vector<ParticleSums> part_sums(sums ? threads_ : 0);
-  std::vector<std::array<double, 18>> thread_wall(threads_);  // 6 walls x 3 force components
-  std::vector<std::exception_ptr> first_errors(first_half ? threads_ : 0);
-  std::vector<unsigned char> part_moved(first_half ? threads_ : 0, 0);
   bool stopped = false;
   auto& chunks = *static_cast<std::vector<std::unique_ptr<PairChunk>>*>(pass_chunks_.get());
+  PassSlots& slots = *static_cast<PassSlots*>(pass_slots_.get());
+  PassFlags* const flags = slots.flags.data();
+  PassResults* const results = slots.results.data();
 
   // The work is split into threads_ parts, each with its own buffer, counts and
   // records, summed in part order (one part per thread of the engine's team; the loops
@@ -726,13 +750,21 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     // the pass before the pairs (all threads alike), for the caller to rebuild the
     // list. One run of the team per step, not two: each is one more meeting of the
     // threads.
+    // This thread's parts' flags from the last pass cleared, written only where set.
+    for (int q = tid; q < threads_; q += team) {
+      PassFlags& f = flags[q];
+      if (f.first_error) f.first_error = nullptr;
+      if (f.pair_error) f.pair_error = nullptr;
+      if (f.kick_error) f.kick_error = nullptr;
+    }
     if (first_half) {
       for (int q = tid; q < threads_; q += team) {
         try {
           kick->first_half(p_, dt, particle_split_[q], particle_split_[q + 1]);
-          part_moved[q] = nlist_.moved_beyond_skin(p_, particle_split_[q], particle_split_[q + 1]) ? 1 : 0;
+          const unsigned char moved = nlist_.moved_beyond_skin(p_, particle_split_[q], particle_split_[q + 1]) ? 1 : 0;
+          if (flags[q].moved != moved) flags[q].moved = moved;
         } catch (...) {
-          first_errors[q] = std::current_exception();
+          flags[q].first_error = std::current_exception();
         }
       }
       if (timing) t_first = monotonic_us();
@@ -740,7 +772,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       if (timing) t_first_wait = monotonic_us();
     }
     bool stop = false;
-    for (int q = 0; first_half && q < threads_; ++q) stop = stop || part_moved[q] || first_errors[q];
+    for (int q = 0; first_half && q < threads_; ++q) stop = stop || flags[q].moved || flags[q].first_error;
     if (tid == 0) stopped = stop;
     if (!stop) {
       int part = tid;
@@ -915,14 +947,14 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       // out of the parallel region (std::terminate): the thread keeps its first failure,
       // drops the chunk, and the step ends with that error, in thread order.
       auto flush = [&]() {
-        if (thread_errors[part]) {
+        if (flags[part].pair_error) {
           ch.clear();
           return;
         }
         try {
           flush_chunk();
         } catch (...) {
-          thread_errors[part] = std::current_exception();
+          flags[part].pair_error = std::current_exception();
           ch.clear();
         }
       };
@@ -1103,7 +1135,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
               ch.nc = c + 1;
               if (ch.nc == kChunk) flush();
             }
-            if (noq > 0 && !thread_errors[part]) {
+            if (noq > 0 && !flags[part].pair_error) {
               // The bridges without a contact, where the reach test put them: their
               // normals and gaps in place, their forces, a register of pairs at a time,
               // and their sums (Eq. (1): along the line of centres, no torque). The
@@ -1137,7 +1169,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
                 }
                 cnt.bridges += noq;
               } catch (...) {
-                thread_errors[part] = std::current_exception();
+                flags[part].pair_error = std::current_exception();
               }
             }
           }
@@ -1207,8 +1239,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         if (rec)
           std::sort(rec->begin(), rec->end(),
                     [](const Interaction& a, const Interaction& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
-        thread_counts[part] = cnt;
-        thread_wall[part] = wall_f;
+        results[part].counts = cnt;
+        results[part].wall = wall_f;
       }
       if (timing) t_pairs = monotonic_us();
 
@@ -1219,7 +1251,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       if (timing) t_pairs_wait = monotonic_us();
       bool failed = false;
       const bool wet_pass = bridge != nullptr;  // the bridges without a contact have sums of their own
-      for (const auto& e : thread_errors) failed = failed || e;
+      for (int t = 0; t < threads_; ++t) failed = failed || flags[t].pair_error;
       std::vector<const int*> ghost(static_cast<size_t>(threads_)), ghost_end(static_cast<size_t>(threads_));
       const double* mass = p_.mass.data();
       double* fx = p_.force.x.data();
@@ -1294,9 +1326,9 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         if (kick && !failed) {
           try {
             kick->second_half(p_, dt, lo, hi);
-            if (sums) part_sums[q] = sum_particles(lo, hi);  // the step's final velocities, in cache
+            if (sums) results[q].sums = sum_particles(lo, hi);  // the step's final velocities, in cache
           } catch (...) {
-            kick_errors[q] = std::current_exception();
+            flags[q].kick_error = std::current_exception();
           }
         }
       }
@@ -1312,17 +1344,18 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     }
   });
 
-  for (const auto& e : first_errors)
-    if (e) std::rethrow_exception(e);
+  for (int t = 0; first_half && t < threads_; ++t)
+    if (flags[t].first_error) std::rethrow_exception(flags[t].first_error);
   if (stopped) return false;
-  for (const auto& e : thread_errors)
-    if (e) std::rethrow_exception(e);
-  for (const auto& e : kick_errors)
-    if (e) std::rethrow_exception(e);
+  for (int t = 0; t < threads_; ++t)
+    if (flags[t].pair_error) std::rethrow_exception(flags[t].pair_error);
+  for (int t = 0; kick && t < threads_; ++t)
+    if (flags[t].kick_error) std::rethrow_exception(flags[t].kick_error);
   if (sums) {
     // In part order: the same sums for a fixed thread count.
     sums_ = ParticleSums{};
-    for (const ParticleSums& s : part_sums) {
+    for (int t = 0; t < threads_; ++t) {
+      const ParticleSums& s = results[t].sums;
       sums_.kinetic_energy += s.kinetic_energy;
       sums_.net_force += s.net_force;
       sums_.solid_volume += s.solid_volume;
@@ -1331,12 +1364,13 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
   counts_ = StepCounts{};
   for (auto& w : walls_.walls) w.force[0] = w.force[1] = w.force[2] = 0.0;
   for (int t = 0; t < threads_; ++t) {
-    counts_.contacts += thread_counts[t].contacts;
-    counts_.bridges += thread_counts[t].bridges;
-    counts_.wall_contacts += thread_counts[t].wall_contacts;
-    counts_.contact_force_sum += thread_counts[t].contact_force_sum;
+    const PassResults& r = results[t];
+    counts_.contacts += r.counts.contacts;
+    counts_.bridges += r.counts.bridges;
+    counts_.wall_contacts += r.counts.wall_contacts;
+    counts_.contact_force_sum += r.counts.contact_force_sum;
     for (int w = 0; w < 6; ++w)
-      for (int c = 0; c < 3; ++c) walls_.walls[w].force[c] += thread_wall[t][3 * w + c];
+      for (int c = 0; c < 3; ++c) walls_.walls[w].force[c] += r.wall[3 * w + c];
   }
   interactions_.clear();
   if (records) {

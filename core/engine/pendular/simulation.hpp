@@ -357,6 +357,9 @@ class Simulation {
   bool keep_sums_ = false;
   bool time_phases_ = false;
   std::vector<ThreadPhaseTimes> phase_times_;
+  // The force pass's slots per part (simulation.cpp's PassSlots: its flags, errors and
+  // results), made with the team and kept from pass to pass.
+  std::shared_ptr<void> pass_slots_;
   // (Last: a member added among the hot ones above moves them in their cache lines.)
   RadiusRange bridge_radii_;
 };
