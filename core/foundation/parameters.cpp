@@ -230,7 +230,11 @@ ParameterSet parse_parameters(const std::vector<ParameterSpec>& specs, const YAM
   for (const auto& spec : specs) {
     if (set.has(spec.name) || (spec.optional && !spec.default_text)) continue;
     if (!spec.default_text) {
-      throw InputError(InputLocation{file, map_line, child_path(spec.name)}.describe() +
+      // The map's own file where it came from another (a base's section names the base).
+      const std::optional<NodeOrigin> map_origin = node ? remembered_origin(node) : std::nullopt;
+      throw InputError(InputLocation{map_origin ? map_origin->file : file, map_origin ? map_origin->line : map_line,
+                                     child_path(spec.name)}
+                           .describe() +
                        " is required and missing; allowed: " + spec.allowed() + ".");
     }
     set.set(spec.name, parse_parameter_value(spec, *spec.default_text,
