@@ -14,6 +14,7 @@
 #include "pendular/bridge_model_checks.hpp"
 #include "pendular/error.hpp"
 #include "pendular/interaction_state.hpp"
+#include "pendular/plugin_api.hpp"
 #include "pendular/plugin_loader.hpp"
 #include "pendular/registry.hpp"
 #include "pendular/statistics_set.hpp"
@@ -81,7 +82,7 @@ TEST(PluginLoading, LibraryOfAnotherInterfaceVersionIsRefused) {
   const std::string msg = refusal(PENDULAR_TEST_WRONG_ABI_LIB);
   EXPECT_NE(msg.find(PENDULAR_TEST_WRONG_ABI_LIB), std::string::npos) << msg;
   EXPECT_NE(msg.find("999"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("version 1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("provides version " + std::to_string(PENDULAR_PLUGIN_ABI_VERSION)), std::string::npos) << msg;
   EXPECT_FALSE(pendular::Registry::global().contains("bridge", "test-wrong-abi-version"));
 }
 

@@ -6,7 +6,10 @@
 
 // Bumped whenever a plugin interface (BridgeModel, ContactLaw, ...), the registry or
 // the parameter types change in a way that breaks binary compatibility.
-#define PENDULAR_PLUGIN_ABI_VERSION 1
+// 2 (session 22): Stage gained ends_with_next_step() among its virtual functions and
+// StageOutcome its figures and warning; a stage plugin built against 1 would call the
+// wrong functions.
+#define PENDULAR_PLUGIN_ABI_VERSION 2
 
 #define PENDULAR_PLUGIN_LIBRARY()                                                   \
   extern "C" __attribute__((visibility("default"))) int pendular_plugin_abi_version() { \
