@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "pendular/error.hpp"
 #include "pendular/logging.hpp"
+#include "pendular/mpi_world.hpp"
 #include "pendular/plugin_loader.hpp"
 
 namespace pendular {
@@ -41,7 +42,7 @@ void make_idle_threads_sleep(char** argv) {
 // environment, since the error may come before MPI_Init; the study's cases, which are
 // no ranks, start without these variables (study_runner.cpp).
 bool another_ranks_bad_input() {
-  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"})
+  for (const char* name : pendular::kLauncherRankVariables)
     if (const char* v = std::getenv(name)) return std::string(v) != "0";
   return false;
 }

@@ -364,6 +364,20 @@ TEST(StudyCli, BadStudyFilesAndSplitsExitTwoWithASentence) {
 }
 
 #ifdef PENDULAR_MPIEXEC
+// `mpirun -n RANKS [OPTIONS] pendular ` (`run_pendular` prefixes the program; mpirun
+// needs it after its own options). Under the sanitizer preset: OpenMPI's MPI_Init
+// allocates what MPI_Finalize never frees (its own documentation: use suppressions), so
+// LeakSanitizer would fail every rank on memory that is not ours; the ranks run without
+// leak detection (address and undefined-behaviour checks stay on).
+namespace {
+std::string mpirun_pendular(int ranks, const std::string& options = "") {
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  return std::string("env ASAN_OPTIONS=") + (asan && *asan ? std::string(asan) + ":" : "") + "detect_leaks=0 " +
+         PENDULAR_MPIEXEC + " -n " + std::to_string(ranks) + " --oversubscribe --allow-run-as-root " + options + " " +
+         PENDULAR_BIN + " ";
+}
+}  // namespace
+
 TEST(StudyCli, MpiRunGivesTheLocalMetrics) {
   const fs::path local = tmp / "local", mpi = tmp / "mpi";
   fs::remove_all(local);
@@ -371,16 +385,8 @@ TEST(StudyCli, MpiRunGivesTheLocalMetrics) {
   const std::string study = (data / "tiny-study.yaml").string();
   auto r = run_pendular("study " + study + " --out " + local.string() + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // Under the sanitizer preset: OpenMPI's MPI_Init allocates what MPI_Finalize never
-  // frees (its own documentation: use suppressions), so LeakSanitizer would fail every
-  // rank on memory that is not ours; the ranks run without leak detection (address
-  // and undefined-behaviour checks stay on). The local study above keeps it.
-  const char* asan = std::getenv("ASAN_OPTIONS");
-  const std::string env = std::string("env ASAN_OPTIONS=") + (asan && *asan ? std::string(asan) + ":" : "") +
-                          "detect_leaks=0 ";
-  const std::string mpirun = env + std::string(PENDULAR_MPIEXEC) + " -n 3 --oversubscribe --allow-run-as-root ";
-  // `run_pendular` prefixes the program; mpirun needs it after its own options.
-  const std::string cmd = mpirun + PENDULAR_BIN + " study " + study + " --out " + mpi.string() + " --mpi 2>" +
+  // (The local study above keeps leak detection.)
+  const std::string cmd = mpirun_pendular(3) + "study " + study + " --out " + mpi.string() + " --mpi 2>" +
                           (tmp / "mpi.err").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(tmp / "mpi.err");
   const auto a = table(local / "study.csv"), b = table(mpi / "study.csv");
@@ -402,14 +408,13 @@ TEST(StudyCli, MpiRunGivesTheLocalMetrics) {
 // Under mpirun the refusals are rank 0's, said once, naming what the user gave (the
 // session-21 audit: "--jobs 1 --threads 2 asks for 2 threads on 1 usable CPUs", twice).
 TEST(StudyCli, MpiRefusesThreadsAboveARanksCpuSetAndJobsOnce) {
-  const std::string mpirun = "env ASAN_OPTIONS=detect_leaks=0 " + std::string(PENDULAR_MPIEXEC) +
-                             " -n 2 --oversubscribe --allow-run-as-root --bind-to core ";
+  const std::string mpirun = mpirun_pendular(2, "--bind-to core");
   const std::string study = (data / "tiny-study.yaml").string();
   for (const auto& [args, text] :
        {std::pair{std::string("--threads 2"), std::string("--mpi --threads 2 asks for 2 threads per case, and the CPU set "
                                                           "mpirun gave rank 1 (")},
         std::pair{std::string("--jobs 2"), std::string("--jobs 2 is refused with --mpi")}}) {
-    const std::string cmd = mpirun + PENDULAR_BIN + " study " + study + " --out " + (tmp / "mpi-refused").string() +
+    const std::string cmd = mpirun + "study " + study + " --out " + (tmp / "mpi-refused").string() +
                             " --mpi --list " + args + " 2>" + (tmp / "mpi-refused.err").string();
     EXPECT_NE(std::system(cmd.c_str()), 0);
     const std::string err = slurp(tmp / "mpi-refused.err");
@@ -428,14 +433,13 @@ TEST(StudyCli, MpiRefusesThreadsAboveARanksCpuSetAndJobsOnce) {
 // A bad input found before MPI_Init (a study file that is not there, a flag's value)
 // is said once, by rank 0, with every rank's exit code 2 (it was said by every rank).
 TEST(StudyCli, MpiBadInputBeforeMpiInitIsSaidOnce) {
-  const std::string mpirun = "env ASAN_OPTIONS=detect_leaks=0 " + std::string(PENDULAR_MPIEXEC) +
-                             " -n 2 --oversubscribe --allow-run-as-root ";
+  const std::string mpirun = mpirun_pendular(2);
   const std::string study = (data / "tiny-study.yaml").string();
   for (const auto& [args, text] :
        {std::pair{"study " + (tmp / "no-such-study.yaml").string() + " --mpi --out " + (tmp / "x").string(),
                   std::string("no-such-study.yaml")},
         std::pair{"study " + study + " --mpi --jobs abc --out " + (tmp / "x").string(), std::string("--jobs")}}) {
-    const std::string cmd = mpirun + PENDULAR_BIN + " " + args + " 2>" + (tmp / "mpi-bad.err").string();
+    const std::string cmd = mpirun + args + " 2>" + (tmp / "mpi-bad.err").string();
     const int rc = std::system(cmd.c_str());
     EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << args << " gave " << rc;
     const std::string err = slurp(tmp / "mpi-bad.err");

@@ -190,7 +190,6 @@ ParameterSet parse_parameters(const std::vector<ParameterSpec>& specs, const YAM
     if (path.empty() || path.back() == ' ') return path + key;
     return path + "." + key;
   };
-  const int map_line = node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
   if (node && !node.IsNull() && !node.IsMap())
     throw InputError(locate(file, node, path).describe() + " must be a map of parameters (key: value).");
   ParameterSet set;
@@ -230,11 +229,8 @@ ParameterSet parse_parameters(const std::vector<ParameterSpec>& specs, const YAM
   for (const auto& spec : specs) {
     if (set.has(spec.name) || (spec.optional && !spec.default_text)) continue;
     if (!spec.default_text) {
-      // The map's own file where it came from another (a base's section names the base).
-      const std::optional<NodeOrigin> map_origin = node ? remembered_origin(node) : std::nullopt;
-      throw InputError(InputLocation{map_origin ? map_origin->file : file, map_origin ? map_origin->line : map_line,
-                                     child_path(spec.name)}
-                           .describe() +
+      // At the map, where it was written (a base's section names the base's file).
+      throw InputError(locate(file, node, child_path(spec.name)).describe() +
                        " is required and missing; allowed: " + spec.allowed() + ".");
     }
     set.set(spec.name, parse_parameter_value(spec, *spec.default_text,

@@ -58,8 +58,9 @@ pid_t spawn(const std::vector<std::string>& args, int threads, const std::string
     if (s.rfind("OMP_NUM_THREADS=", 0) == 0 || s.rfind("OMP_WAIT_POLICY=", 0) == 0) continue;
     // A case is no MPI rank: with a rank's number it would keep its bad-input error to
     // itself (main.cpp says it on rank 0 only), and the study would lose the sentence.
-    if (s.rfind("OMPI_COMM_WORLD_RANK=", 0) == 0 || s.rfind("PMIX_RANK=", 0) == 0 || s.rfind("PMI_RANK=", 0) == 0)
-      continue;
+    bool rank_variable = false;
+    for (const char* name : kLauncherRankVariables) rank_variable = rank_variable || s.rfind(std::string(name) + "=", 0) == 0;
+    if (rank_variable) continue;
     env.push_back(s);
   }
   env.push_back("OMP_NUM_THREADS=" + std::to_string(threads));

@@ -86,9 +86,11 @@ void TriaxialCompression::control(StageContext& ctx) {
     servo_axis_pi(w, a, filter_.value[a], lateral_stress_, lateral_rate_max_, gain_, integral_steps_, integral_[a]);
 }
 
-double TriaxialCompression::axial_strain(const StageContext& ctx) const {
-  return l0_ > 0 ? (l0_ - ctx.sim.walls().length(2)) / l0_ : 0.0;
+double TriaxialCompression::axial_strain_of(const WallBox& walls) const {
+  return l0_ > 0 ? (l0_ - walls.length(2)) / l0_ : 0.0;
 }
+
+double TriaxialCompression::axial_strain(const StageContext& ctx) const { return axial_strain_of(ctx.sim.walls()); }
 
 double TriaxialCompression::volumetric_strain(const StageContext& ctx) const {
   return v0_ > 0 ? (v0_ - ctx.sim.walls().volume()) / v0_ : 0.0;
@@ -101,7 +103,7 @@ bool TriaxialCompression::ends_with_next_step(const StageContext& ctx) const {
   // operation as here, so the prediction is done()'s own test of that state.
   WallBox next = ctx.sim.walls();
   next.advance(ctx.sim.time_step());
-  return l0_ > 0 && (l0_ - next.length(2)) / l0_ >= max_strain_;
+  return axial_strain_of(next) >= max_strain_;
 }
 
 double TriaxialCompression::progress(const StageContext& ctx) const {

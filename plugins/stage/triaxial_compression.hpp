@@ -44,6 +44,8 @@ class TriaxialCompression : public Stage {
   // (= 2 ramp_strain / rate, so that the ramp ends at ramp_strain), from t0_.
   double ramp_time_ = 0.0, t0_ = 0.0;
   StressFilter filter_;
+  // (l0 - L_z) / l0 of a wall box (0 before begin()): the stage's axial strain.
+  double axial_strain_of(const WallBox& walls) const;
   // The lateral stress held, over the stage's steps: the sum and the largest magnitude
   // of (sigma_r - target) / target, sigma_r the mean of the two lateral walls' stress.
   double lateral_error_sum_ = 0.0, lateral_error_max_ = 0.0, lateral_error_steps_ = 0.0;

@@ -6,6 +6,11 @@
 
 namespace pendular {
 
+// The environment variables in which MPI launchers give each rank its number (OpenMPI,
+// PMIx, MPICH's PMI): readable before MPI_Init (main.cpp: a bad input said by rank 0
+// only), and what a study's case, which is no rank, must not inherit (study_runner.cpp).
+inline constexpr const char* kLauncherRankVariables[] = {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"};
+
 class MpiWorld {
  public:
   static bool built_in();
