@@ -11,8 +11,11 @@
 // else).
 // --phases: also, per thread, the mean wall time per step of the fused step's phases
 // (Simulation::time_phases): lines `phases thread=T first_half_us=.. wait_us=..
-// pairs_us=.. wait_us=.. sums_kick_us=.. steps=..` (the timed steps that ran the fused
-// pass: not the re-sort steps nor the ones a rebuild interrupted).
+// pairs_us=.. wait_us=.. sums_kick_us=.. prologue_us=.. start_lag_us=.. steps=..` (the
+// timed steps that ran the fused pass: not the re-sort steps nor the ones a rebuild
+// interrupted); prologue_us is the body's set-up before its first phase (its reads of
+// the caller's locals and the simulation's members), start_lag_us how long after the
+// first thread's body this thread's began (the team's start).
 //   [BENCH_TARGET=AVX2] bench_dem_throughput SCENE.yaml [--steps N] [--warmup N] [--phases] [--set path.key=value ...]
 #include <chrono>
 #include <ctime>
@@ -99,8 +102,9 @@ int main(int argc, char** argv) {
         const auto& pt = times[t];
         const double k = pt.steps > 0 ? 1.0 / static_cast<double>(pt.steps) : 0.0;
         std::printf("phases thread=%zu first_half_us=%.1f wait_us=%.1f pairs_us=%.1f wait_us=%.1f sums_kick_us=%.1f "
-                    "steps=%ld\n",
-                    t, pt.first_half * k, pt.wait_first * k, pt.pairs * k, pt.wait_pairs * k, pt.sums * k, pt.steps);
+                    "prologue_us=%.2f start_lag_us=%.2f steps=%ld\n",
+                    t, pt.first_half * k, pt.wait_first * k, pt.pairs * k, pt.wait_pairs * k, pt.sums * k,
+                    pt.prologue * k, pt.start_lag * k, pt.steps);
       }
     }
     std::printf("particle_steps_per_s=%.6g\n", n * static_cast<double>(steps) / secs);

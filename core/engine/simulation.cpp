@@ -688,6 +688,7 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
   // records, summed in part order (one part per thread of the engine's team; the loops
   // over parts would take several per thread and give the same sums).
   team_->run([&](int tid) {
+    const double t_entry = time_phases_ ? monotonic_us() : 0.0;
     const int team = threads_;
     // The pair loop's inputs, declared here: the body's own locals (in registers),
     // not the caller's through the body's references (reloaded after every store a
@@ -1335,6 +1336,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
       if (timing && static_cast<size_t>(tid) < phase_times_.size()) {
         ThreadPhaseTimes& pt = phase_times_[static_cast<size_t>(tid)];
         pt.first_half += t_first - t_start;
+        pt.prologue += t_start - t_entry;
+        pt.entry = t_entry;
         pt.wait_first += t_first_wait - t_first;
         pt.pairs += t_pairs - t_first_wait;
         pt.wait_pairs += t_pairs_wait - t_pairs;
@@ -1344,6 +1347,8 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
     }
   });
 
+  if (time_phases_ && first_half)
+    for (size_t t = 1; t < phase_times_.size(); ++t) phase_times_[t].start_lag += phase_times_[t].entry - phase_times_[0].entry;
   for (int t = 0; first_half && t < threads_; ++t)
     if (flags[t].first_error) std::rethrow_exception(flags[t].first_error);
   if (stopped) return false;

@@ -175,8 +175,12 @@ class Simulation {
   // clock read at each phase's end. first_half: the first half step and the skin test;
   // pairs: the pair loop and the walls; sums: the force sums and the second half kick;
   // wait_*: at the barrier after each. Microseconds, summed over `steps`.
-  struct ThreadPhaseTimes {
+  // One line each (alignas): each thread adds to its own at the end of every step.
+  // prologue: the body's set-up before its first phase; start_lag: how long after the
+  // first thread's body this one's began (entry: the last step's start, for it).
+  struct alignas(64) ThreadPhaseTimes {
     double first_half = 0.0, wait_first = 0.0, pairs = 0.0, wait_pairs = 0.0, sums = 0.0;
+    double prologue = 0.0, start_lag = 0.0, entry = 0.0;
     long steps = 0;
   };
   void time_phases(bool on) {
