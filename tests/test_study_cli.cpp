@@ -78,6 +78,12 @@ TEST(StudyCli, RunsSkipsResumesRefusesChangedAndForces) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto rows = table(out / "study.csv");
   ASSERT_EQ(rows.size(), 4u);
+  // DESIGN.md's columns in its order (case, the varied paths, seed, status, reason, the
+  // metrics, their errors, wall_time_s, particle_steps_per_s), this project's two after.
+  const std::string header = slurp(out / "study.csv").substr(0, slurp(out / "study.csv").find('\n'));
+  EXPECT_EQ(header.substr(0, header.find(",peak_q")), "case,stages.2.strain_rate,seed,status,reason") << header;
+  EXPECT_NE(header.find("_error,wall_time_s,particle_steps_per_s,cpu_time_s,notes"), std::string::npos) << header;
+  EXPECT_EQ(header.substr(header.size() - 6), ",notes") << header;
   for (const auto& row : rows) {
     EXPECT_EQ(row.at("status"), "done") << row.at("case") << ": " << row.at("reason");
     EXPECT_FALSE(row.at("peak_q").empty());

@@ -348,10 +348,12 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
   nlohmann::json cases = nlohmann::json::array();
   std::string csv = "case";
   for (const auto& a : st.axes) csv += "," + csv_cell(a);
-  csv += ",seed,status,reason,notes";
+  // DESIGN.md's columns in its order, then this project's two more (cpu_time_s, notes),
+  // so that a reader that takes the contract's columns by position finds them there.
+  csv += ",seed,status,reason";
   for (const auto& m : st.metrics) csv += "," + csv_cell(m.text);
   for (const auto& m : st.metrics) csv += "," + csv_cell(m.text + "_error");
-  csv += ",wall_time_s,cpu_time_s,particle_steps_per_s\n";
+  csv += ",wall_time_s,particle_steps_per_s,cpu_time_s,notes\n";
   for (size_t i = 0; i < st.cases.size(); ++i) {
     const StudyCase& c = st.cases[i];
     Row& row = rows[i];
@@ -371,8 +373,7 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
     }
     std::string notes;
     for (const auto& n : row.notes) notes += (notes.empty() ? "" : "; ") + n;
-    line += "," + (row.seed ? std::to_string(*row.seed) : std::string()) + "," + row.status + "," + csv_cell(row.reason) +
-            "," + csv_cell(notes);
+    line += "," + (row.seed ? std::to_string(*row.seed) : std::string()) + "," + row.status + "," + csv_cell(row.reason);
     nlohmann::json metrics = nlohmann::json::object(), errs = nlohmann::json::object();
     for (size_t k = 0; k < st.metrics.size(); ++k) {
       line += ',';
@@ -384,8 +385,8 @@ int collate_study(const Study& st, const std::string& out_dir, const std::vector
       if (errors[k].value) line += num(*errors[k].value);
       errs[st.metrics[k].text] = errors[k].value ? nlohmann::json(*errors[k].value) : nlohmann::json();
     }
-    line += "," + (row.wall ? num(*row.wall) : std::string()) + "," + (row.cpu ? num(*row.cpu) : std::string()) + "," +
-            (row.rate ? num(*row.rate) : std::string());
+    line += "," + (row.wall ? num(*row.wall) : std::string()) + "," + (row.rate ? num(*row.rate) : std::string()) + "," +
+            (row.cpu ? num(*row.cpu) : std::string()) + "," + csv_cell(notes);
     csv += line + "\n";
     cases.push_back({{"case", c.name},
                      {"full_name", c.full_name},
