@@ -231,6 +231,73 @@ TEST(Toroidal, RefusesConditionsWithoutAConcaveBridge) {
   EXPECT_THROW(m->pair(R, R), std::logic_error);  // not prepared
 }
 
+namespace {
+
+// The symmetric toroid's gap at filling angle beta for suction over tension k, in long
+// double with 1 - cos(beta) as 2 sin^2(beta / 2): exact to a few ulps at the tiny filling
+// angles where the fold lies when k R >> 1 (Eq. (2) solved for r_ext, smaller root).
+long double symmetric_gap(long double beta, long double r, long double k, long double theta) {
+  const long double a = r * std::sin(beta), c = 1 - std::sin(beta + theta);
+  const long double b = 1 + c + k * a;
+  const long double r_ext = 2 * a / (b + std::sqrt(b * b - 4 * k * c * a));
+  const long double h = std::sin(beta / 2);
+  return 2 * (r_ext * std::cos(beta + theta) - 2 * r * h * h);
+}
+
+// Its maximum over beta: a scan uniform in ln(beta) down to 1e-30, then golden section.
+double symmetric_fold(double r, double k, double theta) {
+  const long double hi = PI / 2 - theta;
+  const int n = 6000;
+  auto at = [&](int i) { return hi * std::pow(10.0L, -30.0L * (n - i) / n); };
+  int best = 1;
+  for (int i = 1; i < n; ++i)
+    if (symmetric_gap(at(i), r, k, theta) > symmetric_gap(at(best), r, k, theta)) best = i;
+  long double a = std::log(at(best - 1)), b = std::log(at(best + 1));
+  const long double g = (std::sqrt(5.0L) - 1) / 2;
+  for (int it = 0; it < 200; ++it) {
+    const long double c = b - g * (b - a), d = a + g * (b - a);
+    if (symmetric_gap(std::exp(c), r, k, theta) > symmetric_gap(std::exp(d), r, k, theta)) b = d; else a = c;
+  }
+  return static_cast<double>(symmetric_gap(std::exp(0.5L * (a + b)), r, k, theta));
+}
+
+}  // namespace
+
+// Audit session 23: the fold search started at a fixed 1e-6 x (pi/2 - theta), but for
+// S R / T >> 1 the fold lies at beta ~ (S R / T)^(-2/3), below it from S R / T ~ 5e8
+// on. Within the allowed inputs (a 1 m sphere at 1 GPa; 0.01 mm at 20 kPa and 1e-12
+// N/m) the rupture distance came back 1.6 % and 25 % short, silently, and beyond (T =
+// 1e-15 N/m) negative. Now the search reaches the fold, and a fold it cannot reach is
+// an error, never the gap at the end of the search.
+TEST(Toroidal, RuptureDistanceIsTheFoldAtLargeSuctionTimesRadius) {
+  struct Case { double r, s, t, theta_deg; };
+  for (const Case& c : {Case{1.0, 1e9, T, 0}, Case{5.0, 1e9, T, 0}, Case{1.0, 1e9, T, 60},
+                        Case{R, 20e3, 1e-12, 0}, Case{R, 20e3, 1e-15, 0}, Case{R, 20e3, 1e-15, 60}}) {
+    const double theta = c.theta_deg * PI / 180;
+    const double ref = symmetric_fold(c.r, c.s / c.t, theta);
+    for (const char* solver : {"solver=gsl", "solver=paper"}) {
+      auto m = make_bridge("toroidal", {solver}, c.s, c.t, c.theta_deg, c.r, c.r);
+      const auto pair = m->pair(c.r, c.r);
+      EXPECT_NEAR(pair.rupture_distance / ref, 1.0, 1e-9)
+          << solver << " R=" << c.r << " S=" << c.s << " T=" << c.t << " theta=" << c.theta_deg;
+      const auto s = m->evaluate(pair, 0.5 * pair.rupture_distance);
+      EXPECT_TRUE(s.exists && std::isfinite(s.force) && s.force > 0) << solver;
+    }
+  }
+  // The exact meniscus agrees with the toroid there to its physical difference (~1e-4
+  // at these S R / T; it was 1.6 % and 25 % short too, by the same search).
+  for (const Case& c : {Case{1.0, 1e9, T, 0}, Case{R, 20e3, 1e-12, 0}}) {
+    auto yl = make_bridge("young-laplace", {}, c.s, c.t, c.theta_deg, c.r, c.r);
+    EXPECT_NEAR(yl->pair(c.r, c.r).rupture_distance / symmetric_fold(c.r, c.s / c.t, 0.0), 1.0, 1e-3) << c.t;
+  }
+}
+
+TEST(Toroidal, AFoldBelowWhatTheSearchReachesIsAnErrorNotANumber) {
+  // S R / T = 2e29: the fold at beta ~ 1e-20 rad, past the search's zooms.
+  auto m = make_bridge("toroidal", {}, 20e3, 1e-30);
+  EXPECT_THROW(m->pair(R, R), BridgeError);
+}
+
 TEST(NoBridge, IsDryAndNeverAttracts) {
   auto m = make_bridge("none", {}, 20e3);
   EXPECT_FALSE(m->wet());

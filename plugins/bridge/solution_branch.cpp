@@ -1,5 +1,6 @@
 #include "solution_branch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -7,6 +8,19 @@
 #include "pendular/error.hpp"
 
 namespace pendular::bridge {
+
+double smallest_filling_angle(double hi, double suction_over_tension, double r_max) {
+  const double kr = suction_over_tension * r_max;
+  const double estimate = std::cbrt(std::sin(hi)) * std::pow(kr, -2.0 / 3.0);
+  const double lo = std::min(hi * 1e-6, 1e-3 * estimate);
+  return lo > 0.0 ? lo : std::numeric_limits<double>::min();
+}
+
+std::string pair_conditions(double ra, double rb, double suction, double tension, double theta_rad) {
+  return "radii " + num(ra) + " m and " + num(rb) + " m, S = " + num(suction) + " Pa, T = " + num(tension) +
+         " N/m, theta = " + num(theta_rad * 180.0 / M_PI) + " deg (S R / T = " + num(suction * std::max(ra, rb) / tension) +
+         " with R the larger radius)";
+}
 
 SolutionBranch locate_branch(const GapOfFillingAngle& gap, double beta_lo, double beta_hi, int scan_points,
                              double end_limit) {
@@ -22,6 +36,7 @@ SolutionBranch locate_branch(const GapOfFillingAngle& gap, double beta_lo, doubl
   double a = beta_lo, c = beta_hi;
   double x0 = 0, x1 = 0, x2 = 0, g1 = -std::numeric_limits<double>::infinity();
   bool bracketed = false;
+  bool at_lower_end = false;  // the best sample is the first one above beta_lo
   std::vector<double> xs, gs;
   for (int zoom = 0; zoom < 12 && !bracketed; ++zoom) {
     xs.assign(scan_points, 0.0);
@@ -42,6 +57,7 @@ SolutionBranch locate_branch(const GapOfFillingAngle& gap, double beta_lo, doubl
     const bool right_ok = best + 1 < scan_points && std::isfinite(gs[best + 1]) && gs[best + 1] <= gs[best];
     x1 = xs[best];
     g1 = gs[best];
+    at_lower_end = best == 0 && a == beta_lo;
     if (left_ok && right_ok) {
       x0 = xs[best - 1];
       x2 = xs[best + 1];
@@ -57,6 +73,9 @@ SolutionBranch locate_branch(const GapOfFillingAngle& gap, double beta_lo, doubl
       }
     }
   }
+  if (!bracketed && at_lower_end)
+    throw BridgeError("the bridge solution branch's largest gap lies at the smallest filling angle searched (" +
+                      num(beta_lo) + " rad): its fold, the rupture distance, is below it at these conditions");
   if (bracketed && !(g1 > std::max(gap(x0), gap(x2)))) {
     // Flat to round-off: the best sample is the fold.
     bracketed = false;

@@ -50,9 +50,24 @@ struct SolutionBranch {
 
 using GapOfFillingAngle = std::function<double(double)>;  // NaN where no meniscus exists
 
+// The lower end of the fold search for a pair with larger radius r_max, filling angles
+// up to hi = pi/2 - theta and k = S / T. For k R >> 1 the toroid expanded in small beta
+// has gap ~ 2 cos(theta) / k - 2 (1 + c) cos(theta) / (k^2 R beta) - R beta^2, whose
+// maximum, the fold, lies at beta ~ ((1 + c) cos(theta))^(1/3) (k R)^(-2/3): below a
+// fixed 1e-6 hi once k R exceeds ~5e8 (a 1 m sphere at 36 MPa and 0.073 N/m, or 0.01 mm
+// at 20 kPa and 1e-9 N/m), where a search from 1e-6 hi returned the gap at its lower
+// end as the rupture distance (1.6 % short at 1 m and 1 GPa, 25 % at k R = 2e11, then
+// negative). So the search starts 1e-3 below that estimate where it is smaller.
+double smallest_filling_angle(double hi, double suction_over_tension, double r_max);
+
+// The conditions of a pair for an error sentence: "radii 1e-05 m and 1e-05 m, S = 20000
+// Pa, T = 1e-30 N/m, theta = 0 deg (S R / T = 2e+31 with R the larger radius)".
+std::string pair_conditions(double ra, double rb, double suction, double tension, double theta_rad);
+
 // Finds the fold (the rupture distance, to about 1e-12 relative) and the far end of
 // the physical branch on (beta_lo, beta_hi). Throws BridgeError if no meniscus
-// exists anywhere on the interval or the branch has no interior maximum.
+// exists anywhere on the interval, the branch has no interior maximum, or its
+// largest gap lies at beta_lo (the fold below the interval: no rupture distance).
 // The fold is searched on (beta_lo, beta_hi); the far end, past the fold, up to
 // end_limit >= beta_hi: a bridge near contact may wrap past the smaller sphere's
 // equator (beta + theta > pi/2) when the other sphere is much larger and the suction

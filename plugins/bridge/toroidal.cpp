@@ -80,8 +80,14 @@ BridgePair ToroidalBridge::pair(double r1, double r2) const {
   // near contact, a small sphere beside a much larger one can be wrapped past its
   // equator, so the branch's far end is followed up to beta + theta = pi.
   const double hi = std::numbers::pi / 2 - theta;
-  const SolutionBranch br =
-      locate_branch(gap, hi * 1e-6, hi * (1 - 1e-9), 48, effective_rule_ ? hi * (1 - 1e-9) : (std::numbers::pi - theta) * (1 - 1e-9));
+  SolutionBranch br;
+  try {
+    br = locate_branch(gap, smallest_filling_angle(hi, s_over_t_, std::max(ra, rb)), hi * (1 - 1e-9), 48,
+                       effective_rule_ ? hi * (1 - 1e-9) : (std::numbers::pi - theta) * (1 - 1e-9));
+  } catch (const BridgeError& e) {
+    throw BridgeError("toroidal bridge: " + std::string(e.what()) + ", for " +
+                      pair_conditions(ra, rb, c_.suction, c_.surface_tension, theta));
+  }
   BridgePair p;
   p.r1 = r1;
   p.r2 = r2;

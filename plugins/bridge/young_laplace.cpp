@@ -322,7 +322,14 @@ BridgePair YoungLaplaceBridge::pair(double r1, double r2) const {
   // The fold lies where the toroid has it, among menisci with a concave neck
   // (beta + theta < pi/2: the profile leaves sphere 1 heading towards the axis).
   const double hi = 0.5 * pi - theta;
-  SolutionBranch br = locate_branch(gap, hi * 1e-6, hi * (1 - 1e-9), scan_points_);
+  SolutionBranch br;
+  try {
+    br = locate_branch(gap, smallest_filling_angle(hi, c_.suction / c_.surface_tension, std::max(a, b)),
+                       hi * (1 - 1e-9), scan_points_);
+  } catch (const BridgeError& e) {
+    throw BridgeError("young-laplace bridge: " + std::string(e.what()) + ", for " +
+                      pair_conditions(a, b, c_.suction, c_.surface_tension, theta));
+  }
   // Unlike the toroid, the exact branch can go on past beta + theta = pi/2: the neck
   // then merges into the contact circle on sphere 1 and the profile rises all the way
   // to sphere 2. With R2 >> R1 at low suction or large contact angles the bridge at
