@@ -17,6 +17,23 @@ namespace {
 const std::string pair_args = "--r1 1e-5 --r2 1e-5 --suction 20kPa --tension 0.073 --theta 0";
 }
 
+// Audit session 23: a table refined automatically on both axes that still missed
+// max_error told the user to set points and radius_points to 0 (automatic), which
+// they were; it now says where the refinement stopped and why.
+TEST(Cli, TabulatedWarningDoesNotAdviseTheAutomaticResolutionItAlreadyUsed) {
+  const auto r = run_pendular("bridge --model tabulated --r1 0.01mm --r2 0.012mm --suction 20kPa --tension 0.073 "
+                              "--theta 0 --gap 0 --set max_error=1e-12 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("exceeds max_error = 1e-12"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("set points and radius_points to 0 (automatic)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the automatic refinement (points: 0, radius_points: 0) stopped at"), std::string::npos) << r.err;
+  // With a fixed resolution the advice stands.
+  const auto f = run_pendular("bridge --model tabulated --r1 0.01mm --r2 0.012mm --suction 20kPa --tension 0.073 "
+                              "--theta 0 --gap 0 --set points=8 --json");
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  EXPECT_NE(f.err.find("set points and radius_points to 0 (automatic) or larger"), std::string::npos) << f.err;
+}
+
 TEST(Cli, BridgeJsonFollowsTheContract) {
   const auto r = run_pendular("bridge --model toroidal " + pair_args + " --gap 1e-7 --gap 5e-6 --curve 11 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
