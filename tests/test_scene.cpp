@@ -91,6 +91,14 @@ TEST(SceneBuilder, RefusesBadInputNamingWhere) {
             std::string::npos);
   EXPECT_NE(error_of("particles: {data_file: p.data}\ntime_step: {rayleigh_fraction: 1.5}\n").find("time_step.rayleigh_fraction"),
             std::string::npos);
+  // A generated packing's smaller radii bound the step too: the key that set it, and its
+  // bound here (the Rayleigh step scales with the radius: 0.6 at initial_scale 0.6).
+  const std::string grown = "particles:\n  generate: {count: 60, solid_fraction: 0.4, initial_scale: 0.6, seed: 3}\n";
+  const std::string by_fraction = error_of(grown + "time_step: {rayleigh_fraction: 0.8}\n");
+  EXPECT_NE(by_fraction.find("e.yaml:3: time_step.rayleigh_fraction = 0.8 gives"), std::string::npos) << by_fraction;
+  EXPECT_NE(by_fraction.find("allowed: time_step.rayleigh_fraction up to 0.6 "), std::string::npos) << by_fraction;
+  EXPECT_NE(by_fraction.find("or a larger particles.generate.initial_scale"), std::string::npos) << by_fraction;
+  EXPECT_EQ(error_of(grown), "");  // the default 0.2 fits
   EXPECT_NE(error_of("particles: {data_file: missing.data}\n").find("missing.data"), std::string::npos);
   EXPECT_NE(error_of("material: {}\n").find("particles.data_file is required"), std::string::npos);
   EXPECT_NE(error_of("particles: {data_file: p.data}\nthreads: -1\n").find("threads = '-1'"), std::string::npos);

@@ -330,11 +330,22 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   if (dt < dt_lo)
     throw InputError(dt_at.describe() + " = " + tp.to_text("value") + " s would need more than 1e6 times the steps of " +
                      "the stability limit to cover the same time; allowed: " + dt_range + ".");
-  if (dt > rayleigh_time_step(material, r_now))
-    throw InputError(f.path() + ": time_step gives " + number_text(dt) +
-                     " s, above the Rayleigh time step of the particles as generated (" +
-                     number_text(rayleigh_time_step(material, r_now)) +
-                     " s); allowed: a larger particles.generate.initial_scale or a smaller time_step.");
+  if (const double generated_limit = rayleigh_time_step(material, r_now); dt > generated_limit) {
+    // Named by the key that set the step, with the bound it has here: the generated
+    // radii (initial_scale of the full ones) have a Rayleigh step of their own, the
+    // full-size one times their ratio (audit session 23: the sentence named neither).
+    const bool by_value = tp.real("value") != 0.0;
+    const char* key = by_value ? "value" : "rayleigh_fraction";
+    const InputLocation at = locate(f.path(), tsec[key] ? tsec[key] : tsec, std::string("time_step.") + key);
+    const std::string allowed =
+        by_value ? "time_step.value up to " + number_text(generated_limit) + " s"
+                 : "time_step.rayleigh_fraction up to " + number_text(generated_limit / out.rayleigh_time_step) +
+                       " (the generated radii's Rayleigh step over the full-size particles')";
+    throw InputError(at.describe() + " = " + tp.to_text(key) + (by_value ? " s" : "") + " gives " + number_text(dt) +
+                     " s, above the Rayleigh time step of the particles as generated (" + number_text(generated_limit) +
+                     " s, their radii " + number_text(r_now / r_min) + " of the full ones at the smallest); allowed: " +
+                     allowed + ", or a larger particles.generate.initial_scale.");
+  }
   if (tsec.IsMap() && tsec["resolved_value"]) {
     const double written = tsec["resolved_value"].as<double>(-1.0);
     if (!(std::fabs(written - dt) <= 1e-12 * dt))
