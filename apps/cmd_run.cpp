@@ -115,9 +115,10 @@ Command add_run_command(CLI::App& app) {
       case RunEnd::already_finished:
         return 0;
       case RunEnd::interrupted:
-        std::cerr << "interrupted by " << (r.signal == SIGINT ? "SIGINT" : r.signal == SIGTERM ? "SIGTERM" : "a signal")
-                  << " at step " << r.step << "; checkpoint written in " << opt.out_dir
-                  << "; resume with: " << resume_command() << "\n";
+        say_to_stderr(std::string("interrupted by ") +
+                      (r.signal == SIGINT ? "SIGINT" : r.signal == SIGTERM ? "SIGTERM" : "a signal") + " at step " +
+                      std::to_string(r.step) + "; checkpoint written in " + opt.out_dir + "; resume with: " +
+                      resume_command());
         return 128 + r.signal;
       case RunEnd::stopped:
         return 1;

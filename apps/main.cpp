@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <map>
 #include <new>
 #include <string>
+#include <thread>
 
 #include "commands.hpp"
 #include "pendular/error.hpp"
@@ -43,7 +45,16 @@ void make_idle_threads_sleep(char** argv) {
 // no ranks, start without these variables (study_runner.cpp).
 bool another_ranks_bad_input() {
   for (const char* name : pendular::kLauncherRankVariables)
-    if (const char* v = std::getenv(name)) return std::string(v) != "0";
+    if (const char* v = std::getenv(name)) {
+      if (std::string(v) == "0") return false;
+      // mpirun ends the whole job at the first rank that exits non-zero: a rank that
+      // left at once could have rank 0 killed before its sentence was written, and the
+      // user would see mpirun's banner alone (seen in StudyCli.MpiRefuses... under
+      // load). So it leaves rank 0 the time to say it (rank 0 then exits first, and
+      // mpirun ends this rank).
+      std::this_thread::sleep_for(std::chrono::seconds(3));
+      return true;
+    }
   return false;
 }
 }  // namespace
@@ -94,12 +105,12 @@ int main(int argc, char** argv) {
       for (const auto* sub : app.get_subcommands({})) known = known || sub->get_name() == a;
       if (!known) {
         if (another_ranks_bad_input()) return 2;
-        std::cerr << "error: '" << a << "' is not a pendular command; allowed: " << names << " (see pendular --help).\n";
+        pendular::say_to_stderr("error: '" + a + "' is not a pendular command; allowed: " + names + " (see pendular --help).");
         return 2;
       }
       break;
     }
-    if (!another_ranks_bad_input()) std::cerr << "error: " << e.what() << " (see pendular --help)\n";
+    if (!another_ranks_bad_input()) pendular::say_to_stderr(std::string("error: ") + e.what() + " (see pendular --help)");
     return 2;
   }
   try {
@@ -114,28 +125,29 @@ int main(int argc, char** argv) {
       // is a failure, not exit 0 with the result lost.
       std::cout.flush();
       if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
-        std::cerr << "error: the standard output could not be written (" << std::strerror(errno)
-                  << "); the command's result is lost.\n";
+        pendular::say_to_stderr(std::string("error: the standard output could not be written (") + std::strerror(errno) +
+                                "); the command's result is lost.");
         return 1;
       }
       return rc;
     }
   } catch (const pendular::InputError& e) {
-    if (!another_ranks_bad_input()) std::cerr << "error: " << e.what() << "\n";
+    if (!another_ranks_bad_input()) pendular::say_to_stderr(std::string("error: ") + e.what());
     return 2;
   } catch (const std::bad_alloc&) {
     // A size the program should have refused with its limit; never the raw "std::bad_alloc".
-    std::cerr << "error: the run needs more memory than this machine can give it; allowed: smaller sizes (particle "
-                 "counts, table points, curve points).\n";
+    pendular::say_to_stderr("error: the run needs more memory than this machine can give it; allowed: smaller sizes "
+                            "(particle counts, table points, curve points).");
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    pendular::say_to_stderr(std::string("error: ") + e.what());
     return 1;
   } catch (...) {
     // Only a plugin's code throws what is not a std::exception; without this,
     // std::terminate and an abort.
-    std::cerr << "error: an exception that is not a std::exception ended the command (a plugin library's code threw "
-                 "it); the plugin must throw std::exception or pendular::RunError.\n";
+    pendular::say_to_stderr(
+        "error: an exception that is not a std::exception ended the command (a plugin library's code threw it); the "
+        "plugin must throw std::exception or pendular::RunError.");
     return 1;
   }
   return 0;

@@ -8,8 +8,11 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <iostream>
 #include <mutex>
 #include <vector>
+
+#include <unistd.h>
 #include <filesystem>
 
 #include "pendular/error.hpp"
@@ -144,6 +147,22 @@ void setup_logging(const std::string& level, const std::string& file) {
   logger->set_level(file.empty() ? lvl : std::min(lvl, spdlog::level::debug));
   logger->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   spdlog::set_default_logger(logger);
+}
+
+void say_to_stderr(const std::string& line) {
+  std::cerr.flush();  // what std::cerr holds first (it is unit-buffered: normally nothing)
+  std::fflush(stderr);
+  std::string text = line;
+  if (text.empty() || text.back() != '\n') text += '\n';
+  const char* at = text.data();
+  size_t left = text.size();
+  while (left > 0) {
+    const ssize_t n = ::write(STDERR_FILENO, at, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;  // a standard error that takes nothing: nowhere left to say it
+    at += n;
+    left -= static_cast<size_t>(n);
+  }
 }
 
 }  // namespace pendular

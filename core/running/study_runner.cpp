@@ -26,6 +26,7 @@
 #include "pendular/atomic_file.hpp"
 #include "pendular/checkpoint.hpp"
 #include "pendular/error.hpp"
+#include "pendular/logging.hpp"
 #include "pendular/mpi_world.hpp"
 #include "pendular/output_directory.hpp"
 #include "pendular/study_collation.hpp"
@@ -282,8 +283,8 @@ struct Progress {
     const size_t left = total - done - failed - running;
     std::string eta = "ETA: after the first case";
     if (done_cost > 0 && done_wall > 0) eta = "ETA " + eta_text(left_cost * (done_wall / done_cost) / jobs);
-    std::cerr << "study: " << done << " done, " << running << " running, " << left << " left, " << failed << " failed; "
-              << eta << std::endl;
+    say_to_stderr("study: " + std::to_string(done) + " done, " + std::to_string(running) + " running, " +
+                  std::to_string(left) + " left, " + std::to_string(failed) + " failed; " + eta);
   }
 };
 
@@ -731,8 +732,8 @@ int run_study(const StudyOptions& o) {
     }
   }
   const int done = collate_study(st, L.out.string(), outcomes);
-  std::cerr << "study: " << done << " of " << st.cases.size() << " cases done; " << (L.out / "study.csv").string()
-            << std::endl;
+  say_to_stderr("study: " + std::to_string(done) + " of " + std::to_string(st.cases.size()) + " cases done; " +
+                (L.out / "study.csv").string());
   return done == static_cast<int>(st.cases.size()) ? 0 : 1;
 }
 

@@ -27,4 +27,9 @@ std::shared_ptr<spdlog::sinks::sink> checked_file_sink(const std::string& path);
 // setup_logging() or checked_file_sink() failed to write a line.
 void check_log_files();
 
+// `line` and a newline to standard error in one write(2): under mpirun, each rank's
+// stderr is forwarded in the pieces its process wrote, and std::cerr writes each <<
+// apart, so mpirun's own banner landed between "error: " and its sentence.
+void say_to_stderr(const std::string& line);
+
 }  // namespace pendular
