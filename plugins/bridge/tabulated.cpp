@@ -55,14 +55,14 @@ std::vector<ParameterSpec> TabulatedBridge::parameters() {
           .described("parameters of the source, comma-separated key=value (e.g. solver=gsl); a source with a "
                      "radius_rule is set to effective"),
       ParameterSpec::integer("points").defaults_to(0.0).at_least(0).at_most(1e6).described(
-          "table nodes from the fold to contact, uniform in sqrt(1 - D/D_rupture); 0: doubled from 64 until the "
-          "measured error is at most max_error"),
+          "table nodes from the fold to contact, uniform in sqrt(1 - D/D_rupture): 0 or 4 to 1000000 (1 to 3 are "
+          "refused); 0: doubled from 64 until the measured error is at most max_error"),
       ParameterSpec::integer("radius_points")
           .defaults_to(0.0)
           .at_least(0)
           .at_most(10000)
-          .described("table nodes uniform in ln R across the scene's radius range (one node for a single radius); "
-                     "0: doubled from 4 until the measured error is at most max_error"),
+          .described("table nodes uniform in ln R across the scene's radius range (one node for a single radius): 0 or "
+                     "4 to 10000 (1 to 3 are refused); 0: doubled from 4 until the measured error is at most max_error"),
       ParameterSpec::real("max_error", "1")
           .defaults_to(1e-7)
           .at_least(1e-12)
