@@ -422,6 +422,38 @@ TEST(Runner, IntegralActionHoldsTheLateralStressOnTarget) {
   EXPECT_LT(std::fabs(pi), 0.01);
 }
 
+TEST(Runner, ASpinningSphereDoesNotHoldOffTheConsolidationsEquilibrium) {
+  // One sphere between six smooth walls, spinning at 1e5 rad/s: no contact can brake
+  // its spin, which holds 2.1e-12 J, 300 x the kinetic energy test's 6.4e-15 J
+  // (1e-5 x 10 kPa x the box). The spin moves no mass and loads no wall, so the stage
+  // reaches its equilibrium; a test on the whole kinetic energy never did (the loose
+  // paper sample of session 23 held 99.8 % of its kinetic energy in one caged spinner).
+  const std::string data = write("spinner.data",
+                                 "one spinning sphere\n\n1 atoms\n1 atom types\n\n"
+                                 "0 2e-5 xlo xhi\n0 2e-5 ylo yhi\n0 2e-5 zlo zhi\n\n"
+                                 "Atoms # sphere\n\n1 1 2e-5 2500 1e-5 1e-5 1e-5 0 0 0\n\n"
+                                 "Velocities\n\n1 0 0 0 0 0 1e5\n");
+  RunOptions o;
+  o.config = write("spinner.yaml", "particles: {data_file: " + data +
+                                       "}\nbridge: none\nthreads: 1\n"
+                                       "stages:\n"
+                                       "  - {type: isotropic-compression, stress: 10 kPa, max_strain_rate: 20,\n"
+                                       "     check_interval: 200, hold_samples: 2, max_steps: 40000}\n"
+                                       "output: {sample_interval: 1000, checkpoint_seconds: 0}\n");
+  o.out_dir = (dir / "spinner").string();
+  ASSERT_TRUE(run_scene(o));
+  const auto summary = nlohmann::json::parse(slurp(dir / "spinner" / "summary.json"));
+  const auto& stage = summary["stages"][0];
+  EXPECT_FALSE(stage.contains("target_reached") && !stage["target_reached"].get<bool>()) << stage.dump();
+  EXPECT_LT(stage["steps"].get<long>(), 40000);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(stage["sigma"][a].get<double>(), 10e3, 0.011 * 10e3);
+  // The spin is still there: the energy the old test looked at.
+  const auto rows = csv(dir / "spinner" / "timeseries.csv");
+  const int ke = column(rows[0], "kinetic_energy [J]");
+  ASSERT_GE(ke, 0);
+  EXPECT_GT(std::stod(rows.back()[static_cast<size_t>(ke)]), 1e-12);
+}
+
 TEST(Runner, ARampedShearStartsAtRestAndReachesTheFullRateAtRampStrain) {
   // ramp_strain: the axial rate rises linearly in time over T = 2 ramp_strain / rate, so
   // the strain of the walls follows 0.5 rate t^2 / T during the ramp and reaches

@@ -26,7 +26,8 @@ std::vector<ParameterSpec> IsotropicCompression::parameters() {
       ParameterSpec::real("unbalanced_force_tolerance", "1").defaults_to(0.01).above(0).at_most(1).described(
           "equilibrium: mean |net force| / mean |contact force| below this"),
       ParameterSpec::real("kinetic_energy_tolerance", "1").defaults_to(1e-5).above(0).at_most(1).described(
-          "equilibrium: kinetic energy / (target stress x volume) below this"),
+          "equilibrium: translational kinetic energy / (target stress x volume) below this (a sphere's spin "
+          "about its centre moves no mass: a caged sphere can keep it for millions of steps)"),
       // Optional keys, not sentinels: "keep the current friction" is the key left out,
       // never a number a user can type (friction: -0.5 is refused).
       ParameterSpec::real("friction", "1").optional_key().at_least(0).at_most(10).described(
@@ -92,6 +93,24 @@ void IsotropicCompression::begin(StageContext& ctx) {
   integral_[0] = integral_[1] = integral_[2] = 0.0;
 }
 
+namespace {
+// The particles' translational kinetic energy [J]. The equilibrium test leaves out the
+// rotational part: a sphere spinning about its centre moves no mass and loads its
+// neighbours only through friction, which the unbalanced force ratio already bounds,
+// while a lightly caged sphere can keep its spin for millions of steps (measured: a
+// loose paper sample, 3,000 particles, held at 10 kPa with an unbalanced force ratio of
+// 1e-5, kept 99.8 % of its kinetic energy in rotation, 92 % in one sphere at 1.5e5 rad/s,
+// and never met the test on the whole kinetic energy). Summed only when the stress test
+// has passed, once per check_interval: a serial pass costs nothing next to the steps.
+double translational_kinetic_energy(const Particles& p) {
+  double e = 0.0;
+  for (size_t i = 0; i < p.size(); ++i)
+    e += 0.5 * p.mass[i] *
+         (p.velocity.x[i] * p.velocity.x[i] + p.velocity.y[i] * p.velocity.y[i] + p.velocity.z[i] * p.velocity.z[i]);
+  return e;
+}
+}  // namespace
+
 bool IsotropicCompression::in_equilibrium(const StageContext& ctx) const {
   // Before a friction change made "at stress", the stress alone decides.
   const bool by_stress = phase_ == 0 && friction_after_ && change_at_stress_;
@@ -99,7 +118,8 @@ bool IsotropicCompression::in_equilibrium(const StageContext& ctx) const {
   for (int a = 0; a < 3; ++a)
     if (std::fabs(ctx.now.sigma[a] - stress_) > tol * stress_) return false;
   if (by_stress) return true;
-  return ctx.now.unbalanced_force_ratio < ufr_tol_ && ctx.now.kinetic_energy < ke_tol_ * stress_ * ctx.now.volume;
+  return ctx.now.unbalanced_force_ratio < ufr_tol_ &&
+         translational_kinetic_energy(ctx.sim.particles()) < ke_tol_ * stress_ * ctx.now.volume;
 }
 
 void IsotropicCompression::control(StageContext& ctx) {
