@@ -334,16 +334,15 @@ void TabulatedBridge::prepare(const CapillaryConditions& c, const RadiusRange& r
     // Where both axes were refined automatically, "set them to 0" is no advice: the
     // refinement stopped because a doubling no longer halved the error (the source's
     // own noise) or the table reached its size limit; say so (audit session 23).
-    if (auto_u && (auto_r || single))
-      spdlog::warn("tabulated: the measured error exceeds max_error = {:g}: force {:.3g}, rupture distance {:.3g}; "
-                   "the automatic refinement (points: 0, radius_points: 0) stopped at {} points x {} radii, where "
-                   "a doubling no longer halved the error (the source's own noise, a few 1e-8 near the fold) or the "
-                   "table reached its {} entries: raise max_error",
-                   max_error_, max_force_error_, max_rupture_error_, points_, n_r_, kMaxTableEntries);
-    else
-      spdlog::warn("tabulated: the measured error exceeds max_error = {:g}: force {:.3g}, rupture distance {:.3g}; "
-                   "set points and radius_points to 0 (automatic) or larger, or raise max_error",
-                   max_error_, max_force_error_, max_rupture_error_);
+    const std::string advice =
+        auto_u && (auto_r || single)
+            ? fmt::format("the automatic refinement (points: 0, radius_points: 0) stopped at {} points x {} radii, "
+                          "where a doubling no longer halved the error (the source's own noise, a few 1e-8 near the "
+                          "fold) or the table reached its {} entries: raise max_error",
+                          points_, n_r_, kMaxTableEntries)
+            : std::string("set points and radius_points to 0 (automatic) or larger, or raise max_error");
+    spdlog::warn("tabulated: the measured error exceeds max_error = {:g}: force {:.3g}, rupture distance {:.3g}; {}",
+                 max_error_, max_force_error_, max_rupture_error_, advice);
   }
 }
 
