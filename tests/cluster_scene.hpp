@@ -44,8 +44,10 @@ inline Particles shuffled_cluster() {
   return p;
 }
 
+// Re-sorted every resort_interval steps whatever the order's disorder (the tests of
+// what a re-sort carries; resort_disorder > 0 for the engine's default rule).
 inline std::unique_ptr<Simulation> make_cluster(long resort_interval, int threads, const std::string& bridge,
-                                                SimdMode simd = SimdMode::automatic) {
+                                                SimdMode simd = SimdMode::automatic, double resort_disorder = 0.0) {
   SceneSpec s;
   s.material.friction = 0.5;
   s.bridge = bridge;
@@ -59,6 +61,7 @@ inline std::unique_ptr<Simulation> make_cluster(long resort_interval, int thread
   s.options.skin = 0.01 * R;
   s.options.wall_friction = 0.3;
   s.options.resort_interval = resort_interval;
+  s.options.resort_disorder = resort_disorder;
   s.options.simd = simd;
   auto sim = make_simulation(shuffled_cluster(), s);
   sim->walls().upper(2).velocity = -0.02;

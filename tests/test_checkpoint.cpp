@@ -72,8 +72,11 @@ SceneSpec wet_scene(int threads, double wall_friction, const std::string& bridge
   return s;
 }
 
-std::unique_ptr<Simulation> make_wet(int threads, double wall_friction, const std::string& bridge) {
-  auto sim = make_simulation(wet_cluster(11), wet_scene(threads, wall_friction, bridge));
+std::unique_ptr<Simulation> make_wet(int threads, double wall_friction, const std::string& bridge,
+                                     double resort_disorder = SimulationOptions{}.resort_disorder) {
+  SceneSpec s = wet_scene(threads, wall_friction, bridge);
+  s.options.resort_disorder = resort_disorder;
+  auto sim = make_simulation(wet_cluster(11), s);
   sim->walls().upper(2).velocity = -0.02;
   return sim;
 }
@@ -164,6 +167,14 @@ TEST(Checkpoint, RoundTripIsBitExactForEveryField) {
   a.elapsed_wall_s = 1.0 / 7.0;
   a.elapsed_cpu_s = 1234.5678901234567;
   a.force_split = {0, 7, 13, 27};  // version 4
+  a.order_grid.lo[0] = -1.0 / 3.0;    // version 5
+  a.order_grid.lo[1] = std::numeric_limits<double>::denorm_min();
+  a.order_grid.lo[2] = 1e-300;
+  a.order_grid.cell = std::nextafter(2.0e-5, 1.0);
+  a.order_grid.axis[0] = 2;
+  a.order_grid.axis[1] = 0;
+  a.order_grid.axis[2] = 1;
+  a.order_grid.levels = 21;
   write_checkpoint((dir / "state.ckpt").string(), a);
   EXPECT_FALSE(fs::exists(dir / "state.ckpt.tmp"));
   EXPECT_FALSE(fs::exists(dir / ("state.ckpt.tmp." + std::to_string(::getpid()))));
@@ -232,6 +243,13 @@ TEST(Checkpoint, RoundTripIsBitExactForEveryField) {
   EXPECT_EQ(bits(a.elapsed_wall_s), bits(b.elapsed_wall_s));
   EXPECT_EQ(bits(a.elapsed_cpu_s), bits(b.elapsed_cpu_s));
   EXPECT_EQ(a.force_split, b.force_split);
+  EXPECT_TRUE(b.has_order_grid);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(bits(a.order_grid.lo[k]), bits(b.order_grid.lo[k])) << k;
+    EXPECT_EQ(a.order_grid.axis[k], b.order_grid.axis[k]) << k;
+  }
+  EXPECT_EQ(bits(a.order_grid.cell), bits(b.order_grid.cell));
+  EXPECT_EQ(a.order_grid.levels, b.order_grid.levels);
   EXPECT_EQ(b.format_version, kCheckpointFormatVersion);
   fs::remove_all(dir);
 }
@@ -293,6 +311,8 @@ std::uint32_t crc32_reference(const std::string& bytes) {
   }
   return c ^ 0xFFFFFFFFu;
 }
+// Version 5's curve grid at the payload's end: lo (3 doubles), cell, axis (3 x i32), levels.
+constexpr size_t kOrderGridBytes = 4 * 8 + 4 * 4;
 void put_u32(std::string& s, size_t at, std::uint32_t v) {
   for (int k = 0; k < 4; ++k) s[at + k] = static_cast<char>((v >> (8 * k)) & 0xFF);
 }
@@ -314,8 +334,9 @@ TEST(Checkpoint, AVersionTwoFileIsReadWithItsElapsedTimesUnknown) {
   std::string bytes = read_bytes(dir / "v3.ckpt");
   // Header: magic (8) | u32 version | u32 0 | u64 payload bytes | u32 CRC | u32 0.
   const size_t header = 8 + 4 + 4 + 8 + 4 + 4;
-  // Less what versions 3 and 4 added: the two elapsed times and the thread split.
-  const size_t tail = 16 + 8 + 8 * a.force_split.size();
+  // Less what versions 3 to 5 added: the two elapsed times, the thread split and the
+  // curve's grid.
+  const size_t tail = 16 + 8 + 8 * a.force_split.size() + kOrderGridBytes;
   std::string payload = bytes.substr(header, bytes.size() - header - tail);
   std::string v2 = bytes.substr(0, header) + payload;
   put_u32(v2, 8, 2);
@@ -334,7 +355,38 @@ TEST(Checkpoint, AVersionTwoFileIsReadWithItsElapsedTimesUnknown) {
   write_bytes(dir / "v1.ckpt", v1);
   const std::string m = refusal(dir / "v1.ckpt");
   EXPECT_NE(m.find("format version 1;"), std::string::npos) << m;
-  EXPECT_NE(m.find("versions 2 to 4"), std::string::npos) << m;
+  EXPECT_NE(m.find("versions 2 to 5"), std::string::npos) << m;
+  fs::remove_all(dir);
+}
+
+// A version-4 file (no grid of the last re-sort) still resumes: the restored run keeps
+// the grid of the positions it was restored at.
+TEST(Checkpoint, AVersionFourFileIsReadWithoutTheOrderGrid) {
+  const fs::path dir = scratch_dir("version4");
+  const Checkpoint a = awkward_checkpoint();
+  write_checkpoint((dir / "v5.ckpt").string(), a);
+  std::string bytes = read_bytes(dir / "v5.ckpt");
+  const size_t header = 8 + 4 + 4 + 8 + 4 + 4;
+  std::string payload = bytes.substr(header, bytes.size() - header - kOrderGridBytes);
+  std::string v4 = bytes.substr(0, header) + payload;
+  put_u32(v4, 8, 4);
+  put_u64(v4, 16, payload.size());
+  put_u32(v4, 24, crc32_reference(payload));
+  write_bytes(dir / "v4.ckpt", v4);
+  const Checkpoint b = read_checkpoint((dir / "v4.ckpt").string());
+  EXPECT_EQ(b.format_version, 4u);
+  EXPECT_FALSE(b.has_order_grid);
+  EXPECT_EQ(b.force_split, a.force_split);
+  EXPECT_EQ(b.step, a.step);
+  // A grid no re-sort could have made (an axis twice) is a corrupt file.
+  std::string bad = bytes;
+  const size_t axis_at = bytes.size() - 16;  // the three axes and the levels: 4 x i32 at the end
+  put_u32(bad, axis_at, 0);
+  put_u32(bad, axis_at + 4, 0);
+  put_u32(bad, 24, crc32_reference(bad.substr(header)));
+  write_bytes(dir / "bad.ckpt", bad);
+  const std::string m = refusal(dir / "bad.ckpt");
+  EXPECT_NE(m.find("corrupt"), std::string::npos) << m;
   fs::remove_all(dir);
 }
 
@@ -391,23 +443,26 @@ TEST(Checkpoint, RestoreRefusesAnotherScene) {
 }
 
 // (threads, wall friction, bridge model)
-class ResumeIsBitwise : public ::testing::TestWithParam<std::tuple<int, double, std::string>> {};
+// threads, wall friction, bridge model, resort_disorder (0: a re-sort at every interval).
+class ResumeIsBitwise : public ::testing::TestWithParam<std::tuple<int, double, std::string, double>> {};
 
 TEST_P(ResumeIsBitwise, ARestoredRunContinuesExactlyLikeTheUninterruptedOne) {
-  const auto [threads, wall_friction, bridge] = GetParam();
-  const fs::path dir = scratch_dir("resume_" + std::to_string(threads) + "_" + bridge);
+  const auto [threads, wall_friction, bridge, disorder] = GetParam();
+  const fs::path dir =
+      scratch_dir("resume_" + std::to_string(threads) + "_" + bridge + (disorder > 0.0 ? "_adaptive" : "_every"));
   const std::string path = (dir / "checkpoint.bin").string();
 
-  auto a = make_wet(threads, wall_friction, bridge);
+  auto a = make_wet(threads, wall_friction, bridge, disorder);
   ASSERT_TRUE(a->wet());
   a->run(3000);
 
-  auto b = make_wet(threads, wall_friction, bridge);
+  auto b = make_wet(threads, wall_friction, bridge, disorder);
   b->run(1200);
   Checkpoint cp = capture_checkpoint(*b);
-  // The engine re-sorted its particles at step 1000 (SimulationOptions::resort_interval):
-  // the checkpoint holds them in another order than the scene it is restored into, and
-  // the restored run re-sorts at the uninterrupted run's steps (2000).
+  // The engine re-sorted its particles at step 1000 (SimulationOptions::resort_interval;
+  // the scene's order is shuffled, far from the curve's): the checkpoint holds them in
+  // another order than the scene it is restored into, and the restored run re-sorts, or
+  // finds the order within resort_disorder, at the uninterrupted run's steps (2000).
   EXPECT_EQ(b->resorts(), 1);
   const Particles fresh = wet_cluster(11);
   long reordered = 0;
@@ -431,17 +486,33 @@ TEST_P(ResumeIsBitwise, ARestoredRunContinuesExactlyLikeTheUninterruptedOne) {
   cp.rows_written = 12;
   write_checkpoint(path, cp);
 
-  auto c = make_wet(threads, wall_friction, bridge);
+  auto c = make_wet(threads, wall_friction, bridge, disorder);
   c->walls().upper(2).velocity = 0.0;  // the checkpoint, not the scene, decides the wall state
   restore_checkpoint(*c, read_checkpoint(path), path);
   EXPECT_EQ(c->step_count(), 1200);
+  // The grid the due re-sorts measure the order against: the last re-sort's, not one
+  // of the restored positions.
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(bits(c->order_grid().lo[k]), bits(b->order_grid().lo[k])) << k;
+    EXPECT_EQ(c->order_grid().axis[k], b->order_grid().axis[k]) << k;
+  }
+  EXPECT_EQ(bits(c->order_grid().cell), bits(b->order_grid().cell));
+  EXPECT_EQ(c->order_grid().levels, b->order_grid().levels);
   c->run(1800);
   EXPECT_EQ(c->step_count(), a->step_count());
   EXPECT_EQ(bits(c->time()), bits(a->time()));
   // Rebuilds happened after the restore, at other steps than in the uninterrupted run.
   EXPECT_GT(c->neighbor_list().builds(), 3);
-  EXPECT_EQ(a->resorts(), 2);
-  EXPECT_EQ(c->resorts(), 1);
+  if (disorder > 0.0) {
+    // The order stayed within resort_disorder at step 2000 (the cluster hardly mixes).
+    EXPECT_EQ(a->resorts(), 1);
+    EXPECT_EQ(a->resorts_skipped(), 1);
+    EXPECT_EQ(c->resorts(), 0);
+    EXPECT_EQ(c->resorts_skipped(), 1);
+  } else {
+    EXPECT_EQ(a->resorts(), 2);
+    EXPECT_EQ(c->resorts(), 1);
+  }
   expect_same_particles(a->particles(), c->particles());
   for (int w = 0; w < 6; ++w) {
     EXPECT_EQ(bits(a->walls().walls[w].position), bits(c->walls().walls[w].position)) << w;
@@ -451,12 +522,14 @@ TEST_P(ResumeIsBitwise, ARestoredRunContinuesExactlyLikeTheUninterruptedOne) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, ResumeIsBitwise,
-                         ::testing::Values(std::make_tuple(1, 0.0, std::string("toroidal")),
-                                           std::make_tuple(2, 0.0, std::string("toroidal")),
-                                           std::make_tuple(1, 0.3, std::string("tabulated")),
-                                           std::make_tuple(2, 0.3, std::string("tabulated"))),
+                         ::testing::Values(std::make_tuple(1, 0.0, std::string("toroidal"), 0.0),
+                                           std::make_tuple(2, 0.0, std::string("toroidal"), 0.0),
+                                           std::make_tuple(1, 0.3, std::string("tabulated"), 0.0),
+                                           std::make_tuple(2, 0.3, std::string("tabulated"), 0.0),
+                                           std::make_tuple(1, 0.0, std::string("toroidal"), 0.005),
+                                           std::make_tuple(2, 0.3, std::string("tabulated"), 0.005)),
                          [](const auto& info) {
                            return std::to_string(std::get<0>(info.param)) + "threads_" +
                                   (std::get<1>(info.param) > 0 ? "frictional_walls_" : "smooth_walls_") +
-                                  std::get<2>(info.param);
+                                  std::get<2>(info.param) + (std::get<3>(info.param) > 0 ? "_adaptive_resort" : "");
                          });

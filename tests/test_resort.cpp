@@ -273,3 +273,68 @@ TEST(ParticleSums, TheThreadsSumsAreThoseOfTheState) {
     EXPECT_EQ(sim->particle_sums().step, -1);  // radii may have changed: not the state's
   }
 }
+
+// The order's disorder (spatial_descents) is measured on the grid of the last sort: 0
+// for the curve's own order, one or two for a particle put out of place, and hardly
+// any where the sample deforms so that its longest extent changes axis (on the grid
+// of now every key changes: a cube's re-sort rule would re-sort at every chance).
+TEST(Resort, TheOrdersDisorderIsCountedOnTheGridOfItsSort) {
+  Particles p = shuffled_cluster();
+  ASSERT_GT(p.size(), 200u);
+  const SpatialGrid shuffled_grid = spatial_grid(p);
+  EXPECT_GT(spatial_descents(p, shuffled_grid), p.size() / 5);  // a shuffled order: far from the curve's
+  p.permute(spatial_order(p));
+  const SpatialGrid g = spatial_grid(p);
+  EXPECT_EQ(spatial_descents(p, g), 0u);
+  // Two particles far apart on the curve trade places in memory.
+  Particles swapped = p;
+  const size_t a = 3, b = p.size() - 4;
+  Particles::each_array(swapped, swapped, [&](auto& v, auto&) {
+    if (!v.empty()) std::swap(v[a], v[b]);
+  });
+  const size_t d = spatial_descents(swapped, g);
+  EXPECT_GE(d, 1u);
+  EXPECT_LE(d, 4u);
+  // Stretched along its shortest axis by 3 % beyond the longest: the grid of now takes
+  // another axis for the top bit, the grid of the sort still sees the order it made.
+  Particles stretched = p;
+  const int shortest = g.axis[0];
+  std::vector<double>& xs = shortest == 0 ? stretched.position.x : shortest == 1 ? stretched.position.y : stretched.position.z;
+  double lo = 1e300, hi = -1e300, longest = 0.0;
+  for (double v : xs) lo = std::min(lo, v), hi = std::max(hi, v);
+  for (int ax = 0; ax < 3; ++ax) {
+    const std::vector<double>& c = ax == 0 ? p.position.x : ax == 1 ? p.position.y : p.position.z;
+    longest = std::max(longest, *std::max_element(c.begin(), c.end()) - *std::min_element(c.begin(), c.end()));
+  }
+  const double scale = 1.03 * longest / (hi - lo);
+  for (double& v : xs) v = lo + (v - lo) * scale;
+  const SpatialGrid now = spatial_grid(stretched);
+  EXPECT_EQ(now.axis[2], shortest);
+  EXPECT_GT(spatial_descents(stretched, now), p.size() / 10);
+  EXPECT_LT(spatial_descents(stretched, g), spatial_descents(stretched, now) / 4);
+}
+
+// A due re-sort is made where the order has fallen behind the curve (the shuffled
+// cluster's first), not where it has not (the same cluster after it, whose particles
+// hardly leave their cells); resort_disorder 0 re-sorts at every interval.
+TEST(Resort, ADueReSortIsMadeOnlyWhereTheOrderHasFallenBehind) {
+  for (const int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    auto sim = make_cluster(50, threads, "tabulated", SimdMode::automatic, 0.005);
+    EXPECT_GT(sim->order_disorder(), 0.2);
+    sim->run(51);
+    EXPECT_EQ(sim->resorts(), 1);
+    EXPECT_EQ(sim->resorts_skipped(), 0);
+    EXPECT_LT(sim->order_disorder(), 0.005);
+    sim->run(250);
+    EXPECT_EQ(sim->resorts(), 1);
+    EXPECT_EQ(sim->resorts_skipped(), 5);
+    auto every = make_cluster(50, threads, "tabulated", SimdMode::automatic, 0.0);
+    every->run(301);
+    EXPECT_EQ(every->resorts(), 6);
+    EXPECT_EQ(every->resorts_skipped(), 0);
+    // The same pairs touch and bridge: the order is the engine's business, not the run's.
+    EXPECT_EQ(sim->counts().contacts, every->counts().contacts);
+    EXPECT_EQ(sim->counts().bridges, every->counts().bridges);
+  }
+}

@@ -131,6 +131,7 @@ TEST(Simulation, AReSortAtTwoThreadsLeavesTheListABuildMakes) {
   s.options.time_step = dt_for(s.material, 0.2);
   s.options.threads = 2;
   s.options.resort_interval = 40;
+  s.options.resort_disorder = 0.0;  // at every interval
   auto sim = make_simulation(cloud(343, 2.02 * R, 7, 0.3), s);
   sim->run(81);  // the re-sorts at steps 40 and 80, the last the step's last work
   ASSERT_EQ(sim->resorts(), 2);
@@ -154,6 +155,7 @@ TEST(Simulation, TwoThreadForceSumsAreTheirPairsThroughReSortsAndSplitChanges) {
   s.options.time_step = dt_for(s.material, 0.2);
   s.options.threads = 2;
   s.options.resort_interval = 3;
+  s.options.resort_disorder = 0.0;  // at every interval
   s.options.skin = 0.005 * R;
   const size_t n = 343;
   auto sim = make_simulation(cloud(static_cast<int>(n), 1.98 * R, 11, 1.0), s);

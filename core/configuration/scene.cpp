@@ -67,7 +67,15 @@ std::vector<ParameterSpec> neighbor_parameters() {
               .at_most(1e12)
               .described("steps between re-sorts of the particles along a space-filling curve (with a neighbour "
                          "rebuild), so that neighbours in space stay neighbours in memory as the sample deforms; "
-                         "0: never")};
+                         "0: never"),
+          ParameterSpec::real("resort_disorder", "1")
+              .defaults_to(0.005)
+              .at_least(0)
+              .at_most(1)
+              .described("a due re-sort is made only where at least this fraction of neighbouring places in memory "
+                         "hold particles out of the curve's order (their curve keys descend); below it the order is "
+                         "kept and no neighbour rebuild made (a consolidated sample keeps its order for many "
+                         "intervals); 0: a re-sort every resort_interval steps")};
 }
 
 // Overlaps in a data file (deep_overlaps.hpp): spheres that interpenetrate deeply, or
@@ -363,6 +371,7 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   opt.time_step = dt;
   opt.skin = np.real("skin");
   opt.resort_interval = static_cast<long>(np.integer("resort_interval"));
+  opt.resort_disorder = np.real("resort_disorder");
   const ParameterSet kp = parse_parameters(kernel_parameters(), section_or_empty(f, "kernels"), f.path(), "kernels");
   out.resolved["kernels"] = to_yaml(kp);
   opt.simd = parse_simd_mode(kp.choice("simd"));

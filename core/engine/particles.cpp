@@ -76,11 +76,10 @@ void Particles::permute(const std::vector<size_t>& order) {
   });
 }
 
-std::vector<size_t> spatial_order(const Particles& p) {
+SpatialGrid spatial_grid(const Particles& p) {
+  SpatialGrid g;
   const size_t n = p.size();
-  std::vector<size_t> order(n);
-  for (size_t i = 0; i < n; ++i) order[i] = i;
-  if (n == 0) return order;
+  if (n == 0) return g;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, rmax = 0.0;
   const std::vector<double>* X[3] = {&p.position.x, &p.position.y, &p.position.z};
   for (size_t i = 0; i < n; ++i) {
@@ -98,29 +97,52 @@ std::vector<size_t> spatial_order(const Particles& p) {
   // the top bit at cell 16) ended in a staircase: at two threads 913 ghosts and 2,253
   // pairs across the split, against 428 and 1,060 at the mid-plane; at four threads
   // 1,896 ghosts against 889.
-  int axis[3] = {0, 1, 2};  // shortest extent first: the last is the triple's top bit
-  std::stable_sort(axis, axis + 3, [&](int a, int b) { return hi[a] - lo[a] < hi[b] - lo[b]; });
-  const double extent = hi[axis[2]] - lo[axis[2]];
+  std::stable_sort(g.axis, g.axis + 3, [&](int a, int b) { return hi[a] - lo[a] < hi[b] - lo[b]; });
+  const double extent = hi[g.axis[2]] - lo[g.axis[2]];
   const double largest_cell = std::max(2.0 * rmax, 1e-300);
-  int levels = 0;  // 2^levels cells across the longest extent (the code keeps 21 bits)
-  while (levels < 21 && std::ldexp(largest_cell, levels) < extent) ++levels;
-  const double cell = levels > 0 ? extent / std::ldexp(1.0, levels) : largest_cell;
-  const double top = std::ldexp(1.0, levels) - 1.0;  // the last cell's index
+  while (g.levels < 21 && std::ldexp(largest_cell, g.levels) < extent) ++g.levels;  // (the code keeps 21 bits)
+  g.cell = g.levels > 0 ? extent / std::ldexp(1.0, g.levels) : largest_cell;
+  for (int a = 0; a < 3; ++a) g.lo[a] = lo[a];
+  return g;
+}
+
+std::vector<std::uint64_t> spatial_keys(const Particles& p, const SpatialGrid& g) {
+  const size_t n = p.size();
   std::vector<std::uint64_t> key(n);
+  const std::vector<double>* X[3] = {&p.position.x, &p.position.y, &p.position.z};
+  const double top = std::ldexp(1.0, g.levels) - 1.0;  // the last cell's index
   for (size_t i = 0; i < n; ++i) {
     std::uint64_t c[3];
     // Clamped in floating point before the conversion (a huge extent or a tiny cell
-    // would overflow it, and the highest centre falls on the grid's far edge); a
-    // centre that is not a number (the health check's to report) in the first cell.
+    // would overflow it, the highest centre falls on the grid's far edge, and a centre
+    // that has moved since the grid was made may lie outside it); a centre that is not
+    // a number (the health check's to report) in the first cell.
     for (int k = 0; k < 3; ++k) {
-      const int a = axis[k];
-      const double at = ((*X[a])[i] - lo[a]) / cell;
+      const int a = g.axis[k];
+      const double at = ((*X[a])[i] - g.lo[a]) / g.cell;
       c[k] = static_cast<std::uint64_t>(std::clamp(std::isnan(at) ? 0.0 : at, 0.0, top));
     }
     key[i] = morton(c[0], c[1], c[2]);
   }
+  return key;
+}
+
+std::vector<size_t> spatial_order(const Particles& p, const SpatialGrid& g) {
+  const size_t n = p.size();
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  const std::vector<std::uint64_t> key = spatial_keys(p, g);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key[a] < key[b]; });
   return order;
+}
+
+std::vector<size_t> spatial_order(const Particles& p) { return spatial_order(p, spatial_grid(p)); }
+
+size_t spatial_descents(const Particles& p, const SpatialGrid& g) {
+  const std::vector<std::uint64_t> key = spatial_keys(p, g);
+  size_t descents = 0;
+  for (size_t i = 1; i < key.size(); ++i) descents += key[i] < key[i - 1];
+  return descents;
 }
 
 }  // namespace pendular

@@ -54,6 +54,18 @@ double largest_holding(double estimate, Holds holds) {
 }
 
 constexpr int kBuf = 6;  // fx fy fz tx ty tz per particle in the thread buffers
+// v resized to `size`; where that outgrows its storage, storage for a quarter more
+// (one allocation, not the doubling of a plain resize). The live and spare entry
+// arrays trade places at every rebuild and re-sort: sized exactly, the first list one
+// entry longer than the first build's moved the whole spare (dense10k wet: 9 MB of
+// bridge records, 18 MB newly mapped, 27 ms in the first re-sort's rebuild against
+// 0.7 ms for the next).
+template <class T>
+void resize_with_room(std::vector<T>& v, size_t size) {
+  if (v.capacity() < size) v.reserve(size + size / 4);
+  v.resize(size);
+}
+
 constexpr int kBridgeBuf = 4;  // fx fy fz and +0 per particle in the bridge sums (one 256-bit register)
 
 // The reduction's step for one part's row of sums: its first N values added into s,
@@ -149,10 +161,12 @@ Simulation::Simulation(Particles particles, WallBox walls, const Material& mater
       dt_(options.time_step),
       health_interval_(std::max(1, options.health_interval)),
       resort_interval_(std::max(0L, options.resort_interval)),
+      resort_disorder_(options.resort_disorder),
       simd_(options.simd),
       bridges_active_(options.bridges_initially_active),
       wall_friction_(options.wall_friction) {
   for (int c = 0; c < 3; ++c) gravity_[c] = options.gravity[c];
+  order_grid_ = spatial_grid(p_);
   if (!models_.contact) throw InputError("a scene needs a contact law (contact: model: hertz-mindlin)");
   if (!models_.integrator) throw InputError("a scene needs an integrator (integrator: model: velocity-verlet)");
   if (p_.size() == 0) throw InputError("the scene has no particles");
@@ -312,28 +326,23 @@ void Simulation::rebuild_neighbors() {
   std::swap(touch, touching_);
   // The spare storage made as large as the live arrays, with room to grow, and written
   // once (its pages mapped), so that the next rebuilds and re-sorts allocate nothing.
-  auto room = [](auto& spare, size_t live) {
-    if (spare.capacity() >= live) return;
-    spare.reserve(live + live / 4);
-    spare.resize(live);
-  };
-  room(cc, contact_constants_.size());
-  room(hist, history_.size());
-  room(touch, touching_.size());
-  room(bp, bridge_pairs_.size());
-  room(br, bridge_reach_.size());
-  room(bf, bridge_contact_force_.size());
+  resize_with_room(cc, contact_constants_.size());
+  resize_with_room(hist, history_.size());
+  resize_with_room(touch, touching_.size());
+  resize_with_room(bp, bridge_pairs_.size());
+  resize_with_room(br, bridge_reach_.size());
+  resize_with_room(bf, bridge_contact_force_.size());
   remake_index_state();
 }
 
 Simulation::EntryArrays& Simulation::spare_entry_arrays(size_t entries) {
   const size_t bridges = wet_ ? entries : 0;
-  spare_.constants.resize(entries * static_cast<size_t>(constants_size_));
-  spare_.history.resize(entries * static_cast<size_t>(history_size_));
-  spare_.touching.resize(entries);
-  spare_.bridge_pairs.resize(bridges);
-  spare_.reach.resize(bridges);
-  spare_.contact_force.resize(bridges);
+  resize_with_room(spare_.constants, entries * static_cast<size_t>(constants_size_));
+  resize_with_room(spare_.history, entries * static_cast<size_t>(history_size_));
+  resize_with_room(spare_.touching, entries);
+  resize_with_room(spare_.bridge_pairs, bridges);
+  resize_with_room(spare_.reach, bridges);
+  resize_with_room(spare_.contact_force, bridges);
   return spare_;
 }
 
@@ -508,9 +517,20 @@ void Simulation::update_part_ghosts() {
   }
 }
 
+double Simulation::order_disorder() const {
+  const size_t n = p_.size();
+  if (n < 2) return 0.0;
+  // Each part after the first has its ghosts first (gather_ghosts): one descent of the
+  // order's own where the rest of the part begins.
+  const size_t own = threads_ > 1 && resort_interval_ > 0 ? static_cast<size_t>(threads_ - 1) : 0;
+  const size_t descents = spatial_descents(p_, order_grid_);
+  return static_cast<double>(descents > own ? descents - own : 0) / static_cast<double>(n - 1);
+}
+
 void Simulation::resort_particles() {
   ++resorts_;
-  apply_particle_order(spatial_order(p_));
+  order_grid_ = spatial_grid(p_);
+  apply_particle_order(spatial_order(p_, order_grid_));
 }
 
 bool Simulation::gather_ghosts() {
@@ -1432,7 +1452,19 @@ void Simulation::step_body() {
   // The re-sort falls on fixed steps (not on the skin's rebuilds), so that a run
   // resumed from a checkpoint re-sorts at the same steps as the uninterrupted run and
   // sums its forces in the same order: bit for bit.
-  const bool resort_due = resort_interval_ > 0 && step_ > 0 && step_ % resort_interval_ == 0;
+  bool resort_due = resort_interval_ > 0 && step_ > 0 && step_ % resort_interval_ == 0;
+  // Only where the particles' order has fallen behind the curve of the last re-sort
+  // (SimulationOptions::resort_disorder; the positions at the step's start and the
+  // grid kept in checkpoints: a resumed run decides as the uninterrupted one did). A
+  // sample that hardly moves (a consolidated packing, the fixed-wall benchmark) keeps
+  // its order for many intervals, a shearing one re-sorts as fast as its particles
+  // leave their cells: each re-sort costs a neighbour rebuild and, at two threads,
+  // three re-orders of every array (dense10k: ~7 ms, 1.6 % of a two-thread step at
+  // every 1000 steps).
+  if (resort_due && resort_disorder_ > 0.0 && !(order_disorder() >= resort_disorder_)) {
+    resort_due = false;
+    ++resorts_skipped_;
+  }
   if (integrator.whole_step()) {
     if (integrator.frictionless_only() && (material_.friction > 0.0 || wall_friction_ > 0.0)) {
       std::ostringstream os;

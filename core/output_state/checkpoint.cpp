@@ -7,6 +7,7 @@
 #include <bit>
 #include <cerrno>
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -97,6 +98,7 @@ class Reader {
   [[noreturn]] void fail() const {
     throw RunError("checkpoint " + path_ + " is corrupt: its payload ends before the data it declares");
   }
+  [[noreturn]] void invalid(const std::string& what) const { throw RunError("checkpoint " + path_ + " is corrupt: " + what); }
 
  private:
   void need(std::uint64_t n) const {
@@ -209,6 +211,11 @@ std::string encode_payload(const Checkpoint& cp) {
   // Version 4: the thread split.
   w.u64(cp.force_split.size());
   for (std::uint64_t v : cp.force_split) w.u64(v);
+  // Version 5: the curve's grid of the last re-sort.
+  for (double v : cp.order_grid.lo) w.f64(v);
+  w.f64(cp.order_grid.cell);
+  for (int a : cp.order_grid.axis) w.i32(a);
+  w.i32(cp.order_grid.levels);
   return std::move(w.bytes());
 }
 
@@ -287,6 +294,23 @@ Checkpoint decode_payload(Reader& r, std::uint32_t version) {
     r.need_items(ns, 8);
     cp.force_split.resize(static_cast<size_t>(ns));
     for (std::uint64_t& v : cp.force_split) v = r.u64();
+  }
+  cp.has_order_grid = version >= 5;
+  if (cp.has_order_grid) {
+    SpatialGrid& g = cp.order_grid;
+    for (double& v : g.lo) v = r.f64();
+    g.cell = r.f64();
+    for (int& a : g.axis) a = r.i32();
+    g.levels = r.i32();
+    // A permutation of the three axes, a finite cell, at most the 21 levels the keys hold.
+    int seen = 0;
+    for (int a : g.axis) seen |= (a >= 0 && a < 3) ? 1 << a : 8;
+    bool finite = std::isfinite(g.cell) && g.cell > 0.0;
+    for (double v : g.lo) finite = finite && std::isfinite(v);
+    if (seen != 7 || !finite || g.levels < 0 || g.levels > 21)
+      r.invalid("its curve grid (axes " + std::to_string(g.axis[0]) + " " + std::to_string(g.axis[1]) + " " +
+                std::to_string(g.axis[2]) + ", levels " + std::to_string(g.levels) +
+                ") is none a re-sort makes (the axes 0, 1, 2 once each, a finite cell above 0, 0 to 21 levels)");
   }
   return cp;
 }
@@ -390,6 +414,8 @@ Checkpoint capture_checkpoint(const Simulation& sim) {
   cp.bridges_active = sim.bridges_active();
   cp.history = sim.export_contact_history();
   cp.force_split.assign(sim.force_split().begin(), sim.force_split().end());
+  cp.order_grid = sim.order_grid();
+  cp.has_order_grid = true;
   return cp;
 }
 
@@ -439,6 +465,9 @@ void restore_checkpoint(Simulation& sim, const Checkpoint& cp, const std::string
   // The uninterrupted run's thread split, where it fits this run (same threads and
   // particles); else the split refresh_particles made.
   sim.adopt_force_split(std::vector<size_t>(cp.force_split.begin(), cp.force_split.end()));
+  // The grid the uninterrupted run measures its order's disorder against (an older
+  // file: the grid of the restored positions, so the next due re-sort may differ).
+  if (cp.has_order_grid) sim.adopt_order_grid(cp.order_grid);
   sim.adopt_restored_forces();
 }
 

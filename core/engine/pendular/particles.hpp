@@ -70,4 +70,28 @@ struct Particles {
 // so the engine's threads, which split the particles along it, meet at planes.
 std::vector<size_t> spatial_order(const Particles& p);
 
+// The curve's grid for particles where they are now: spatial_order's cells (the
+// lowest centre, the cell width, the axes by extent and the cells across the longest).
+struct SpatialGrid {
+  double lo[3] = {0.0, 0.0, 0.0};
+  double cell = 1.0;
+  int axis[3] = {0, 1, 2};  // shortest extent first: the last is each triple's top bit
+  int levels = 0;           // 2^levels cells across the longest extent
+};
+SpatialGrid spatial_grid(const Particles& p);
+
+// Each particle's key on the curve of grid g (spatial_order sorts by the keys on
+// spatial_grid(p), stably); a centre outside the grid in its nearest cell.
+std::vector<std::uint64_t> spatial_keys(const Particles& p, const SpatialGrid& g);
+
+// spatial_order on grid g (the keys' stable sort).
+std::vector<size_t> spatial_order(const Particles& p, const SpatialGrid& g);
+
+// How far the particles' order in memory has fallen behind the curve of grid g (the
+// grid of the last sort): how many of the n - 1 neighbouring places in memory hold keys
+// that descend. 0 right after the sort; each particle that has since left its cell
+// adds one or two. (Against the grid of the last sort, not the grid of now: in a cube
+// the longest extent changes axis as the sample deforms, and nearly every key with it.)
+size_t spatial_descents(const Particles& p, const SpatialGrid& g);
+
 }  // namespace pendular

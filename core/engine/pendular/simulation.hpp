@@ -58,6 +58,11 @@ struct SimulationOptions {
   // neighbour rebuild), so that a sample that deforms keeps neighbours in space close
   // in memory; 0: never (the order the scene was loaded in stays).
   long resort_interval = 1000;
+  // A due re-sort is made only where the order has fallen behind the curve by at least
+  // this fraction (spatial_disorder: neighbouring places in memory whose curve keys
+  // descend); below it the step goes on without one (nor its neighbour rebuild). 0:
+  // every resort_interval steps.
+  double resort_disorder = 0.005;
   // The vector force kernels (Highway, the best instruction set present: the contact
   // laws that have one, pendular/simd.hpp); false: the scalar reference loops. Both
   // give the same forces, bit for bit.
@@ -115,6 +120,17 @@ class Simulation {
   const NeighborList& neighbor_list() const { return nlist_; }
   // Re-sorts along the space-filling curve so far (SimulationOptions::resort_interval).
   long resorts() const { return resorts_; }
+  // Due re-sorts not made: the order was within SimulationOptions::resort_disorder.
+  long resorts_skipped() const { return resorts_skipped_; }
+  // The curve's grid of the last re-sort (the scene's positions at construction before
+  // any): the order's disorder is measured against it. Kept in checkpoints, so that a
+  // resumed run re-sorts at the steps the uninterrupted one did.
+  const SpatialGrid& order_grid() const { return order_grid_; }
+  // The fraction of neighbouring places in memory whose particles are out of the
+  // curve's order on that grid (spatial_descents, less the one descent of each thread's
+  // ghosts gathered first): what a due re-sort compares with resort_disorder.
+  double order_disorder() const;
+  void adopt_order_grid(const SpatialGrid& grid) { order_grid_ = grid; }
   // Times the engine's idle threads went to sleep (ThreadTeam::sleeps).
   long idle_sleeps() const;
   const BridgeModel* bridge_model() const { return wet_ ? models_.bridge.get() : nullptr; }
@@ -263,8 +279,11 @@ class Simulation {
   std::shared_ptr<void> pass_chunks_;
   int health_interval_ = 100;
   long resort_interval_ = 0;
+  double resort_disorder_ = 0.0;
   SimdMode simd_ = SimdMode::automatic;
   long resorts_ = 0;
+  long resorts_skipped_ = 0;
+  SpatialGrid order_grid_;
   // The force loop's share of each thread, as particle ranges [split[t], split[t+1])
   // balanced by neighbour entries (set at every rebuild): a static split keeps the
   // summation order, and so the results, fixed for a fixed thread count.

@@ -31,7 +31,7 @@
 
 namespace pendular {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 5;
 // The oldest version read: version 2 lacks the elapsed times (read as unknown).
 inline constexpr std::uint32_t kCheckpointOldestReadVersion = 2;
 
@@ -73,6 +73,11 @@ struct Checkpoint {
   // run uses the uninterrupted run's split and so continues bit for bit. Empty:
   // unknown (an older file; the restored run balances its threads afresh).
   std::vector<std::uint64_t> force_split;
+  // Version 5: the curve's grid of the engine's last re-sort (Simulation::order_grid),
+  // against which it decides whether a due re-sort is made: a restored run re-sorts at
+  // the uninterrupted run's steps. False: unknown (an older file).
+  bool has_order_grid = false;
+  SpatialGrid order_grid;
   std::uint32_t format_version = kCheckpointFormatVersion;  // of the file it was read from
 };
 
