@@ -319,6 +319,19 @@ void put_u32(std::string& s, size_t at, std::uint32_t v) {
 void put_u64(std::string& s, size_t at, std::uint64_t v) {
   for (int k = 0; k < 8; ++k) s[at + k] = static_cast<char>((v >> (8 * k)) & 0xFF);
 }
+// Header: magic (8) | u32 version | u32 0 | u64 payload bytes | u32 CRC | u32 0.
+constexpr size_t kHeaderBytes = 8 + 4 + 4 + 8 + 4 + 4;
+
+// A checkpoint file's bytes as an older version's: its payload less its last `tail`
+// bytes (what the later versions added), the header's version, size and CRC to match.
+std::string as_older_version(const std::string& bytes, size_t tail, std::uint32_t version) {
+  const std::string payload = bytes.substr(kHeaderBytes, bytes.size() - kHeaderBytes - tail);
+  std::string older = bytes.substr(0, kHeaderBytes) + payload;
+  put_u32(older, 8, version);
+  put_u64(older, 16, payload.size());
+  put_u32(older, 24, crc32_reference(payload));
+  return older;
+}
 }  // namespace
 
 // A version-2 file (the previous release's: no elapsed times) still resumes; its
@@ -331,17 +344,10 @@ TEST(Checkpoint, AVersionTwoFileIsReadWithItsElapsedTimesUnknown) {
   a.elapsed_wall_s = 10.0;
   a.elapsed_cpu_s = 20.0;
   write_checkpoint((dir / "v3.ckpt").string(), a);
-  std::string bytes = read_bytes(dir / "v3.ckpt");
-  // Header: magic (8) | u32 version | u32 0 | u64 payload bytes | u32 CRC | u32 0.
-  const size_t header = 8 + 4 + 4 + 8 + 4 + 4;
   // Less what versions 3 to 5 added: the two elapsed times, the thread split and the
   // curve's grid.
-  const size_t tail = 16 + 8 + 8 * a.force_split.size() + kOrderGridBytes;
-  std::string payload = bytes.substr(header, bytes.size() - header - tail);
-  std::string v2 = bytes.substr(0, header) + payload;
-  put_u32(v2, 8, 2);
-  put_u64(v2, 16, payload.size());
-  put_u32(v2, 24, crc32_reference(payload));
+  const std::string v2 =
+      as_older_version(read_bytes(dir / "v3.ckpt"), 16 + 8 + 8 * a.force_split.size() + kOrderGridBytes, 2);
   write_bytes(dir / "v2.ckpt", v2);
   const Checkpoint b = read_checkpoint((dir / "v2.ckpt").string());
   EXPECT_EQ(b.format_version, 2u);
@@ -365,14 +371,8 @@ TEST(Checkpoint, AVersionFourFileIsReadWithoutTheOrderGrid) {
   const fs::path dir = scratch_dir("version4");
   const Checkpoint a = awkward_checkpoint();
   write_checkpoint((dir / "v5.ckpt").string(), a);
-  std::string bytes = read_bytes(dir / "v5.ckpt");
-  const size_t header = 8 + 4 + 4 + 8 + 4 + 4;
-  std::string payload = bytes.substr(header, bytes.size() - header - kOrderGridBytes);
-  std::string v4 = bytes.substr(0, header) + payload;
-  put_u32(v4, 8, 4);
-  put_u64(v4, 16, payload.size());
-  put_u32(v4, 24, crc32_reference(payload));
-  write_bytes(dir / "v4.ckpt", v4);
+  const std::string bytes = read_bytes(dir / "v5.ckpt");
+  write_bytes(dir / "v4.ckpt", as_older_version(bytes, kOrderGridBytes, 4));
   const Checkpoint b = read_checkpoint((dir / "v4.ckpt").string());
   EXPECT_EQ(b.format_version, 4u);
   EXPECT_FALSE(b.has_order_grid);
@@ -383,7 +383,7 @@ TEST(Checkpoint, AVersionFourFileIsReadWithoutTheOrderGrid) {
   const size_t axis_at = bytes.size() - 16;  // the three axes and the levels: 4 x i32 at the end
   put_u32(bad, axis_at, 0);
   put_u32(bad, axis_at + 4, 0);
-  put_u32(bad, 24, crc32_reference(bad.substr(header)));
+  put_u32(bad, 24, crc32_reference(bad.substr(kHeaderBytes)));
   write_bytes(dir / "bad.ckpt", bad);
   const std::string m = refusal(dir / "bad.ckpt");
   EXPECT_NE(m.find("corrupt"), std::string::npos) << m;
