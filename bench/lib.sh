@@ -46,3 +46,20 @@ dense10k_setup() {
 # The round trip in ns of a cache line between the first two CPUs now (needs probe;
 # "n/a" on a machine with one).
 core_round_trip() { "$probe" 20000 3 2> /dev/null | sed -n 's/^core_to_core_round_trip_ns=//p' | grep . || echo n/a; }
+
+# shearing_steps_and_seconds LOG: "STEPS SECONDS" of the run's one triaxial-compression
+# stage, from the log's "stage ... (1 of 1) begins" and "... ends" lines (so the scene's
+# set-up is not counted; needs python3).
+shearing_steps_and_seconds() {
+  python3 - "$1" << 'PY'
+import re, sys
+from datetime import datetime
+t = {}
+for line in open(sys.argv[1]):
+    m = re.match(r"\[(\S+ \S+)\] \[\w+\] \[info\] stage triaxial-compression (?:\(1 of 1\) begins|ends) at step (\d+)", line)
+    if m:
+        t["begins" if "begins" in line else "ends"] = (datetime.strptime(m.group(1), "%Y-%m-%d %H:%M:%S.%f"), int(m.group(2)))
+(t0, s0), (t1, s1) = t["begins"], t["ends"]
+print(s1 - s0, repr((t1 - t0).total_seconds()))
+PY
+}

@@ -56,17 +56,7 @@ shear() {
   OMP_NUM_THREADS=$threads "$pendular" run "$root/bench/configs/paper-shear.yaml" --out "$out" \
     --set threads="$threads" --set stages.0.max_axial_strain="$strain" "$@" > "$out.log" 2>&1 ||
     { tail -5 "$out.log" >&2; exit 1; }
-  python3 - "$out/log.txt" "$particles" << 'PY'
-import re, sys
-from datetime import datetime
-t = {}
-for line in open(sys.argv[1]):
-    m = re.match(r"\[(\S+ \S+)\] \[\w+\] \[info\] stage triaxial-compression (?:\(1 of 1\) begins|ends) at step (\d+)", line)
-    if m:
-        t["begins" if "begins" in line else "ends"] = (datetime.strptime(m.group(1), "%Y-%m-%d %H:%M:%S.%f"), int(m.group(2)))
-(t0, s0), (t1, s1) = t["begins"], t["ends"]
-print(int(sys.argv[2]) * (s1 - s0) / (t1 - t0).total_seconds())
-PY
+  shearing_steps_and_seconds "$out/log.txt" | awk -v n="$particles" '{ print n * $1 / $2 }'
   rm -rf "$out"
 }
 wet=(--set bridge.model=tabulated --set bridge.source=toroidal --set capillary.suction=20kPa)

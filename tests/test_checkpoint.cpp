@@ -81,6 +81,15 @@ std::unique_ptr<Simulation> make_wet(int threads, double wall_friction, const st
   return sim;
 }
 
+void expect_same_grid(const SpatialGrid& a, const SpatialGrid& b) {
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(bits(a.lo[k]), bits(b.lo[k])) << k;
+    EXPECT_EQ(a.axis[k], b.axis[k]) << k;
+  }
+  EXPECT_EQ(bits(a.cell), bits(b.cell));
+  EXPECT_EQ(a.levels, b.levels);
+}
+
 void expect_same_particles(const Particles& a, const Particles& b) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
@@ -244,12 +253,7 @@ TEST(Checkpoint, RoundTripIsBitExactForEveryField) {
   EXPECT_EQ(bits(a.elapsed_cpu_s), bits(b.elapsed_cpu_s));
   EXPECT_EQ(a.force_split, b.force_split);
   EXPECT_TRUE(b.has_order_grid);
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_EQ(bits(a.order_grid.lo[k]), bits(b.order_grid.lo[k])) << k;
-    EXPECT_EQ(a.order_grid.axis[k], b.order_grid.axis[k]) << k;
-  }
-  EXPECT_EQ(bits(a.order_grid.cell), bits(b.order_grid.cell));
-  EXPECT_EQ(a.order_grid.levels, b.order_grid.levels);
+  expect_same_grid(a.order_grid, b.order_grid);
   EXPECT_EQ(b.format_version, kCheckpointFormatVersion);
   fs::remove_all(dir);
 }
@@ -492,12 +496,7 @@ TEST_P(ResumeIsBitwise, ARestoredRunContinuesExactlyLikeTheUninterruptedOne) {
   EXPECT_EQ(c->step_count(), 1200);
   // The grid the due re-sorts measure the order against: the last re-sort's, not one
   // of the restored positions.
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_EQ(bits(c->order_grid().lo[k]), bits(b->order_grid().lo[k])) << k;
-    EXPECT_EQ(c->order_grid().axis[k], b->order_grid().axis[k]) << k;
-  }
-  EXPECT_EQ(bits(c->order_grid().cell), bits(b->order_grid().cell));
-  EXPECT_EQ(c->order_grid().levels, b->order_grid().levels);
+  expect_same_grid(b->order_grid(), c->order_grid());
   c->run(1800);
   EXPECT_EQ(c->step_count(), a->step_count());
   EXPECT_EQ(bits(c->time()), bits(a->time()));
