@@ -57,6 +57,7 @@ add_library(pendular SHARED
   configuration/scene_file.cpp
   configuration/scene.cpp
   configuration/study_file.cpp
+  configuration/resolved_changes.cpp
   running/runner.cpp
   running/sample_schedule.cpp
   running/run_signals.cpp

@@ -32,6 +32,7 @@ pendular_test(test_vector_kernels test_vector_kernels.cpp)
 target_link_libraries(test_vector_kernels PRIVATE hwy::hwy)
 pendular_test(test_scene test_scene.cpp)
 pendular_test(test_runner test_runner.cpp)
+pendular_test(test_resume_across_builds test_resume_across_builds.cpp)
 pendular_test(test_cli test_cli.cpp)
 add_dependencies(test_cli pendular_app)
 # The bad-input corpus: the cases are files of tests/bad_inputs/, read by the test

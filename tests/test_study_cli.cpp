@@ -110,6 +110,21 @@ TEST(StudyCli, RunsSkipsResumesRefusesChangedAndForces) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(fs::last_write_time(summary), before);
   EXPECT_NE(r.err.find("study: 4 done, 0 running, 0 left, 0 failed"), std::string::npos) << r.err;
+  // Finished by an older build, whose tables lacked a key this one resolves at its
+  // default (session 24's neighbor.resort_disorder): the same cases, nothing to run.
+  for (const auto& c : fs::directory_iterator(out / "cases")) {
+    const fs::path resolved = c.path() / "config.resolved.yaml";
+    std::string text = slurp(resolved);
+    const size_t at = text.find("  resort_disorder: 0.005\n");
+    ASSERT_NE(at, std::string::npos) << resolved;
+    text.erase(at, 25);
+    std::ofstream(resolved) << text;
+  }
+  r = run_pendular("study " + study + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(fs::last_write_time(summary), before);
+  EXPECT_NE(r.err.find("study: 4 done, 0 running, 0 left, 0 failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("was begun by a build without neighbor.resort_disorder = 0.005"), std::string::npos) << r.err;
   // --jobs alone keeps one thread per case (the help's default): still nothing to run.
   r = run_pendular("study " + study + " --out " + out.string() + " --jobs 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -27,6 +27,7 @@
 #include "pendular/output_directory.hpp"
 #include "pendular/simd.hpp"
 #include "pendular/registry.hpp"
+#include "pendular/resolved_changes.hpp"
 #include "pendular/run_signals.hpp"
 #include "pendular/run_summary.hpp"
 #include "pendular/sample_schedule.hpp"
@@ -104,45 +105,15 @@ void resumable_timeseries(F&& f) {
   }
 }
 
-// The first place where two resolved configurations differ, as "path: A there, B
-// here" (the output settings aside); empty where none is found.
-std::string first_difference(const YAML::Node& there, const YAML::Node& here, const std::string& at) {
-  auto text = [](const YAML::Node& n) -> std::string {
-    if (!n.IsDefined() || n.IsNull()) return "(absent)";
-    if (n.IsScalar()) return n.Scalar();
-    YAML::Emitter e;
-    e << YAML::Flow << n;
-    return e.c_str();
-  };
-  const std::string here_path = at.empty() ? "" : at + ".";
-  if (there.IsMap() && here.IsMap()) {
-    // Each key once: there's, then those only here has.
-    std::vector<std::string> keys;
-    for (const auto& kv : there) keys.push_back(kv.first.as<std::string>());
-    for (const auto& kv : here)
-      if (!there[kv.first.as<std::string>()]) keys.push_back(kv.first.as<std::string>());
-    for (const auto& k : keys) {
-      if (at.empty() && k == "output") continue;
-      const std::string d = first_difference(there[k], here[k], here_path + k);
-      if (!d.empty()) return d;
-    }
-    return "";
-  }
-  if (there.IsSequence() && here.IsSequence() && there.size() == here.size()) {
-    for (size_t i = 0; i < there.size(); ++i) {
-      const std::string d = first_difference(there[i], here[i], here_path + std::to_string(i));
-      if (!d.empty()) return d;
-    }
-    return "";
-  }
-  if (text(there) == text(here)) return "";
-  return at + ": " + text(there) + " there, " + text(here) + " here";
-}
-
 // The checkpoint a resume continues from, checked against this scene (--check too). A
 // checkpoint that cannot be read is bad input of --resume (exit 2), with the way out.
+// A checkpoint of another fingerprint is still this scene's where the run's
+// config.resolved.yaml lacks only keys that this build resolves at their defaults (the
+// run was begun by an older build; `scene` sets none of them) and the fingerprint is
+// that of this resolution without them: those keys into `added`.
 Checkpoint checkpoint_to_resume(const std::string& path, const std::string& fingerprint, const RunOptions& opt,
-                                size_t stage_count, const YAML::Node& resolved) {
+                                size_t stage_count, const YAML::Node& resolved, const YAML::Node& scene,
+                                std::vector<AddedKey>& added) {
   Checkpoint cp;
   try {
     cp = read_checkpoint(path);
@@ -151,16 +122,25 @@ Checkpoint checkpoint_to_resume(const std::string& path, const std::string& fing
                      "; allowed: the run's own intact checkpoint (--force runs the scene from scratch there, or use "
                      "another --out).");
   }
+  added.clear();
   if (cp.scene_fingerprint != fingerprint) {
     // What differs, from the configuration the folder's run wrote at its start.
     std::string what;
     try {
-      what = first_difference(YAML::LoadFile((fs::path(opt.out_dir) / "config.resolved.yaml").string()), resolved, "");
+      const YAML::Node there = YAML::LoadFile((fs::path(opt.out_dir) / "config.resolved.yaml").string());
+      what = first_difference(there, resolved);
+      const auto only_added = keys_added_by_this_build(there, resolved, scene);
+      if (only_added && !only_added->empty()) {
+        YAML::Emitter e;
+        e << without_keys(resolved, *only_added);
+        if (config_fingerprint(e.c_str()) == cp.scene_fingerprint) added = *only_added;
+      }
     } catch (const YAML::Exception&) {
     }
-    throw InputError("--resume: " + path + " was written for another configuration than " + opt.config +
-                     (opt.sets.empty() ? "" : " with these --set values") +
-                     (what.empty() ? "" : " (" + what + ")") + "; resume with the same configuration.");
+    if (added.empty())
+        throw InputError("--resume: " + path + " was written for another configuration than " + opt.config +
+                       (opt.sets.empty() ? "" : " with these --set values") +
+                       (what.empty() ? "" : " (" + what + ")") + "; resume with the same configuration.");
   }
   if (cp.stage_index < 0 || static_cast<size_t>(cp.stage_index) >= stage_count)
     throw InputError("--resume: " + path + " is in stage " + std::to_string(cp.stage_index + 1) + " but " + opt.config +
@@ -326,6 +306,14 @@ RunResult run_scene(const RunOptions& opt) {
       YAML::Emitter old_e;
       old_e << old;
       same = old_e.c_str() == normalised_yaml(fp_emitter.c_str());
+      // Begun and finished by an older build whose tables lacked keys this one resolves
+      // at their defaults: the same scene's run.
+      const auto added = same ? std::nullopt : keys_added_by_this_build(old, resolved, file.root());
+      if (added && !added->empty()) {
+        same = true;
+        spdlog::info("--resume: the run in {} was made by a build without {} (this build's defaults)", opt.out_dir,
+                     describe_keys(*added));
+      }
     } catch (const YAML::Exception&) {
     }
     if (!same)
@@ -364,9 +352,19 @@ RunResult run_scene(const RunOptions& opt) {
   // A resume's checkpoint and timeseries, checked (and changed output settings said)
   // before anything in the folder is written: config.resolved.yaml is the run's until
   // then, and what differs is read from it.
+  // Keys this build resolves that the run's build did not have (a resume of an older
+  // build's run): config.resolved.yaml keeps the run's text until the resumed part's
+  // first checkpoint, whose fingerprint is this build's (a resume stopped before that
+  // meets the old pair again, and resumes as this one did).
+  std::vector<AddedKey> added_keys;
   auto checked_resume = [&] {
-    Checkpoint cp = checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size(), resolved);
+    Checkpoint cp =
+        checkpoint_to_resume(ckpt_path, fingerprint, opt, stages.size(), resolved, file.root(), added_keys);
     resumable_timeseries([&] { TimeseriesWriter::check_resumable(csv_path, columns, cp.rows_written); });
+    if (!added_keys.empty())
+      spdlog::warn("--resume: the run in {} was begun by a build without {}: its steps from {} on take these keys at "
+                   "this build's defaults (config.resolved.yaml lists them from the next checkpoint on)",
+                   opt.out_dir, describe_keys(added_keys), cp.step);
     warn_of_changed_output(cp.step);
     return cp;
   };
@@ -397,7 +395,12 @@ RunResult run_scene(const RunOptions& opt) {
     log_file.sink->log(m);
   early.detach();
   spdlog::default_logger()->sinks().push_back(log_file.sink);
-  write_file_atomically((out / "config.resolved.yaml").string(), resolved_text, false);
+  bool resolved_pending = !added_keys.empty();
+  auto write_resolved = [&] {
+    write_file_atomically((out / "config.resolved.yaml").string(), resolved_text, false);
+    resolved_pending = false;
+  };
+  if (!resolved_pending) write_resolved();
 
   const SampleSchedule schedule(out_p.integer("sample_interval"), out_p.integer("shear_start_rows"));
   const long snapshot_interval = out_p.integer("snapshot_interval");
@@ -489,6 +492,7 @@ RunResult run_scene(const RunOptions& opt) {
       cp.elapsed_wall_s = cp.elapsed_cpu_s = -1.0;  // still unknown
     }
     write_checkpoint(ckpt_path, cp);
+    if (resolved_pending) write_resolved();  // after the checkpoint of this fingerprint
     checkpoint_policy.written();
     check_log_files();  // after the checkpoint: a run failed by its log can be resumed
   };
@@ -712,6 +716,7 @@ RunResult run_scene(const RunOptions& opt) {
   si.wall_time_s = wall_s;
   si.cpu_time_s = elapsed_cpu_s();
   si.times_cover_whole_run = prior_times_known;
+  if (resolved_pending) write_resolved();
   write_file_atomically((out / "summary.json").string(), run_summary(sim, si).dump(2) + "\n", true);
   return {RunEnd::finished, 0, sim.step_count()};
 }

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -29,6 +30,7 @@
 #include "pendular/logging.hpp"
 #include "pendular/mpi_world.hpp"
 #include "pendular/output_directory.hpp"
+#include "pendular/resolved_changes.hpp"
 #include "pendular/study_collation.hpp"
 #include "pendular/scene_file.hpp"
 #include "pendular/study_file.hpp"
@@ -223,7 +225,23 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
     // the dynamics amplify the last bit (200 particles, one case at one and at two
     // threads: peak q 9,685 against 14,194 Pa), so a case finished at another count is
     // another realisation, not this study's case.
+    // A case begun by an older build whose tables lacked keys this build resolves at
+    // their defaults is still this case (runner.cpp resumes it alike).
+    std::optional<std::vector<AddedKey>> added;
     if (normalised_yaml(old_text) != normalised_yaml(resolved)) {
+      try {
+        added = keys_added_by_this_build(YAML::Load(old_text), YAML::Load(resolved), SceneFile::load(cfg.string()).root(),
+                                         OutputSettings::compared);
+      } catch (const std::exception&) {
+        added.reset();
+      }
+      if (added && !added->empty())
+        spdlog::info("study: case {} was begun by a build without {} (this build's defaults): the same case",
+                     c.name, describe_keys(*added));
+      else
+        added.reset();
+    }
+    if (normalised_yaml(old_text) != normalised_yaml(resolved) && !added) {
       p.state = State::Changed;
       p.reason = "its resolved config differs from " + old.string();
       try {
