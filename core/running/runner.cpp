@@ -138,7 +138,7 @@ Checkpoint checkpoint_to_resume(const std::string& path, const std::string& fing
     } catch (const YAML::Exception&) {
     }
     if (added.empty())
-        throw InputError("--resume: " + path + " was written for another configuration than " + opt.config +
+      throw InputError("--resume: " + path + " was written for another configuration than " + opt.config +
                        (opt.sets.empty() ? "" : " with these --set values") +
                        (what.empty() ? "" : " (" + what + ")") + "; resume with the same configuration.");
   }
