@@ -33,6 +33,7 @@ target_link_libraries(test_vector_kernels PRIVATE hwy::hwy)
 pendular_test(test_scene test_scene.cpp)
 pendular_test(test_runner test_runner.cpp)
 pendular_test(test_resume_across_builds test_resume_across_builds.cpp)
+pendular_test(test_run_summary test_run_summary.cpp)
 pendular_test(test_cli test_cli.cpp)
 add_dependencies(test_cli pendular_app)
 # The bad-input corpus: the cases are files of tests/bad_inputs/, read by the test

@@ -59,17 +59,29 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
   summary["peak_q"] = curve[ip].q;
   summary["axial_strain_at_peak"] = curve[ip].axial_strain;
   summary["peak_window"] = {{"axial_strain_from", curve.front().axial_strain}, {"axial_strain_to", max_strain}};
-  // A peak in the first 0.1 % of axial strain is almost surely no material peak but the
-  // stress wave of a sudden start (the axial walls jump to the full rate): said loudly,
-  // and in the summary, rather than passed on as the sample's strength.
+  // A peak in the first 0.1 % of axial strain after a sudden start (the axial walls at
+  // the full rate from the first step) may be the stress wave of that start rather than
+  // the sample's strength (a dry paper-scale sample at 150 /s: 18.7 kPa in the first 1e-5
+  // against a peak of ~14): said loudly, and in the summary. After a ramped start it is
+  // the sample's own: a dense 700 kPa paper run peaked at 34.7 kPa at 0.05-0.07 % with
+  // and without a 0.5 % ramp (docs/runs/paper-dense-700kPa-session25/), so it is only
+  // logged.
   constexpr double kStartTransientStrain = 1e-3;
   if (curve[ip].axial_strain < curve.front().axial_strain + kStartTransientStrain && max_strain > 0.01) {
-    const std::string why = "peak_q = " + std::to_string(curve[ip].q) + " Pa lies at axial strain " +
-                            std::to_string(curve[ip].axial_strain) +
-                            ", within the first 0.1 % of shearing: most likely the stress wave of a sudden start, "
-                            "not the material's peak (ramp the rate in: triaxial-compression's ramp_strain)";
-    summary["peak_warning"] = why;
-    spdlog::warn("{}", why);
+    const std::string where = "peak_q = " + std::to_string(curve[ip].q) + " Pa lies at axial strain " +
+                              std::to_string(curve[ip].axial_strain) + ", within the first 0.1 % of shearing";
+    if (in.shear_ramp_strain > 0.0) {
+      spdlog::info("{}, with the rate ramped in over ramp_strain = {}: an early peak of the sample's own, not the "
+                   "stress wave of a sudden start",
+                   where, in.shear_ramp_strain);
+    } else {
+      const std::string why = where +
+                              ", after a start at the full rate: it may be that start's stress wave, not the "
+                              "sample's peak; a run with the rate ramped in (triaxial-compression's ramp_strain) "
+                              "tells the two apart";
+      summary["peak_warning"] = why;
+      spdlog::warn("{}", why);
+    }
   }
   summary["critical_q"] = n ? qs / n : 0.0;
   summary["critical_e"] = n ? es / n : 0.0;

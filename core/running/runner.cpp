@@ -713,6 +713,11 @@ RunResult run_scene(const RunOptions& opt) {
   si.stage_ends = stage_ends;
   si.curve = curve;
   si.critical_window = out_p.real("critical_window");
+  for (const auto& st : stages)
+    if (st->is_shearing()) {
+      si.shear_ramp_strain = st->ramp_strain();  // the first shearing stage's: where the curve starts
+      break;
+    }
   si.wall_time_s = wall_s;
   si.cpu_time_s = elapsed_cpu_s();
   si.times_cover_whole_run = prior_times_known;

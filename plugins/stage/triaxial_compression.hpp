@@ -28,6 +28,7 @@ class TriaxialCompression : public Stage {
   double axial_strain(const StageContext& ctx) const override;
   double volumetric_strain(const StageContext& ctx) const override;
   double strain_rate() const override { return rate_; }
+  double ramp_strain() const override { return 0.5 * rate_ * ramp_time_; }
   bool is_shearing() const override { return true; }
   std::string save_state() const override;
   void load_state(const std::string& s) override;

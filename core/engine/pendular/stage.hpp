@@ -68,6 +68,10 @@ class Stage : public Plugin {
   virtual double volumetric_strain(const StageContext&) const { return 0.0; }
   // The axial strain rate the stage imposes, for the inertial number [1/s].
   virtual double strain_rate() const { return 0.0; }
+  // The axial strain over which a shearing stage brings its rate in from rest (0: the
+  // full rate from its first step, which sends a stress wave through the sample): what
+  // summary.json's check of an early peak needs to know.
+  virtual double ramp_strain() const { return 0.0; }
   // How the stage ended (called once done() is true). Default: as it meant to.
   virtual StageOutcome outcome(const StageContext&) const { return {}; }
   // The controller's state, for checkpoints (text, the stage's own format).

@@ -23,6 +23,8 @@ struct RunSummaryInputs {
   nlohmann::json stage_ends = nlohmann::json::array();
   std::vector<CurvePoint> curve;  // the shearing stages' rows
   double critical_window = 0.05;  // of axial strain
+  // The shearing stage's ramp (Stage::ramp_strain): 0 where it started at the full rate.
+  double shear_ramp_strain = 0.0;
   double wall_time_s = 0.0;
   // CPU time of this process (all threads): the cost on a shared machine, where wall
   // time also counts what other work took.
