@@ -9,7 +9,8 @@
 // 2 (session 22): Stage gained ends_with_next_step() among its virtual functions and
 // StageOutcome its figures and warning; a stage plugin built against 1 would call the
 // wrong functions.
-#define PENDULAR_PLUGIN_ABI_VERSION 2
+// 3 (session 25): Stage gained ramp_strain() among its virtual functions.
+#define PENDULAR_PLUGIN_ABI_VERSION 3
 
 #define PENDULAR_PLUGIN_LIBRARY()                                                   \
   extern "C" __attribute__((visibility("default"))) int pendular_plugin_abi_version() { \
