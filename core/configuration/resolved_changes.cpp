@@ -32,30 +32,36 @@ std::vector<std::string> split_path(const std::string& path) {
   return parts;
 }
 
-// Whether `path` names a node of `scene`: through maps by key and through lists by
-// index; a section given as a scalar (a model slot's `bridge: toroidal`) sets none of
-// the keys under it.
-bool sets(const YAML::Node& scene, const std::string& path) {
-  // (Looked up through const nodes and moved along with reset: a Node's assignment
-  // would write into the scene.)
+// The node `parts[0 .. depth)` names under `root`: through maps by key and through
+// lists by index; an undefined node where there is none (a section given as a scalar, a
+// model slot's `bridge: toroidal`, has no keys under it). Looked up through const nodes
+// and moved along with reset: a Node's assignment would write into the tree.
+YAML::Node node_at(const YAML::Node& root, const std::vector<std::string>& parts, size_t depth) {
   YAML::Node n;
-  n.reset(scene);
-  for (const std::string& part : split_path(path)) {
+  n.reset(root);
+  for (size_t p = 0; p < depth; ++p) {
+    const std::string& part = parts[p];
     const YAML::Node& cn = n;
     if (cn.IsMap()) {
       const YAML::Node next = cn[part];
-      if (!next) return false;
+      if (!next) return YAML::Node(YAML::NodeType::Undefined);
       n.reset(next);
     } else if (cn.IsSequence()) {
       char* end = nullptr;
       const unsigned long i = std::strtoul(part.c_str(), &end, 10);
-      if (part.empty() || *end != '\0' || i >= cn.size()) return false;
+      if (part.empty() || *end != '\0' || i >= cn.size()) return YAML::Node(YAML::NodeType::Undefined);
       n.reset(cn[i]);
     } else {
-      return false;
+      return YAML::Node(YAML::NodeType::Undefined);
     }
   }
-  return n.IsDefined();
+  return n;
+}
+
+// Whether `path` names a node of `scene`.
+bool sets(const YAML::Node& scene, const std::string& path) {
+  const std::vector<std::string> parts = split_path(path);
+  return node_at(scene, parts, parts.size()).IsDefined();
 }
 
 // keys_added_by_this_build's walk: false where the two differ by more than added keys.
@@ -127,22 +133,8 @@ YAML::Node without_keys(const YAML::Node& resolved, const std::vector<AddedKey>&
   if (copy.IsMap()) copy.remove("output");
   for (const AddedKey& k : keys) {
     const std::vector<std::string> parts = split_path(k.path);
-    YAML::Node n;
-    n.reset(copy);
-    bool found = true;
-    for (size_t p = 0; found && p + 1 < parts.size(); ++p) {
-      const YAML::Node& cn = n;
-      if (cn.IsMap() && cn[parts[p]]) {
-        n.reset(cn[parts[p]]);
-      } else if (cn.IsSequence()) {
-        const size_t i = std::strtoul(parts[p].c_str(), nullptr, 10);
-        found = i < cn.size();
-        if (found) n.reset(cn[i]);
-      } else {
-        found = false;
-      }
-    }
-    if (found && n.IsMap()) n.remove(parts.back());
+    YAML::Node parent = node_at(copy, parts, parts.size() - 1);
+    if (parent.IsDefined() && parent.IsMap()) parent.remove(parts.back());
   }
   return copy;
 }

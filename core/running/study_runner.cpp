@@ -227,21 +227,20 @@ std::vector<Plan> plan_cases(const Study& st, const Layout& L, const fs::path& c
     // another realisation, not this study's case.
     // A case begun by an older build whose tables lacked keys this build resolves at
     // their defaults is still this case (runner.cpp resumes it alike).
-    std::optional<std::vector<AddedKey>> added;
-    if (normalised_yaml(old_text) != normalised_yaml(resolved)) {
+    bool same_case = normalised_yaml(old_text) == normalised_yaml(resolved);
+    if (!same_case) {
+      std::optional<std::vector<AddedKey>> added;
       try {
         added = keys_added_by_this_build(YAML::Load(old_text), YAML::Load(resolved), SceneFile::load(cfg.string()).root(),
                                          OutputSettings::compared);
       } catch (const std::exception&) {
-        added.reset();
       }
-      if (added && !added->empty())
+      same_case = added && !added->empty();
+      if (same_case)
         spdlog::info("study: case {} was begun by a build without {} (this build's defaults): the same case",
                      c.name, describe_keys(*added));
-      else
-        added.reset();
     }
-    if (normalised_yaml(old_text) != normalised_yaml(resolved) && !added) {
+    if (!same_case) {
       p.state = State::Changed;
       p.reason = "its resolved config differs from " + old.string();
       try {
