@@ -3,9 +3,9 @@
 # compression at 10 kPa to 35 %) with the two knobs the speed-accuracy study found
 # worth moving:
 #   time_step.rayleigh_fraction 0.4 (the paper configs: 0.2)  -> half the steps;
-#   stages.2.strain_rate 150 /s     (the paper configs: 50)    -> a third of the
+#   stages.3.strain_rate 150 /s     (the paper configs: 50)    -> a third of the
 #                                     shearing steps (inertial number ~1.3e-3 against ~4e-4),
-#   ramped in over the first 0.2 % of axial strain (stages.2.ramp_strain): started at
+#   ramped in over the first 0.2 % of axial strain (stages.3.ramp_strain): started at
 #   full speed, the axial walls send a stress wave through the paper-scale sample whose
 #   q (18.7 kPa at 4e-6 strain) exceeded the material's peak (~14 kPa at ~2 %).
 # Left as they are, because moving them buys nothing or costs accuracy: the table's 64
@@ -34,5 +34,5 @@
 base: paper/dense-dry.yaml
 set:
   time_step.rayleigh_fraction: 0.4
-  stages.2.strain_rate: 150
-  stages.2.ramp_strain: 0.002
+  stages.3.strain_rate: 150
+  stages.3.ramp_strain: 0.002

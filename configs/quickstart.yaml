@@ -7,7 +7,10 @@
 #     above the 1e-3 quasi-static limit we adopt (the paper states no inertial number;
 #     the run warns about it);
 #   - looser equilibrium tolerances in consolidation;
-#   - 10 % axial strain instead of the critical state (>= 30 %).
+#   - 10 % axial strain instead of the critical state (>= 30 %);
+#   - the bridges act from consolidation on (configs/paper/ consolidate dry and wet the
+#     sample at 10 kPa before shearing: README, "When the bridges act"), so this wet
+#     sample is ~5 % looser than its dry twin and peaks earlier.
 # Everything else is the paper's: Table 1 material, Hertz-Mindlin, toroidal bridges
 # (tabulated, error logged), friction 0 during preparation and 0.5 for shearing,
 # 10 kPa lateral stress, constant suction.

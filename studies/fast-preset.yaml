@@ -12,14 +12,14 @@
 base: ../configs/paper/dense-20kPa.yaml
 set:
   particles.generate.count: 2000
-  stages.2.max_axial_strain: 0.105
+  stages.3.max_axial_strain: 0.105
   output.sample_interval: 2000
 vary:
   zip:
     time_step.rayleigh_fraction: [0.2, 0.4]
-    stages.2.strain_rate: [50, 150]
-    stages.2.ramp_strain: [0, 0.002]
+    stages.3.strain_rate: [50, 150]
+    stages.3.ramp_strain: [0, 0.002]
   seeds: [1, 2]
-reference: {time_step.rayleigh_fraction: 0.2, stages.2.strain_rate: 50, stages.2.ramp_strain: 0, seed: 1}
+reference: {time_step.rayleigh_fraction: 0.2, stages.3.strain_rate: 50, stages.3.ramp_strain: 0, seed: 1}
 metrics: [peak_q, axial_strain_at_peak, "q@0.05", "q@0.1", stages.1.void_ratio, "void_ratio@0.05", "void_ratio@0.1",
           "omega_s@0.05", "omega_w@0.05", "D_s_aniso@0.05", "D_w_aniso@0.05", "sff_p_error@0.05", "sff_q_error@0.05"]

@@ -1,5 +1,6 @@
-# When is suction applied? The paper does not say. The quickstart (and the paper
-# configs) have the bridges act from consolidation on, so a wet dense sample
+# When is suction applied? The paper does not say in words; its one void ratio per
+# density for all suctions says one sample, wetted (configs/paper/ do so since session
+# 26). The quickstart has the bridges act from consolidation on, so a wet dense sample
 # consolidates looser (e 0.683 against 0.631 dry at paper scale) and the wet/dry
 # strength ratio mixes density with suction. Here both protocols, at quickstart scale
 # (2,000 particles, dense, 10 kPa), dry and at 20 and 200 kPa:

@@ -173,6 +173,51 @@ TEST(Cli, EveryShippedConfigPassesCheckAndCheckWritesNothing) {
   EXPECT_FALSE(fs::exists(out)) << "--check wrote " << out;
 }
 
+// The paper gives one void ratio per density for all seven suctions (dense 0.629 at
+// 10 kPa): its wet samples are the dry sample, wetted. So a wet paper config consolidates
+// dry (no bridge before stage 2) to the dry config's state, then wets the sample at
+// 10 kPa (stage 2: bridges formed), then shears (stage 3). Run at 300 particles with
+// the stages shortened and their tolerances relaxed (~2 s each).
+TEST(Cli, PaperConfigsWetTheSampleAfterADryConsolidation) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test_support::fresh_temp_dir("pendular_paper_protocol");
+  std::string shorter =
+      " --set threads=1 --set particles.generate.count=300 --set stages.0.growth_steps=20000"
+      " --set stages.0.relax_steps=5000 --set stages.3.max_axial_strain=0.001 --set stages.3.strain_rate=500";
+  for (const char* s : {"1", "2"})
+    shorter += std::string(" --set stages.") + s + ".stress_tolerance=0.05 --set stages." + s +
+               ".unbalanced_force_tolerance=0.1 --set stages." + s + ".kinetic_energy_tolerance=1e-3 --set stages." +
+               s + ".check_interval=200 --set stages." + s + ".hold_samples=2";
+  auto run = [&](const std::string& config) {
+    const fs::path out = dir / config;
+    const auto r = run_pendular("run " + (fs::path(PENDULAR_SOURCE_DIR) / "configs" / "paper" / (config + ".yaml")).string() +
+                                " --out " + out.string() + shorter);
+    EXPECT_EQ(r.exit_code, 0) << config << ": " << r.err;
+    return nlohmann::json::parse(test_support::slurp(out / "summary.json"))["stages"];
+  };
+  const auto dry = run("dense-dry"), wet = run("dense-20kPa");
+  ASSERT_EQ(wet.size(), 4u);
+  ASSERT_EQ(dry.size(), 4u);
+  const std::vector<std::string> types = {"radius-expansion", "isotropic-compression", "isotropic-compression",
+                                          "triaxial-compression"};
+  for (size_t k = 0; k < types.size(); ++k) {
+    EXPECT_EQ(wet[k]["stage"], types[k]);
+    EXPECT_EQ(dry[k]["stage"], types[k]);
+  }
+  // Dry through consolidation, to the dry sample's void ratio.
+  EXPECT_EQ(wet[0]["omega_w"].get<double>(), 0.0);
+  EXPECT_EQ(wet[1]["omega_w"].get<double>(), 0.0);
+  const double e_dry = dry[1]["void_ratio"].get<double>(), e_wet = wet[1]["void_ratio"].get<double>();
+  EXPECT_NEAR(e_wet, e_dry, 1e-3 * e_dry);
+  // Wetted at 10 kPa: the bridges formed (at 20 kPa more of them than contacts) and the
+  // stress held.
+  EXPECT_GT(wet[2]["omega_w"].get<double>(), wet[2]["omega_s"].get<double>());
+  EXPECT_NEAR(wet[2]["p"].get<double>(), 10e3, 0.05 * 10e3);
+  // The dry sample passes the wetting stage in equilibrium: its void ratio stays.
+  EXPECT_NEAR(dry[2]["void_ratio"].get<double>(), e_dry, 1e-4 * e_dry);
+  EXPECT_EQ(dry[2]["omega_w"].get<double>(), 0.0);
+}
+
 TEST(Cli, CheckRefusesABadStageParameterLikeTheRunWould) {
   namespace fs = std::filesystem;
   // quickstart-dry.yaml composes quickstart.yaml: the stages come from its base.

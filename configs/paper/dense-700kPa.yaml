@@ -1,5 +1,5 @@
-# The paper's run: dense sample at constant suction 700 kPa (toroidal bridges, tabulated:
-# error logged); otherwise base-dense.yaml.
+# The paper's run: dense sample at constant suction 700 kPa (toroidal bridges, tabulated to
+# max_error 1e-7 of the toroid, sized and logged at the start); otherwise base-dense.yaml.
 base: base-dense.yaml
-bridge: {model: tabulated, source: toroidal, points: 64, radius_points: 8}
+bridge: {model: tabulated, source: toroidal}
 capillary: {suction: 700 kPa, surface_tension: 0.073 N/m, contact_angle: 0 deg}

@@ -1,5 +1,5 @@
-# The paper's run: loose sample at constant suction 300 kPa (toroidal bridges, tabulated:
-# error logged); otherwise base-loose.yaml.
+# The paper's run: loose sample at constant suction 300 kPa (toroidal bridges, tabulated to
+# max_error 1e-7 of the toroid, sized and logged at the start); otherwise base-loose.yaml.
 base: base-loose.yaml
-bridge: {model: tabulated, source: toroidal, points: 64, radius_points: 8}
+bridge: {model: tabulated, source: toroidal}
 capillary: {suction: 300 kPa, surface_tension: 0.073 N/m, contact_angle: 0 deg}
