@@ -6,10 +6,10 @@
 # runs"): checked by the tests with --check, never run in CI.
 #
 #   pendular study studies/paper.yaml --out out/paper [--jobs 1 --threads 2]
+#   mpirun -n 15 pendular study studies/paper.yaml --out /shared/paper --mpi --threads 2
 # (--jobs 2 --threads 1 runs two cases side by side at about the same rate on 2 cores:
 # session 26, two dense wet runs side by side in 61-67 min each, against 31-36 min for
 # one at two threads.)
-#   mpirun -n 15 pendular study studies/paper.yaml --out /shared/paper --mpi --threads 2
 base: ../configs/paper/base-dense.yaml
 reference: {stages.0.friction: 0.0}
 vary:

@@ -10,8 +10,8 @@
 # Why wetted after a dry consolidation: the paper gives one void ratio per density
 # (dense 0.629, loose 0.732 at 10 kPa) for all seven suctions, so one sample per density,
 # and its dense samples peak at ~2 %. Consolidated with the bridges on, a sample stays
-# 4-8 % looser, the looser the lower the suction (dense: 0.660 at 700 kPa to 0.685 at
-# 20 kPa against 0.631 dry), and peaks at 0.05-1 % (README, "When the bridges act";
+# 5-9 % looser, the looser the lower the suction (dense: 0.660 at 700 kPa to 0.683-0.687
+# at 20 kPa against 0.631 dry), and peaks at 0.05-1.7 % (README, "When the bridges act";
 # studies/suction-onset.yaml). stages.1.bridges: true gives that protocol back.
 # Measured cost on the 2-core development machine: see README (about 4e10 particle-steps).
 particles:
