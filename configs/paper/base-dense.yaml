@@ -64,7 +64,8 @@ stages:
     bridges: false
   - type: isotropic-compression
     # Wetting at 10 kPa: the bridges switched on at constant suction, the servo holding
-    # the stress until the sample is in equilibrium again (the same criteria).
+    # the stress until the sample is in equilibrium again (the same criteria as stage 1:
+    # change both together).
     stress: 10 kPa
     max_strain_rate: 50
     servo_integral_steps: 20000
