@@ -5,6 +5,8 @@
 #include <sys/resource.h>
 
 #include <atomic>
+#include <cmath>
+#include <cstdint>
 #include <chrono>
 #include <cstdlib>
 #include <set>
@@ -118,6 +120,23 @@ TEST(ThreadTeam, IdleThreadsSleepBetweenJobs) {
   ThreadTeam active(2, WaitPolicy::active);
   for (int job = 0; job < 10; ++job) active.run([](int) {});
   EXPECT_EQ(active.sleeps(), 0) << "an active team never sleeps";
+}
+
+TEST(ThreadTeam, ASpinOffersItsCoreEveryRoundWhileOtherWorkTakesItAndSeldomWhileNoneDoes) {
+  // Alone on the cores a yield comes back at once (~1 us): the interval doubles, round
+  // by round, up to the most; a yield that gave the core away (another program's
+  // thread ran) brings it back to every round, whatever it was.
+  std::uint32_t rounds = 1;
+  std::vector<std::uint32_t> seen;
+  for (int k = 0; k < 8; ++k) seen.push_back(rounds = pendular::next_yield_rounds(rounds, 1.1));
+  EXPECT_EQ(seen, (std::vector<std::uint32_t>{2, 4, 8, 16, 16, 16, 16, 16}));
+  EXPECT_EQ(ThreadTeam::max_yield_rounds, 16u);
+  EXPECT_EQ(pendular::next_yield_rounds(16, 2.0 * ThreadTeam::yield_given_us), 1u);
+  EXPECT_EQ(pendular::next_yield_rounds(4, 1000.0), 1u);
+  EXPECT_EQ(pendular::next_yield_rounds(1, ThreadTeam::yield_given_us), 2u);  // at the bound: came back
+  EXPECT_EQ(pendular::next_yield_rounds(0, 0.5), 2u);                         // (a zero interval counts as one)
+  // A clock that failed (NaN) is no evidence that nothing else waits: every round.
+  EXPECT_EQ(pendular::next_yield_rounds(8, std::nan("")), 1u);
 }
 
 TEST(ThreadTeam, TheWaitPolicyComesFromTheEnvironmentOrIsRefused) {

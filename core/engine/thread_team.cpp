@@ -85,6 +85,11 @@ std::string describe(WaitPolicy policy) {
   return "?";
 }
 
+std::uint32_t next_yield_rounds(std::uint32_t rounds, double yield_us) {
+  if (!(yield_us <= ThreadTeam::yield_given_us)) return 1;
+  return std::min(ThreadTeam::max_yield_rounds, 2 * std::max<std::uint32_t>(rounds, 1));
+}
+
 ThreadTeam::ThreadTeam(int threads, WaitPolicy policy)
     : size_(threads < 1 ? 1 : threads), policy_(policy), waiters_(static_cast<size_t>(size_)),
       errors_(static_cast<size_t>(size_)) {
@@ -191,12 +196,11 @@ void ThreadTeam::wait_until(const std::atomic<std::uint32_t>& word, std::uint32_
   double start = -1.0;  // when the spin's first round ended (us; the clock is read no sooner)
   if (policy_ != WaitPolicy::passive) {
     const bool forever = policy_ == WaitPolicy::active;
-    // The word is read before each pause; every 64 pauses (~1.4 us: a pause takes 22
-    // ns here, a sched_yield 360 ns) the core is offered to whatever else waits for it
-    // and the clock read. Every 16, half the spin went to the system call, and a word
-    // that moved on during one was seen a call late: two-thread dry 1.011 at 64 (and at
-    // 256) against 16, 9 interleaved rounds. A wait that ends within the first 64 (the
+    // The word is read before each pause; every 64 pauses (~1.1-1.4 us: a pause takes
+    // 18-22 ns here) the clock is read, and every yield_rounds of those the core is
+    // offered to whatever else waits for it. A wait that ends within the first 64 (the
     // meetings of a step, alone on the cores) reads no clock at all.
+    std::uint32_t rounds = 0;
     for (;;) {
       for (int k = 0; k < 64; ++k) {
         if (reached(word.load(std::memory_order_acquire))) {
@@ -206,12 +210,19 @@ void ThreadTeam::wait_until(const std::atomic<std::uint32_t>& word, std::uint32_
         }
         cpu_relax();
       }
-      // Where another program's thread waits for this core, it gets the core now
-      // (alone, the call returns at once): two runs sharing the cores then lose
-      // nothing to the spinning (bench/threads.sh).
-      yield_core();
-      const double now = monotonic_us();
+      double now = monotonic_us();
       if (start < 0.0) start = now;
+      if (++rounds >= me.yield_rounds) {
+        rounds = 0;
+        // Where another program's thread waits for this core, it gets the core now
+        // (alone, the call returns at once): two runs sharing the cores then lose
+        // nothing to the spinning (bench/threads.sh). Every round while it does, less
+        // often while nothing else waits.
+        yield_core();
+        const double back = monotonic_us();
+        me.yield_rounds = next_yield_rounds(me.yield_rounds, back - now);
+        now = back;
+      }
       if (!forever && now - start >= me.spin_us) break;
     }
   }

@@ -42,6 +42,12 @@ inline void even_range(size_t n, int parts, int t, size_t& b, size_t& e) {
   e = n * static_cast<size_t>(t + 1) / static_cast<size_t>(parts);
 }
 
+// A spinning thread's interval between the offers of its core (sched_yield), in rounds
+// of 64 pauses, after an offer that took `yield_us`: every round where it gave the core
+// away (later than ThreadTeam::yield_given_us: another program's thread ran), twice the
+// interval, up to ThreadTeam::max_yield_rounds, where it came back at once.
+std::uint32_t next_yield_rounds(std::uint32_t rounds, double yield_us);
+
 class ThreadTeam;
 // body(t, b, e) for each thread t of `team` with its even range [b, e) of [0, count),
 // on the team's threads; body(0, 0, count) on the caller without a team (null, or of
@@ -53,6 +59,16 @@ class ThreadTeam {
  public:
   // The longest an adaptive wait spins before it sleeps [us].
   static constexpr double max_spin_us = 50.0;
+  // A spinning thread offers its core to other work (sched_yield) every `yield_rounds`
+  // rounds of 64 pauses (~1.1-1.4 us each): every round while a yield gives the core
+  // away (another program's thread took it: the call came back late), up to every
+  // max_yield_rounds while the yields come back at once (nothing else waits for the
+  // core). A yield takes ~1.1 us on this project's VMs, and a word that moved on during
+  // one is seen late: with a yield every round the team's start lagged ~2 us (median)
+  // behind on distant cores, 0.4 us (a line's transfer) without (issue 11, session 27).
+  static constexpr std::uint32_t max_yield_rounds = 16;
+  // A yield that came back later than this gave the core away [us].
+  static constexpr double yield_given_us = 4.0;
 
   // `threads` (below 1 counts as 1); the caller is thread 0, threads - 1 workers are started here
   // (RunError where the system refuses one). run() is not reentrant: a body must not
@@ -94,6 +110,7 @@ class ThreadTeam {
   struct alignas(64) Waiter {
     double spin_us = max_spin_us;  // this thread's spin budget (adaptive)
     std::uint32_t barriers = 0;    // barriers this thread has passed (the counter's target)
+    std::uint32_t yield_rounds = 1;  // rounds of 64 pauses between its yields
   };
   void work(int t);
   void stop_workers();  // stops and joins the workers started
