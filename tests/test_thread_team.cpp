@@ -5,9 +5,9 @@
 #include <sys/resource.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <chrono>
 #include <cstdlib>
 #include <set>
 #include <stdexcept>
