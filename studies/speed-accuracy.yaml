@@ -37,5 +37,6 @@ vary:
       # Verlet skin [m]: 0 is the default, 0.1 x the mean diameter (2 um).
       neighbor.skin: [0, 1e-6, 4e-6, 8e-6]
 metrics: [peak_q, axial_strain_at_peak, "q@0.05", "q@0.1", stages.1.void_ratio, "void_ratio@0.05", "void_ratio@0.1",
-          "omega_s@0.05", "omega_w@0.05", "D_s_aniso@0.05", "D_w_aniso@0.05", "sff_p_error@0.05", "sff_q_error@0.05",
-          critical_q, critical_e]
+          "omega_s@0.05", "omega_w@0.05", "D_s_aniso@0.05", "D_w_aniso@0.05", "sff_p_error@0.05", "sff_q_error@0.05"]
+# (No critical_q, critical_e: a 10.5 % test has no critical state, which needs 30 %; the
+# table would leave them blank with that reason.)

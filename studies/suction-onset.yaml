@@ -31,4 +31,6 @@ vary:
       capillary.suction: [20 kPa, 200 kPa]
       stages.1.bridges: [true, false]
 metrics: [stages.1.void_ratio, stages.2.void_ratio, stages.2.omega_s, stages.2.omega_w, peak_q, axial_strain_at_peak,
-          "q@0.05", "void_ratio@0.05", "omega_s@0.05", "omega_w@0.05", critical_q, critical_e]
+          "q@0.05", "void_ratio@0.05", "omega_s@0.05", "omega_w@0.05"]
+# (No critical_q, critical_e: these tests stop short of the 30 % a critical state needs,
+# and the table would leave them blank with that reason.)

@@ -455,6 +455,38 @@ TEST(RunFolder, AConsolidationWithoutEquilibriumSaysSoInTheSummary) {
   EXPECT_EQ(summary["critical_state_reached"], false);
 }
 
+// A scene that shears twice: each test counts its axial strain from its own start, and
+// summary.json's peak and critical state are the last test's alone (the session-28
+// audit: both tests' rows in one curve gave a critical mean over both and a peak outside
+// the window the summary named), said in the log and by shearing_stage.
+TEST(RunFolder, ASecondShearingStageHasTheSummaryToItself) {
+  std::string text = tiny();
+  text.replace(text.find("output:"), 0,
+               "  - {type: isotropic-compression, max_steps: 100}\n"
+               "  - {type: triaxial-compression, max_axial_strain: 0.002}\n"
+               "  - {type: triaxial-compression, max_axial_strain: 0.001}\n");
+  text.replace(text.find("sample_interval: 250"), 20, "sample_interval: 50 ");
+  const fs::path out = dir / "shears_twice";
+  const auto r = run_pendular("run " + q(config("shears_twice.yaml", text)) + " --out " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("stage triaxial-compression (4 of 4) shears again: summary.json's peak and critical state "
+                       "describe this last shearing stage only"),
+            std::string::npos)
+      << r.err;
+  const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary["shearing_stage"], 3);
+  // The last test's rows: from its start (strain 0) to its 0.001, never the first's 0.002.
+  const auto& window = summary["critical_window"];
+  EXPECT_NEAR(window["axial_strain_to"].get<double>(), 0.001, 1e-4) << window;
+  EXPECT_GE(window["axial_strain_from"].get<double>(), 0.0) << window;
+  const std::string ts = slurp(out / "timeseries.csv");
+  size_t last_stage_rows = 0, from = ts.find(",triaxial-compression,", ts.rfind("isotropic-compression"));
+  for (size_t at = from; at != std::string::npos; at = ts.find(",triaxial-compression,", at + 1)) ++last_stage_rows;
+  EXPECT_LT(window["samples"].get<int>(), static_cast<int>(last_stage_rows)) << "critical samples from both tests";
+  EXPECT_LE(summary["axial_strain_at_peak"].get<double>(), window["axial_strain_to"].get<double>() + 1e-12);
+  EXPECT_EQ(summary["critical_state_reached"], false);
+}
+
 // A run refused for its input leaves no folder of its own making (it held only the
 // lock); a folder that was there stays.
 TEST(RunFolder, ARefusedRunLeavesNoFolderItMade) {

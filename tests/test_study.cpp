@@ -144,6 +144,45 @@ TEST(StudyMetrics, InterpolatedAtAStrainAtThePeakAndOverTheCriticalWindow) {
   EXPECT_FALSE(value("sff_p_error@peak").value);  // an empty cell at the peak row
 }
 
+// A scene that shears twice (a second triaxial-compression stage, strain counted from
+// its own start): the metrics are the last test's rows only, and a test that stopped
+// short of 30 % has no critical state in the table (summary.json keeps its means, with
+// critical_state_reached false).
+TEST(StudyMetrics, TheLastTestsRowsOnlyAndNoCriticalStateBelowThirtyPercent) {
+  const std::string csv = write("ts2.csv",
+                                "time [s],step,stage,axial_strain,q [Pa],omega_s\n"
+                                "0,10,isotropic-compression,0,1,9\n"
+                                "1,10,triaxial-compression,0.000,2,4.0\n"
+                                "2,20,triaxial-compression,0.005,50,4.2\n"
+                                "3,30,triaxial-compression,0.010,40,4.4\n"
+                                "4,30,triaxial-compression,0.000,30,5.0\n"
+                                "5,40,triaxial-compression,0.002,20,5.2\n"
+                                "6,50,triaxial-compression,0.004,25,5.4\n");
+  const Timeseries ts = read_timeseries(csv);
+  nlohmann::json summary = {
+      {"stages",
+       {{{"stage", "isotropic-compression"}, {"end_step", 10}},
+        {{"stage", "triaxial-compression"}, {"end_step", 30}},
+        {{"stage", "triaxial-compression"}, {"end_step", 50}}}},
+      {"critical_q", 22.5},
+      {"critical_state_reached", false},
+      {"critical_window", {{"axial_strain_from", 0.001}, {"axial_strain_to", 0.004}}}};
+  auto value = [&](const std::string& text) { return case_metric(parse_metric(text, "t"), summary, ts); };
+  EXPECT_NEAR(*value("omega_s@peak").value, 5.0, 1e-12);   // the second test's peak (30), not the first's (50)
+  EXPECT_NEAR(*value("q@0.003").value, 22.5, 1e-12);        // between its rows at 0.002 and 0.004
+  EXPECT_FALSE(value("q@0.008").value);                     // the first test's strains are not the last's
+  for (const char* m : {"critical_q", "omega_s@critical"}) {
+    const MetricValue v = value(m);
+    EXPECT_FALSE(v.value) << m;
+    EXPECT_NE(v.reason.find("no critical state (the test ended at axial strain 0.004, below the 0.30"),
+              std::string::npos)
+        << v.reason;
+  }
+  summary["critical_state_reached"] = true;
+  EXPECT_DOUBLE_EQ(*value("critical_q").value, 22.5);
+  EXPECT_NEAR(*value("omega_s@critical").value, 5.3, 1e-12);  // its rows at 0.002 and 0.004 only
+}
+
 // Case names over a file name's 255 bytes (the session-21 audit's s7.yaml: a zip of 13
 // paths, names of 274 and 284 bytes): shortened, readable, stable, distinct.
 TEST(StudyFile, LongCaseNamesAreShortenedStablyAndKeepTheirFullName) {

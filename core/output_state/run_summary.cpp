@@ -33,6 +33,8 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
   summary["cpu_time_s"] = in.cpu_time_s;
   if (!in.times_cover_whole_run) summary["times_cover"] = "the last invocation only";
   const auto& curve = in.curve;
+  // Which stage the peak and the critical state are of (null: none sheared).
+  summary["shearing_stage"] = in.shearing_stage >= 0 ? nlohmann::json(in.shearing_stage) : nlohmann::json(nullptr);
   if (curve.empty()) {
     // No shearing stage: the contract's keys stay, with nothing computed in them (a
     // tool reads null, not a missing key or a 0).
@@ -96,7 +98,8 @@ namespace {
 
 // The keys above that hold numbers (kept beside the code that writes them).
 const std::vector<std::string> kTopNumbers = {"particles",  "steps",      "time_s", "wall_time_s", "cpu_time_s",
-                                              "peak_q",     "axial_strain_at_peak", "critical_q",  "critical_e"};
+                                              "peak_q",     "axial_strain_at_peak", "critical_q",  "critical_e",
+                                              "shearing_stage"};
 const std::vector<std::string> kWindowNumbers = {"axial_strain_from", "axial_strain_to", "samples"};
 const std::vector<std::string> kStageNumbers = {"end_step", "end_time", "void_ratio", "p", "q", "omega_s", "omega_w",
                                                 "unbalanced_force_ratio", "friction", "axial_strain", "steps",

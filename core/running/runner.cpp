@@ -521,6 +521,18 @@ RunResult run_scene(const RunOptions& opt) {
     // sets controls (walls' speeds, friction), not the state measured.
     stage.begin(ctx);
     stage_start_step = sim.step_count();
+    // summary.json's peak and critical state are one test's (DESIGN.md: a test that
+    // reaches 30 %): a later shearing stage counts its axial strain from its own start,
+    // and its rows mixed with an earlier one's gave a critical mean over both tests and
+    // a peak outside the window the summary named. The last shearing stage's rows are
+    // the curve; the earlier ones' stay in timeseries.csv.
+    if (stage.is_shearing() && !curve.empty()) {
+      spdlog::warn("stage {} ({} of {}) shears again: summary.json's peak and critical state describe this last "
+                   "shearing stage only (its axial strain counted from its own start); the earlier shearing "
+                   "stage's rows stay in timeseries.csv",
+                   stage_names[static_cast<size_t>(k)], k + 1, stages.size());
+      curve.clear();
+    }
     spdlog::info("stage {} ({} of {}) begins at step {}", stage_names[static_cast<size_t>(k)], k + 1, stages.size(),
                  sim.step_count());
     // The state the stage starts from as its first row (for shearing: the consolidated
@@ -713,9 +725,11 @@ RunResult run_scene(const RunOptions& opt) {
   si.stage_ends = stage_ends;
   si.curve = curve;
   si.critical_window = out_p.real("critical_window");
-  for (const auto& st : stages)
-    if (st->is_shearing()) {
-      si.shear_ramp_strain = st->ramp_strain();  // the first shearing stage's: where the curve starts
+  for (size_t k = stages.size(); k-- > 0;)
+    if (stages[k]->is_shearing()) {
+      // The last shearing stage's: its rows are the curve (begin_stage).
+      si.shear_ramp_strain = stages[k]->ramp_strain();
+      si.shearing_stage = static_cast<int>(k);
       break;
     }
   si.wall_time_s = wall_s;

@@ -139,8 +139,31 @@ Timeseries read_timeseries(const std::string& path) {
   return ts;
 }
 
+namespace {
+
+// DESIGN.md: the critical state is the mean over the last window of a test that reaches
+// 30 % of axial strain. summary.json keeps its means of a shorter test beside
+// critical_state_reached: false; a study's table, which has no such column, leaves them
+// out with the reason (a number there read as the critical state).
+std::optional<std::string> critical_state_missing(const StudyMetric& m, const nlohmann::json& summary) {
+  const bool critical = m.at == StudyMetric::At::Critical ||
+                        (m.at == StudyMetric::At::Summary && (m.column == "critical_q" || m.column == "critical_e"));
+  if (!critical || !summary.contains("critical_state_reached") || !summary["critical_state_reached"].is_boolean() ||
+      summary["critical_state_reached"].get<bool>())
+    return std::nullopt;
+  std::string to = "?";
+  if (summary.contains("critical_window") && summary["critical_window"].is_object() &&
+      summary["critical_window"].contains("axial_strain_to") && summary["critical_window"]["axial_strain_to"].is_number())
+    to = fixed(summary["critical_window"]["axial_strain_to"].get<double>(), 4);
+  return m.text + ": no critical state (the test ended at axial strain " + to +
+         ", below the 0.30 a critical state needs; summary.json's critical_state_reached is false)";
+}
+
+}  // namespace
+
 MetricValue case_metric(const StudyMetric& m, const nlohmann::json& summary, const Timeseries& ts) {
   MetricValue r;
+  if (auto missing = critical_state_missing(m, summary)) return {std::nullopt, *missing};
   if (m.at == StudyMetric::At::Summary) {
     // A key, or a dotted path into summary.json (stages.1.void_ratio: e after consolidation).
     const nlohmann::json* node = &summary;
@@ -175,9 +198,23 @@ MetricValue case_metric(const StudyMetric& m, const nlohmann::json& summary, con
   if (!summary.contains("stages") || !summary["stages"].is_array() || summary["stages"].empty())
     return {std::nullopt, m.text + ": summary.json names no stages"};
   const std::string shearing = summary["stages"].back().value("stage", "");
+  // The last stage's rows: the trailing rows of its name from its start row on (the
+  // first row at the step where the stage before it ended). A stage's name is its type,
+  // so an earlier stage of the same type (a second test) is not among them.
+  const auto& stage_list = summary["stages"];
+  const nlohmann::json* before = stage_list.size() >= 2 ? &stage_list[stage_list.size() - 2] : nullptr;
+  const double start_step = before && before->contains("end_step") && (*before)["end_step"].is_number()
+                                ? (*before)["end_step"].get<double>()
+                                : -1.0;
+  const std::vector<double>* step = ts.column("step");
   std::vector<size_t> rows;
-  for (size_t k = 0; k < ts.stage.size(); ++k)
-    if (ts.stage[k] == shearing) rows.push_back(k);
+  for (size_t k = ts.stage.size(); k-- > 0;) {
+    if (ts.stage[k] != shearing) break;
+    if (step && start_step >= 0.0 && !((*step)[k] >= start_step)) break;
+    rows.push_back(k);
+    if (step && (*step)[k] == start_step) break;  // the stage's start row
+  }
+  std::reverse(rows.begin(), rows.end());
   if (rows.empty()) return {std::nullopt, m.text + ": timeseries.csv has no rows of the last stage " + shearing};
   switch (m.at) {
     case StudyMetric::At::Strain: {

@@ -21,7 +21,9 @@ nlohmann::json stage_end_record(const std::string& stage, const Simulation& sim,
 struct RunSummaryInputs {
   std::string config;
   nlohmann::json stage_ends = nlohmann::json::array();
-  std::vector<CurvePoint> curve;  // the shearing stages' rows
+  std::vector<CurvePoint> curve;  // the last shearing stage's rows
+  // That stage's index in the scene's stages (-1: no shearing stage).
+  int shearing_stage = -1;
   double critical_window = 0.05;  // of axial strain
   // The shearing stage's ramp (Stage::ramp_strain): 0 where it started at the full rate.
   double shear_ramp_strain = 0.0;
