@@ -37,7 +37,7 @@ std::vector<ParameterSpec> IsotropicCompression::parameters() {
           "equilibrium before max_steps sets it at its last step, warned, so that the stages after it run at it; "
           "left out: no change"),
       ParameterSpec::choice("friction_change_at", {"equilibrium", "stress"}).defaults_to("equilibrium").described(
-          "when friction_after is applied: at the first full equilibrium, or as soon as the stress is within "
+          "when friction_after is applied (refused without it): at the first full equilibrium, or as soon as the stress is within "
           "tolerance on every axis (a frictionless packing creeps until it jams near solid fraction 0.64, so its "
           "full equilibrium lies far denser than a sample at the target stress)"),
       ParameterSpec::real("friction_change_tolerance", "1").optional_key().above(0).at_most(1).described(
@@ -77,7 +77,19 @@ IsotropicCompression::IsotropicCompression(const ParameterSet& p)
       smoothing_(p.real("servo_smoothing")),
       integral_steps_(static_cast<double>(p.integer("servo_integral_steps"))),
       gain_(p.real("servo_gain")),
-      bridges_(p.boolean("bridges")) {}
+      bridges_(p.boolean("bridges")) {
+  // Keys that only say when friction_after is applied do nothing without it (a stage
+  // copied from the consolidation without its friction_after kept them, silently).
+  if (change_at_stress_ && !friction_after_)
+    throw InputError("friction_change_at = stress is refused without friction_after: it says when friction_after is "
+                     "applied, and this stage sets no friction; allowed: friction_after given, or friction_change_at "
+                     "left out (or equilibrium)");
+  if (p.has("friction_change_tolerance") && !(change_at_stress_ && friction_after_))
+    throw InputError("friction_change_tolerance = " + p.to_text("friction_change_tolerance") +
+                     " is refused: it is the tolerance of friction_change_at = stress, and this stage has " +
+                     (friction_after_ ? "friction_change_at = equilibrium" : "no friction_after") +
+                     "; allowed: friction_after with friction_change_at: stress, or friction_change_tolerance left out");
+}
 
 void IsotropicCompression::begin(StageContext& ctx) {
   if (friction_) {

@@ -25,7 +25,7 @@ std::vector<ParameterSpec> RadiusExpansion::parameters() {
       ParameterSpec::integer("growth_steps").defaults_to(20000.0).at_least(1).described(
           "steps over which the radii grow linearly to full size"),
       ParameterSpec::integer("update_interval").defaults_to(50.0).at_least(1).described(
-          "steps between radius updates (each rebuilds the pair constants)"),
+          "steps between radius updates (each rebuilds the pair constants); at most growth_steps"),
       ParameterSpec::integer("relax_steps").defaults_to(5000.0).at_least(0).described(
           "steps at full size before the stage ends"),
       ParameterSpec::boolean("bridges").defaults_to(false).described("capillary bridges act during this stage"),
@@ -37,7 +37,16 @@ RadiusExpansion::RadiusExpansion(const ParameterSet& p)
       growth_steps_(p.integer("growth_steps")),
       update_interval_(p.integer("update_interval")),
       relax_steps_(p.integer("relax_steps")),
-      bridges_(p.boolean("bridges")) {}
+      bridges_(p.boolean("bridges")) {
+  // Each update grows the radii to where they stand one interval later (control): an
+  // interval longer than the growth put them at full size on the stage's first step,
+  // and the overlap that followed was blamed on growth_steps.
+  if (update_interval_ > growth_steps_)
+    throw InputError("update_interval = " + std::to_string(update_interval_) + " is refused: it exceeds growth_steps = " +
+                     std::to_string(growth_steps_) +
+                     ", so the radii would reach full size at the stage's first step; allowed: update_interval at most "
+                     "growth_steps");
+}
 
 void RadiusExpansion::begin(StageContext& ctx) {
   if (ctx.sim.particles().full_radius.size() != ctx.sim.particles().size())

@@ -4,4 +4,4 @@ particles:
   generate:
     count: 20
     diameter_max: 0.01 mm
-stages: [{type: radius-expansion, growth_steps: 10, relax_steps: 10}]
+stages: [{type: radius-expansion, growth_steps: 10, update_interval: 5, relax_steps: 10}]

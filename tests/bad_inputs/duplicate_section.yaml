@@ -3,4 +3,4 @@
 particles: {generate: {count: 20}}
 material: {density: 2500}
 material: {density: 2600}
-stages: [{type: radius-expansion, growth_steps: 10, relax_steps: 10}]
+stages: [{type: radius-expansion, growth_steps: 10, update_interval: 5, relax_steps: 10}]
