@@ -487,6 +487,40 @@ TEST(RunFolder, ASecondShearingStageHasTheSummaryToItself) {
   EXPECT_EQ(summary["critical_state_reached"], false);
 }
 
+// A servo consolidation prescribes no strain rate: its rows' inertial number is the
+// walls' own rate's (it read 0 in every consolidation row, the session-28 audit).
+TEST(RunFolder, AConsolidationsInertialNumberIsItsWallsRate) {
+  std::string text = tiny();
+  text.replace(text.find("output:"), 0, "  - {type: isotropic-compression, max_steps: 400}\n");
+  text.replace(text.find("sample_interval: 250"), 20, "sample_interval: 100");
+  const fs::path out = dir / "consolidation_inertial";
+  const auto r = run_pendular("run " + q(config("consolidation_inertial.yaml", text)) + " --out " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream ts(slurp(out / "timeseries.csv"));
+  std::string header, line;
+  std::getline(ts, header);
+  auto cells = [](const std::string& l) {
+    std::vector<std::string> c;
+    std::stringstream ss(l);
+    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+    if (!l.empty() && l.back() == ',') c.emplace_back();
+    return c;
+  };
+  const auto names = cells(header);
+  const size_t col = std::find(names.begin(), names.end(), "inertial_number") - names.begin();
+  const size_t stage_col = std::find(names.begin(), names.end(), "stage") - names.begin();
+  ASSERT_LT(col, names.size());
+  int moving = 0, rows = 0;
+  while (std::getline(ts, line)) {
+    const auto c = cells(line);
+    if (c.size() <= col || c[stage_col] != "isotropic-compression") continue;
+    ++rows;
+    if (!c[col].empty() && std::stod(c[col]) > 0.0) ++moving;
+  }
+  EXPECT_GT(rows, 0);
+  EXPECT_GT(moving, 0) << "every consolidation row had inertial number 0";
+}
+
 // A run refused for its input leaves no folder of its own making (it held only the
 // lock); a folder that was there stays.
 TEST(RunFolder, ARefusedRunLeavesNoFolderItMade) {

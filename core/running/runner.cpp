@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -504,8 +505,18 @@ RunResult run_scene(const RunOptions& opt) {
     const StateMeasures& m = ctx.now;
     // One copy of the interactions serves Eq. (4) and the statistics modules.
     const InteractionState state = interaction_state(sim);
-    const double rate = stage.strain_rate();
-    const double inertial = rate > 0 && m.p > 0 ? rate * d_mean * std::sqrt(density / m.p) : 0.0;
+    // The stage's prescribed strain rate, or, for a stage that prescribes none (a servo
+    // consolidation, a wetting), the walls' own: the largest |dL/dt| / L over the axes
+    // (that column read 0 in every consolidation row, and its quasi-static check never
+    // looked there). p <= 0 has no inertial number: an empty cell, not 0.
+    double rate = stage.strain_rate();
+    if (!(rate > 0.0) && sim.walls().enabled)
+      for (int a = 0; a < 3; ++a) {
+        const WallBox& w = sim.walls();
+        const double l = w.length(a);
+        if (l > 0.0) rate = std::max(rate, std::fabs(w.upper(a).velocity - w.lower(a).velocity) / l);
+      }
+    const double inertial = m.p > 0 ? rate * d_mean * std::sqrt(density / m.p) : std::numeric_limits<double>::quiet_NaN();
     if (inertial > 1e-3 && inertial > 2 * inertial_warned) {
       spdlog::warn("inertial number {:.3g} exceeds 1e-3 in {} (not quasi-static): lower the strain rate", inertial, sname);
       inertial_warned = inertial;
