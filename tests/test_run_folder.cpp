@@ -521,6 +521,22 @@ TEST(RunFolder, AConsolidationsInertialNumberIsItsWallsRate) {
   EXPECT_GT(moving, 0) << "every consolidation row had inertial number 0";
 }
 
+// time_step.value sets the step; a rayleigh_fraction given beside it is not used, and
+// says so (it was dropped in silence: the session-28 audit). The default fraction, which
+// config.resolved.yaml writes beside every value, says nothing.
+TEST(RunFolder, ARayleighFractionBesideATimeStepValueIsSaidToBeUnused) {
+  const std::string cfg = config("tiny.yaml", tiny());
+  const auto both = run_pendular("run " + q(cfg) + " --check --out " + q(dir / "dt_both") +
+                                 " --set time_step.value=1e-10 --set time_step.rayleigh_fraction=0.05");
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  EXPECT_NE(both.err.find("time_step.value = 1e-10 s sets the time step"), std::string::npos) << both.err;
+  EXPECT_NE(both.err.find("time_step.rayleigh_fraction = 0.05 is not used"), std::string::npos) << both.err;
+  const auto resolved_like = run_pendular("run " + q(cfg) + " --check --out " + q(dir / "dt_default") +
+                                          " --set time_step.value=1e-10 --set time_step.rayleigh_fraction=0.2");
+  ASSERT_EQ(resolved_like.exit_code, 0) << resolved_like.err;
+  EXPECT_EQ(resolved_like.err.find("is not used"), std::string::npos) << resolved_like.err;
+}
+
 // A run refused for its input leaves no folder of its own making (it held only the
 // lock); a folder that was there stays.
 TEST(RunFolder, ARefusedRunLeavesNoFolderItMade) {

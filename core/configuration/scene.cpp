@@ -35,6 +35,7 @@ std::vector<ParameterSpec> walls_parameters() {
 // already far below the round-off of the positions. A value like 1e-300 s would never
 // end; it is refused with this bound in the sentence.
 constexpr double kMinRayleighFraction = 1e-6;
+constexpr double kDefaultRayleighFraction = 0.2;
 
 std::vector<ParameterSpec> time_step_parameters() {
   return {
@@ -42,7 +43,7 @@ std::vector<ParameterSpec> time_step_parameters() {
           "time step; 0: rayleigh_fraction x the Rayleigh time step of the smallest particle (allowed: 1e-6 to 1 "
           "x that step)"),
       ParameterSpec::real("rayleigh_fraction", "1")
-          .defaults_to(0.2)
+          .defaults_to(kDefaultRayleighFraction)
           .at_least(kMinRayleighFraction)
           .at_most(1)
           .described("time step as a fraction of the Rayleigh time step (stability limit: 1)"),
@@ -332,6 +333,13 @@ BuiltScene build_scene(const SceneFile& f, const std::vector<std::string>& extra
   dt_range += number_text(out.rayleigh_time_step);
   dt_range += "] s (1e-6 to 1 x the Rayleigh time step of the smallest particle), or 0";
   if (dt == 0.0) dt = tp.real("rayleigh_fraction") * out.rayleigh_time_step;
+  else if (tsec["rayleigh_fraction"] && tp.real("rayleigh_fraction") != kDefaultRayleighFraction)
+    // Both given: the value sets the step and the fraction is not used (config.resolved.yaml
+    // writes the fraction beside the value, the default where none was given: no word then).
+    spdlog::warn("{}: time_step.value = {} s sets the time step ({:.3g} x Rayleigh); time_step.rayleigh_fraction = {} "
+                 "is not used (set time_step.value to 0 to step at the fraction)",
+                 locate(f.path(), tsec["rayleigh_fraction"], "time_step.rayleigh_fraction").describe(),
+                 tp.to_text("value"), dt / out.rayleigh_time_step, tp.to_text("rayleigh_fraction"));
   if (dt > out.rayleigh_time_step)
     throw InputError(dt_at.describe() + " = " + tp.to_text("value") + " s exceeds the stability limit " +
                      number_text(out.rayleigh_time_step) + " s; allowed: " + dt_range + ".");
