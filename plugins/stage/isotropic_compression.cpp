@@ -37,9 +37,9 @@ std::vector<ParameterSpec> IsotropicCompression::parameters() {
           "equilibrium before max_steps sets it at its last step, warned, so that the stages after it run at it; "
           "left out: no change"),
       ParameterSpec::choice("friction_change_at", {"equilibrium", "stress"}).defaults_to("equilibrium").described(
-          "when friction_after is applied (refused without it): at the first full equilibrium, or as soon as the stress is within "
-          "tolerance on every axis (a frictionless packing creeps until it jams near solid fraction 0.64, so its "
-          "full equilibrium lies far denser than a sample at the target stress)"),
+          "when friction_after is applied (refused without it): at the first full equilibrium, or as soon as the "
+          "stress is within tolerance on every axis (a frictionless packing creeps until it jams near solid "
+          "fraction 0.64, so its full equilibrium lies far denser than a sample at the target stress)"),
       ParameterSpec::real("friction_change_tolerance", "1").optional_key().above(0).at_most(1).described(
           "with friction_change_at: stress, |sigma - target| / target on every axis that triggers the change; left "
           "out: "
