@@ -518,8 +518,8 @@ RunResult run_scene(const RunOptions& opt) {
       }
     const double inertial = m.p > 0 ? rate * d_mean * std::sqrt(density / m.p) : std::numeric_limits<double>::quiet_NaN();
     // Warned for a test only: a consolidation's servo starts fast on a loose sample at low
-    // p (I ~ 4e-3 on the paper's dense one) and is judged by its equilibrium at the end,
-    // not by its approach.
+    // p (I 3e-3 to 7e-3 on the paper's dense one) and is judged by its equilibrium at the
+    // end, not by its approach.
     if (stage.is_shearing() && inertial > 1e-3 && inertial > 2 * inertial_warned) {
       spdlog::warn("inertial number {:.3g} exceeds 1e-3 in {} (not quasi-static): lower the strain rate", inertial, sname);
       inertial_warned = inertial;
