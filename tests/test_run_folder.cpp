@@ -22,6 +22,7 @@
 #include "file_helpers.hpp"
 #include "pendular/checkpoint.hpp"
 #include "pendular/output_directory.hpp"
+#include "pendular/study_collation.hpp"
 
 using test_support::run_pendular;
 namespace fs = std::filesystem;
@@ -40,6 +41,14 @@ std::string tiny(long relax_steps = 500) {
          std::to_string(relax_steps) +
          "}\n"
          "output: {sample_interval: 250, checkpoint_seconds: 0}\n";
+}
+
+// tiny() with more stages after its radius expansion, sampled every `sample_interval` steps.
+std::string tiny_with(const std::string& stages, long sample_interval = 250) {
+  std::string text = tiny();
+  text.replace(text.find("output:"), 0, stages);
+  text.replace(text.find("sample_interval: 250"), 20, "sample_interval: " + std::to_string(sample_interval));
+  return text;
 }
 
 std::string config(const std::string& name, const std::string& text) {
@@ -412,10 +421,9 @@ TEST(RunFolder, AShearingStageAtAnotherFrictionThanTheMaterialsIsWarnedAbout) {
 // friction_after at its last step, warned, so that shearing runs at it: it sheared at
 // the preparation's 0 in silence while the build said 0.5 (the session-19 audit).
 TEST(RunFolder, FrictionAfterIsSetWhereTheConsolidationFindsNoEquilibrium) {
-  std::string text = tiny();
-  text.replace(text.find("output:"), 0,
-               "  - {type: isotropic-compression, max_steps: 100, friction_after: 0.5}\n"
-               "  - {type: triaxial-compression, max_axial_strain: 0.001}\n");
+  std::string text = tiny_with(
+      "  - {type: isotropic-compression, max_steps: 100, friction_after: 0.5}\n"
+      "  - {type: triaxial-compression, max_axial_strain: 0.001}\n");
   text.replace(text.find("bridge: none"), 0, "material: {friction: 0.5}\n");
   const fs::path out = dir / "friction_without_equilibrium";
   const auto r = run_pendular("run " + q(config("friction_without_equilibrium.yaml", text)) + " --out " + q(out));
@@ -434,9 +442,8 @@ TEST(RunFolder, FrictionAfterIsSetWhereTheConsolidationFindsNoEquilibrium) {
 // A consolidation stopped by its step budget before equilibrium says so in its entry
 // of summary.json (the stage's help promises it); a stage that reached its target too.
 TEST(RunFolder, AConsolidationWithoutEquilibriumSaysSoInTheSummary) {
-  std::string text = tiny();
-  text.replace(text.find("output:"), 0, "  - {type: isotropic-compression, max_steps: 100}\n");
-  const std::string cfg = config("short_consolidation.yaml", text);
+  const std::string cfg =
+      config("short_consolidation.yaml", tiny_with("  - {type: isotropic-compression, max_steps: 100}\n"));
   const fs::path out = dir / "short_consolidation";
   const auto r = run_pendular("run " + q(cfg) + " --out " + q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -460,12 +467,11 @@ TEST(RunFolder, AConsolidationWithoutEquilibriumSaysSoInTheSummary) {
 // audit: both tests' rows in one curve gave a critical mean over both and a peak outside
 // the window the summary named), said in the log and by shearing_stage.
 TEST(RunFolder, ASecondShearingStageHasTheSummaryToItself) {
-  std::string text = tiny();
-  text.replace(text.find("output:"), 0,
-               "  - {type: isotropic-compression, max_steps: 100}\n"
-               "  - {type: triaxial-compression, max_axial_strain: 0.002}\n"
-               "  - {type: triaxial-compression, max_axial_strain: 0.001}\n");
-  text.replace(text.find("sample_interval: 250"), 20, "sample_interval: 50 ");
+  const std::string text = tiny_with(
+      "  - {type: isotropic-compression, max_steps: 100}\n"
+      "  - {type: triaxial-compression, max_axial_strain: 0.002}\n"
+      "  - {type: triaxial-compression, max_axial_strain: 0.001}\n",
+      50);
   const fs::path out = dir / "shears_twice";
   const auto r = run_pendular("run " + q(config("shears_twice.yaml", text)) + " --out " + q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -479,10 +485,9 @@ TEST(RunFolder, ASecondShearingStageHasTheSummaryToItself) {
   const auto& window = summary["critical_window"];
   EXPECT_NEAR(window["axial_strain_to"].get<double>(), 0.001, 1e-4) << window;
   EXPECT_GE(window["axial_strain_from"].get<double>(), 0.0) << window;
-  const std::string ts = slurp(out / "timeseries.csv");
-  size_t last_stage_rows = 0, from = ts.find(",triaxial-compression,", ts.rfind("isotropic-compression"));
-  for (size_t at = from; at != std::string::npos; at = ts.find(",triaxial-compression,", at + 1)) ++last_stage_rows;
-  EXPECT_LT(window["samples"].get<int>(), static_cast<int>(last_stage_rows)) << "critical samples from both tests";
+  const pendular::Timeseries ts = pendular::read_timeseries((out / "timeseries.csv").string());
+  const auto shearing_rows = std::count(ts.stage.begin(), ts.stage.end(), "triaxial-compression");
+  EXPECT_LT(window["samples"].get<int>(), static_cast<int>(shearing_rows)) << "critical samples from both tests";
   EXPECT_LE(summary["axial_strain_at_peak"].get<double>(), window["axial_strain_to"].get<double>() + 1e-12);
   EXPECT_EQ(summary["critical_state_reached"], false);
 }
@@ -490,32 +495,18 @@ TEST(RunFolder, ASecondShearingStageHasTheSummaryToItself) {
 // A servo consolidation prescribes no strain rate: its rows' inertial number is the
 // walls' own rate's (it read 0 in every consolidation row, the session-28 audit).
 TEST(RunFolder, AConsolidationsInertialNumberIsItsWallsRate) {
-  std::string text = tiny();
-  text.replace(text.find("output:"), 0, "  - {type: isotropic-compression, max_steps: 400}\n");
-  text.replace(text.find("sample_interval: 250"), 20, "sample_interval: 100");
+  const std::string text = tiny_with("  - {type: isotropic-compression, max_steps: 400}\n", 100);
   const fs::path out = dir / "consolidation_inertial";
   const auto r = run_pendular("run " + q(config("consolidation_inertial.yaml", text)) + " --out " + q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::istringstream ts(slurp(out / "timeseries.csv"));
-  std::string header, line;
-  std::getline(ts, header);
-  auto cells = [](const std::string& l) {
-    std::vector<std::string> c;
-    std::stringstream ss(l);
-    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
-    if (!l.empty() && l.back() == ',') c.emplace_back();
-    return c;
-  };
-  const auto names = cells(header);
-  const size_t col = std::find(names.begin(), names.end(), "inertial_number") - names.begin();
-  const size_t stage_col = std::find(names.begin(), names.end(), "stage") - names.begin();
-  ASSERT_LT(col, names.size());
+  const pendular::Timeseries ts = pendular::read_timeseries((out / "timeseries.csv").string());
+  const std::vector<double>* inertial = ts.column("inertial_number");
+  ASSERT_TRUE(inertial);
   int moving = 0, rows = 0;
-  while (std::getline(ts, line)) {
-    const auto c = cells(line);
-    if (c.size() <= col || c[stage_col] != "isotropic-compression") continue;
+  for (size_t k = 0; k < ts.stage.size(); ++k) {
+    if (ts.stage[k] != "isotropic-compression") continue;
     ++rows;
-    if (!c[col].empty() && std::stod(c[col]) > 0.0) ++moving;
+    if ((*inertial)[k] > 0.0) ++moving;  // an empty cell reads NaN
   }
   EXPECT_GT(rows, 0);
   EXPECT_GT(moving, 0) << "every consolidation row had inertial number 0";

@@ -510,12 +510,7 @@ RunResult run_scene(const RunOptions& opt) {
     // (that column read 0 in every consolidation row, and its quasi-static check never
     // looked there). p <= 0 has no inertial number: an empty cell, not 0.
     double rate = stage.strain_rate();
-    if (!(rate > 0.0) && sim.walls().enabled)
-      for (int a = 0; a < 3; ++a) {
-        const WallBox& w = sim.walls();
-        const double l = w.length(a);
-        if (l > 0.0) rate = std::max(rate, std::fabs(w.upper(a).velocity - w.lower(a).velocity) / l);
-      }
+    if (!(rate > 0.0) && sim.walls().enabled) rate = sim.walls().strain_rate();
     const double inertial = m.p > 0 ? rate * d_mean * std::sqrt(density / m.p) : std::numeric_limits<double>::quiet_NaN();
     // Warned for a test only: a consolidation's servo starts fast on a loose sample at low
     // p (I 3e-3 to 7e-3 on the paper's dense one) and is judged by its equilibrium at the

@@ -66,7 +66,8 @@ class Stage : public Plugin {
   // Strains relative to the stage's start (0 where a stage does not load axially).
   virtual double axial_strain(const StageContext&) const { return 0.0; }
   virtual double volumetric_strain(const StageContext&) const { return 0.0; }
-  // The axial strain rate the stage imposes, for the inertial number [1/s].
+  // The axial strain rate the stage imposes, for the inertial number [1/s]; 0: none
+  // (the run then takes the walls' own, WallBox::strain_rate).
   virtual double strain_rate() const { return 0.0; }
   // The axial strain over which a shearing stage brings its rate in from rest (0: the
   // full rate from its first step, which sends a stress wave through the sample): what

@@ -29,6 +29,9 @@ struct WallBox {
   const Wall& upper(int axis) const { return walls[2 * axis + 1]; }
   double length(int axis) const { return upper(axis).position - lower(axis).position; }
   double volume() const { return length(0) * length(1) * length(2); }
+  // The box's own strain rate: the largest |dL/dt| / L over the axes [1/s] (the
+  // inertial number of a stage that prescribes no rate, a servo consolidation).
+  double strain_rate() const;
   // Moves every wall by velocity * dt.
   void advance(double dt);
   // Boundary stress on each axis: mean of the two walls' normal forces over the face
