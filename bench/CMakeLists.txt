@@ -15,6 +15,9 @@ add_executable(bench_core_to_core core_to_core.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(bench_core_to_core PRIVATE Threads::Threads)
 set_target_properties(bench_core_to_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_executable(bench_host_stalls host_stalls.cpp)
+target_link_libraries(bench_host_stalls PRIVATE Threads::Threads)
+set_target_properties(bench_host_stalls PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_executable(bench_team_meetings team_meetings.cpp)
 target_link_libraries(bench_team_meetings PRIVATE pendular)
 set_target_properties(bench_team_meetings PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -28,6 +31,15 @@ if(PENDULAR_BUILD_TESTS)
   set_tests_properties(bench.core_to_core_lines PROPERTIES PASS_REGULAR_EXPRESSION
                        "lines=480 ns_per_line: remote_read=[0-9]+[.][0-9]+ .* owner_reread_alone=[0-9]+[.][0-9]+"
                        SKIP_RETURN_CODE 77)
+  # The stall probe runs both ways and prints its figures (skipped on a one-CPU
+  # machine), and refuses a duration that is not one.
+  add_test(NAME bench.host_stalls COMMAND bench_host_stalls 0.05)
+  set_tests_properties(bench.host_stalls PROPERTIES PASS_REGULAR_EXPRESSION
+                       "together either_stalled_percent=[0-9.]+ both_stalled_percent=[0-9.]+\nhost_stalled_percent_alone=[0-9]+[.][0-9]+ host_stalled_percent_either=[0-9]+[.][0-9]+"
+                       SKIP_RETURN_CODE 77)
+  add_test(NAME bench.host_stalls_bad_seconds COMMAND bench_host_stalls 2s)
+  set_tests_properties(bench.host_stalls_bad_seconds PROPERTIES PASS_REGULAR_EXPRESSION
+                       "SECONDS = '2s' is not allowed; allowed: a number from 0.01 to 600")
   add_test(NAME bench.team_meetings COMMAND bench_team_meetings 2000 1)
   set_tests_properties(bench.team_meetings PROPERTIES PASS_REGULAR_EXPRESSION "team_step_meetings_ns=[0-9]+"
                        SKIP_RETURN_CODE 77)

@@ -31,10 +31,7 @@
 #include <thread>
 #include <vector>
 
-#if defined(__linux__)
-#include <pthread.h>
-#include <sched.h>
-#endif
+#include "cpu_pinning.hpp"
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -43,30 +40,8 @@ namespace {
 
 constexpr size_t kExchangeBytes = 64 * 1024;
 
-bool pin_to(int cpu) {
-#if defined(__linux__)
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
-#else
-  (void)cpu;
-  return false;
-#endif
-}
-
-// The CPUs this process may run on.
-std::vector<int> allowed_cpus() {
-  std::vector<int> cpus;
-#if defined(__linux__)
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
-  for (int c = 0; c < CPU_SETSIZE; ++c)
-    if (CPU_ISSET(c, &set)) cpus.push_back(c);
-#endif
-  return cpus;
-}
+using bench_support::allowed_cpus;
+using bench_support::pin_to;
 
 int parse_count(const char* text, const char* what, int least) {
   char* end = nullptr;

@@ -15,8 +15,13 @@
 // timed steps that ran the fused pass: not the re-sort steps nor the ones a rebuild
 // interrupted); prologue_us is the body's set-up before its first phase (its reads of
 // the caller's locals and the simulation's members), start_lag_us how long after the
-// first thread's body this thread's began (the team's start).
+// first thread's body this thread's began (the team's start). Then one line
+// `phase_imbalance first_half_us=.. pairs_us=.. sums_kick_us=.. pairs_p50_us=A,B
+// pairs_p95_us=A,B steps=..`: per phase, the mean over steps of the slowest thread's time
+// less the threads' mean (what the meetings wait for), and each thread's median and 95th
+// percentile pairs phase.
 //   [BENCH_TARGET=AVX2] bench_dem_throughput SCENE.yaml [--steps N] [--warmup N] [--phases] [--set path.key=value ...]
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -50,6 +55,43 @@ std::uint64_t state_fnv1a(const pendular::Particles& p) {
   }
   return h;
 }
+// What the threads' unequal phases cost a step: per phase, the mean over the timed
+// steps of the slowest thread's time less the threads' mean (each phase ends at a
+// meeting, so the step waits for the slowest); and each thread's median and 95th
+// percentile pairs phase (its spread from step to step: the host's stalls, the lines
+// that come from the other core).
+void print_phase_imbalance(const std::vector<pendular::Simulation::ThreadPhaseTimes>& times) {
+  if (times.empty()) return;
+  size_t steps = times.front().per_step.size() / 3;
+  for (const auto& pt : times) steps = std::min(steps, pt.per_step.size() / 3);
+  if (steps == 0) return;
+  double cost[3] = {0, 0, 0};
+  for (size_t s = 0; s < steps; ++s)
+    for (int ph = 0; ph < 3; ++ph) {
+      double most = 0.0, sum = 0.0;
+      for (const auto& pt : times) {
+        const double v = pt.per_step[3 * s + ph];
+        most = std::max(most, v);
+        sum += v;
+      }
+      cost[ph] += most - sum / static_cast<double>(times.size());
+    }
+  std::string p50, p95;
+  for (const auto& pt : times) {
+    std::vector<float> pairs(steps);
+    for (size_t s = 0; s < steps; ++s) pairs[s] = pt.per_step[3 * s + 1];
+    std::sort(pairs.begin(), pairs.end());
+    char b[64];
+    std::snprintf(b, sizeof b, "%s%.1f", p50.empty() ? "" : ",", pairs[steps / 2]);
+    p50 += b;
+    std::snprintf(b, sizeof b, "%s%.1f", p95.empty() ? "" : ",", pairs[std::min(steps - 1, steps * 95 / 100)]);
+    p95 += b;
+  }
+  const double k = 1.0 / static_cast<double>(steps);
+  std::printf("phase_imbalance first_half_us=%.2f pairs_us=%.2f sums_kick_us=%.2f pairs_p50_us=%s pairs_p95_us=%s "
+              "steps=%zu\n",
+              cost[0] * k, cost[1] * k, cost[2] * k, p50.c_str(), p95.c_str(), steps);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,7 +122,7 @@ int main(int argc, char** argv) {
     auto scene = pendular::build_scene(file);
     auto& sim = *scene.simulation;
     sim.run(warmup);
-    if (phases) sim.time_phases(true);
+    if (phases) sim.time_phases(true, static_cast<size_t>(steps));
     const long builds0 = sim.neighbor_list().builds(), sleeps0 = sim.idle_sleeps();
     const std::clock_t c0 = std::clock();
     const auto t0 = std::chrono::steady_clock::now();
@@ -106,6 +148,7 @@ int main(int argc, char** argv) {
                     t, pt.first_half * k, pt.wait_first * k, pt.pairs * k, pt.wait_pairs * k, pt.sums * k,
                     pt.prologue * k, pt.start_lag * k, pt.steps);
       }
+      print_phase_imbalance(times);
     }
     std::printf("particle_steps_per_s=%.6g\n", n * static_cast<double>(steps) / secs);
   } catch (const pendular::InputError& e) {

@@ -28,7 +28,8 @@ ratio_median() {
 
 # The dense10k benchmarks' set-up (needs $root): sets bin, bench_dem_throughput of
 # $BUILD (default build/release, built if missing), probe, bench_core_to_core of the same
-# build (the round trip of a cache line between two cores, bench/core_to_core.cpp), and data, bench/data/dense10k.data
+# build (the round trip of a cache line between two cores, bench/core_to_core.cpp),
+# stall_probe, its bench_host_stalls (bench/host_stalls.cpp), and data, bench/data/dense10k.data
 # (made by bench/make-dense-packing.sh if missing).
 dense10k_setup() {
   bin=${BUILD:-$root/build/release}/bin/bench_dem_throughput
@@ -39,6 +40,10 @@ dense10k_setup() {
   if [ ! -x "$probe" ]; then
     (cd "$root" && cmake --preset release -G Ninja > /dev/null && cmake --build --preset release --target bench_core_to_core > /dev/null)
   fi
+  stall_probe=${BUILD:-$root/build/release}/bin/bench_host_stalls
+  if [ ! -x "$stall_probe" ]; then
+    (cd "$root" && cmake --preset release -G Ninja > /dev/null && cmake --build --preset release --target bench_host_stalls > /dev/null)
+  fi
   data=$root/bench/data/dense10k.data
   [ -f "$data" ] || bash "$root/bench/make-dense-packing.sh" "$data" >&2
 }
@@ -46,6 +51,16 @@ dense10k_setup() {
 # The round trip in ns of a cache line between the first two CPUs now (needs probe;
 # "n/a" on a machine with one).
 core_round_trip() { "$probe" 20000 3 2> /dev/null | sed -n 's/^core_to_core_round_trip_ns=//p' | grep . || echo n/a; }
+
+# What the host takes from the cores now (needs stall_probe, bench/host_stalls.cpp): "A B",
+# the percent of a spinning core's time stalled alone on the first CPU and the percent
+# during which either of the first two was stalled while both spun ("n/a n/a" on a
+# machine with one CPU). 0.5 s each way.
+host_stalls() {
+  "$stall_probe" 0.5 2> /dev/null |
+    sed -n 's/^host_stalled_percent_alone=\([0-9.]*\) host_stalled_percent_either=\([0-9.]*\)$/\1 \2/p' | grep . ||
+    echo "n/a n/a"
+}
 
 # shearing_steps_and_seconds LOG: "STEPS SECONDS" of the run's one triaxial-compression
 # stage, from the log's "stage ... (1 of 1) begins" and "... ends" lines (so the scene's

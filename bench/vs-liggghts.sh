@@ -14,7 +14,10 @@
 # Each repeat also reports the round trip of a cache line between the two cores just
 # before its two-thread run (bench/core_to_core.cpp): the host of this project's virtual
 # machines places the two virtual cores now close together, now far apart, and the
-# two-thread speed-up follows (README, issue 11, session 16). A line before the last
+# two-thread speed-up follows (README, issue 11, session 16). And what the host takes
+# from the cores just before it (bench/host_stalls.cpp): the percent of a spinning core's
+# time stalled alone, and the percent during which either core was stalled while both
+# spun, the most a team that meets at barriers loses to them (session 29). A line before the last
 # gives the speed-up's median over the repeats on close cores (round trip below
 # NEAR_NS, default 150 ns) and over the others.
 #   bench/vs-liggghts.sh [REPEATS] [STEPS]        (defaults 3, 2000)
@@ -37,10 +40,12 @@ for r in $(seq "$repeats"); do
   dry+=("$(OMP_NUM_THREADS=1 pend "$root/bench/configs/dense10k_dry.yaml" --set threads=1)")
   wet+=("$(OMP_NUM_THREADS=1 pend "$root/bench/configs/dense10k_wet.yaml" --set threads=1)")
   trip+=("$(core_round_trip)")
+  read -r stall_alone stall_either <<< "$(host_stalls)"
   two+=("$(pend "$root/bench/configs/dense10k_dry.yaml" --set threads=2)")
   speedup+=("$(ratio "${two[-1]}" "${dry[-1]}")")
   echo "repeat $r: liggghts ${lig[-1]} pendular dry ${dry[-1]} wet ${wet[-1]} dry-2-threads ${two[-1]} particle-steps/s;" \
-    "core-to-core round trip ${trip[-1]} ns, speed-up ${speedup[-1]}" >&2
+    "core-to-core round trip ${trip[-1]} ns, host stalls ${stall_alone} % alone, ${stall_either} % either core," \
+    "speed-up ${speedup[-1]}" >&2
 done
 L=$(printf '%s\n' "${lig[@]}" | median); D=$(printf '%s\n' "${dry[@]}" | median)
 W=$(printf '%s\n' "${wet[@]}" | median); T=$(printf '%s\n' "${two[@]}" | median)

@@ -213,9 +213,40 @@ TEST(Simulation, PhaseTimesCountTheFusedStepsOfEachThread) {
     EXPECT_GE(pt.wait_pairs, 0.0);
     EXPECT_GT(pt.sums, 0.0);
   }
+  for (const auto& pt : sim->phase_times()) EXPECT_TRUE(pt.per_step.empty());  // not asked for
   sim->time_phases(false);
   sim->run(5);
   EXPECT_EQ(sim->phase_times()[0].steps, 0);  // cleared, and no longer counted
+}
+
+TEST(Simulation, PhaseTimesPerStepAddUpToTheSumsWithinWhatWasReserved) {
+  SceneSpec s;
+  s.options.time_step = dt_for(s.material, 0.2);
+  s.options.threads = 2;
+  s.options.resort_interval = 0;
+  auto sim = make_simulation(cloud(125, 2.02 * R, 7, 0.3), s);
+  sim->run(5);
+  sim->time_phases(true, 25);  // room for 25 steps, then no more records
+  sim->run(40);
+  for (const auto& pt : sim->phase_times()) {
+    ASSERT_GT(pt.steps, 25);
+    ASSERT_EQ(pt.per_step.size(), 3u * 25u);
+    // The first 25 steps' records: each phase's time of that step, so their sums stay
+    // within each phase's total over all the steps.
+    double first = 0, pairs = 0, sums = 0;
+    for (size_t k = 0; k < 25; ++k) {
+      EXPECT_GE(pt.per_step[3 * k], 0.0f);
+      EXPECT_GT(pt.per_step[3 * k + 1], 0.0f);
+      EXPECT_GT(pt.per_step[3 * k + 2], 0.0f);
+      first += pt.per_step[3 * k];
+      pairs += pt.per_step[3 * k + 1];
+      sums += pt.per_step[3 * k + 2];
+    }
+    EXPECT_LE(first, pt.first_half * 1.0001 + 1e-3);
+    EXPECT_LE(pairs, pt.pairs * 1.0001 + 1e-3);
+    EXPECT_LE(sums, pt.sums * 1.0001 + 1e-3);
+    EXPECT_GT(pairs, 0.25 * pt.pairs);  // 25 of the ~40 steps
+  }
 }
 
 TEST(Simulation, WetSpheresComeToRestAtTheHertzCapillaryEquilibrium) {

@@ -1361,8 +1361,14 @@ bool Simulation::compute_forces(bool update_history, const Integrator* kick, boo
         pt.wait_first += t_first_wait - t_first;
         pt.pairs += t_pairs - t_first_wait;
         pt.wait_pairs += t_pairs_wait - t_pairs;
-        pt.sums += monotonic_us() - t_pairs_wait;
+        const double t_sums = monotonic_us();
+        pt.sums += t_sums - t_pairs_wait;
         ++pt.steps;
+        if (pt.per_step.size() + 3 <= pt.per_step.capacity()) {  // within what time_phases reserved: no allocation
+          pt.per_step.push_back(static_cast<float>(t_first - t_start));
+          pt.per_step.push_back(static_cast<float>(t_pairs - t_first_wait));
+          pt.per_step.push_back(static_cast<float>(t_sums - t_pairs_wait));
+        }
       }
     }
   });

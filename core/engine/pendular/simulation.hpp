@@ -194,14 +194,20 @@ class Simulation {
   // One line each (alignas): each thread adds to its own at the end of every step.
   // prologue: the body's set-up before its first phase; start_lag: how long after the
   // first thread's body this one's began (entry: the last step's start, for it).
+  // per_step (time_phases' second argument, up to that many steps): also each step's
+  // first_half, pairs and sums in turn, so that what the threads' unequal phases cost a
+  // step (each phase ends at a meeting, which waits for the slowest) can be told from
+  // what each phase costs on average (bench_dem_throughput --phases: phase_imbalance).
   struct alignas(64) ThreadPhaseTimes {
     double first_half = 0.0, wait_first = 0.0, pairs = 0.0, wait_pairs = 0.0, sums = 0.0;
     double prologue = 0.0, start_lag = 0.0, entry = 0.0;
     long steps = 0;
+    std::vector<float> per_step;  // first_half, pairs, sums of each timed step (us)
   };
-  void time_phases(bool on) {
+  void time_phases(bool on, size_t per_step = 0) {
     time_phases_ = on;
     phase_times_.assign(static_cast<size_t>(threads_), ThreadPhaseTimes{});
+    for (auto& pt : phase_times_) pt.per_step.reserve(3 * per_step);
   }
   const std::vector<ThreadPhaseTimes>& phase_times() const { return phase_times_; }
   // The sums of particles [lo, hi) as they are now (their `step` is -1).
