@@ -191,13 +191,20 @@ TEST(Simulation, TwoThreadForceSumsAreTheirPairsThroughReSortsAndSplitChanges) {
   EXPECT_GT(contacts, 120 * 60);
 }
 
-TEST(Simulation, PhaseTimesCountTheFusedStepsOfEachThread) {
+// 125 spheres in a cloud on two threads, without re-sorts, after 5 steps: the phase
+// timing tests' scene.
+std::unique_ptr<Simulation> two_thread_cloud() {
   SceneSpec s;
   s.options.time_step = dt_for(s.material, 0.2);
   s.options.threads = 2;
   s.options.resort_interval = 0;
   auto sim = make_simulation(cloud(125, 2.02 * R, 7, 0.3), s);
   sim->run(5);
+  return sim;
+}
+
+TEST(Simulation, PhaseTimesCountTheFusedStepsOfEachThread) {
+  auto sim = two_thread_cloud();
   EXPECT_TRUE(sim->phase_times().empty());  // off by default
   sim->time_phases(true);
   const long builds = sim->neighbor_list().builds();
@@ -220,12 +227,7 @@ TEST(Simulation, PhaseTimesCountTheFusedStepsOfEachThread) {
 }
 
 TEST(Simulation, PhaseTimesPerStepAddUpToTheSumsWithinWhatWasReserved) {
-  SceneSpec s;
-  s.options.time_step = dt_for(s.material, 0.2);
-  s.options.threads = 2;
-  s.options.resort_interval = 0;
-  auto sim = make_simulation(cloud(125, 2.02 * R, 7, 0.3), s);
-  sim->run(5);
+  auto sim = two_thread_cloud();
   sim->time_phases(true, 25);  // room for 25 steps, then no more records
   sim->run(40);
   for (const auto& pt : sim->phase_times()) {
