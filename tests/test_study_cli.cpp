@@ -298,8 +298,11 @@ TEST(StudyCli, SigintStopsAStudyStartedWithItIgnored) {
   fs::remove_all(out);
   const std::string study = (data / "tiny-study.yaml").string();
   const std::string script = "(trap '' INT; exec " + std::string(PENDULAR_BIN) + " study " + study + " --out " +
-                             out.string() + " --jobs 1 2>/dev/null) & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; "
-                             "echo $? > " + (tmp / "sigint_ignored.rc").string();
+                             out.string() + " --jobs 1 2>/dev/null) & pid=$!; "
+                             // The signal once the study made its folder (it takes SIGINT back before
+                             // that): a fixed sleep alone raced a start slowed by a loaded machine.
+                             "i=0; while [ ! -e " + out.string() + " ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i+1)); done; "
+                             "sleep 0.2; kill -INT $pid; wait $pid; echo $? > " + (tmp / "sigint_ignored.rc").string();
   ASSERT_EQ(std::system(script.c_str()), 0);  // (std::system runs it with sh -c)
   EXPECT_EQ(slurp(tmp / "sigint_ignored.rc"), "130\n");
   // (its case, signalled by the study's end, may still be writing its checkpoint)
