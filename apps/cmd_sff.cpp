@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "flag_value.hpp"
 #include "pendular/error.hpp"
+#include "pendular/path_kind.hpp"
 #include "pendular/interaction_state.hpp"
 #include "pendular/registry.hpp"
 #include "pendular/statistics_set.hpp"
@@ -42,8 +43,10 @@ long snapshot_step(const std::string& name) {
 
 std::string resolve_state_file(const std::string& arg) {
   const fs::path p(arg);
-  if (!fs::exists(p)) throw InputError("'" + arg + "' does not exist; expected a run directory, a snapshot or an interactions CSV.");
-  if (fs::is_directory(p)) {
+  const PathKind kind = path_kind(arg, "'" + arg + "'", "a run directory, a snapshot or an interactions CSV");
+  if (kind == PathKind::missing)
+    throw InputError("'" + arg + "' does not exist; expected a run directory, a snapshot or an interactions CSV.");
+  if (kind == PathKind::folder) {
     const fs::path snaps = p / "snapshots";
     std::string best;
     long best_step = -2;

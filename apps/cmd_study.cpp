@@ -46,6 +46,7 @@ Command add_study_command(CLI::App& app) {
     std::error_code ec;
     const bool out_existed = o->out_dir.empty() || fs::exists(o->out_dir, ec);
     try {
+      if (!o->out_dir.empty() && !o->list && !o->check) make_out_folder(o->out_dir);
       return run_study(*o);
     } catch (const InputError&) {
       if (!out_existed) fs::remove_all(o->out_dir, ec);

@@ -15,6 +15,7 @@ Command add_verify_command(CLI::App& app) {
   cmd->add_option("--only", *filter, "run only the checks whose id starts with this");
   return [out, quick, filter]() {
     refuse_unusable_out(*out);
+    make_out_folder(*out);
     return verification::run_suite(*out, *quick, *filter);
   };
 }

@@ -10,4 +10,9 @@ namespace pendular::app {
 // so that --check still writes nothing.
 void refuse_unusable_out(const std::string& out);
 
+// --out made, where a command is about to write into it: a folder the checks above
+// could not see to be unusable (under /proc, say) is refused with a sentence (exit 2),
+// not a raw "filesystem error" (exit 1).
+void make_out_folder(const std::string& out);
+
 }  // namespace pendular::app

@@ -29,6 +29,7 @@ add_library(pendular SHARED
   foundation/logging.cpp
   foundation/tensor.cpp
   foundation/atomic_file.cpp
+  foundation/path_kind.cpp
   foundation/gsl_solvers.cpp
   foundation/cvode.cpp
   engine/material.cpp

@@ -108,6 +108,41 @@ TEST(Cli, BadInputIsOneSentenceAndExitCodeTwo) {
   }
 }
 
+// A path the file system cannot use (a loop of links, a name too long, a folder under
+// /proc) is refused with a sentence naming the flag, exit 2, not a raw "filesystem error"
+// with exit 1 (session 29's audit, item 1).
+TEST(Cli, PathsTheFileSystemCannotUseAreSentencesNamingTheFlag) {
+  const auto dir = test_support::fresh_temp_dir("pendular_cli_paths");
+  const auto loop = dir / "loop";
+  std::filesystem::create_symlink(loop, loop);  // a link to itself
+  const std::string too_long = (dir / std::string(300, 'a')).string();
+  const std::string scene = std::string(PENDULAR_SOURCE_DIR) + "/tests/bad_inputs/base.yaml";
+  const std::string study = std::string(PENDULAR_SOURCE_DIR) + "/tests/data/study/tiny-study.yaml";
+  struct Case {
+    std::string args, needle;
+  };
+  std::vector<Case> cases = {
+      {"run " + scene + " --out " + loop.string() + " --set threads=1", "--out '" + loop.string() + "' cannot be used"},
+      {"run " + scene + " --out " + too_long + " --set threads=1", "--out '" + too_long + "' cannot be used"},
+      {"sff " + loop.string(), "'" + loop.string() + "' cannot be used"},
+      {"--plugin " + too_long + ".so plugins", "--plugin '" + too_long + ".so' cannot be used"},
+      {"study " + study + " --out " + loop.string() + " --jobs 1", "--out '" + loop.string() + "' cannot be used"},
+  };
+  if (std::filesystem::is_directory("/proc/self"))  // a folder no one can make folders in
+    for (const std::string& cmd : {std::string("verify --only statistics.fabric.synthetic-recovery --out /proc/x"),
+                                   "study " + study + " --out /proc/x --jobs 1"})
+      cases.push_back({cmd, "--out '/proc/x'"});
+  for (const auto& c : cases) {
+    const auto r = run_pendular(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.find("filesystem error"), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << "\n" << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists("/proc/x"));
+  std::filesystem::remove_all(dir);
+}
+
 // --only PREFIX keeps exactly the checks whose id starts with PREFIX, whichever group
 // records them: the engine group's sliding sphere is a contact.hertz-mindlin check, and
 // `--only contact` missed it while `--only contact.hertz-mindlin.peak-overlap` gave the

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "pendular/error.hpp"
+#include "pendular/path_kind.hpp"
 #include "pendular/plugin_api.hpp"
 #include "pendular/registry.hpp"
 
@@ -21,7 +22,7 @@ const std::vector<std::string>& loaded_plugin_libraries() { return loaded_librar
 
 std::vector<std::string> load_plugin_library(const std::string& path, const std::string& where) {
   const std::string head = where + " '" + path + "'";
-  if (!std::filesystem::exists(path))
+  if (path_kind(path, head, "the path of a plugin shared library (.so)") == PathKind::missing)
     throw InputError(head + " does not exist; give the path of a plugin shared library (.so).");
   // dlopen of a library already loaded runs no static initialiser again: loading the
   // same file twice (YAML and --plugin) is a no-op.
