@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   try {
     pendular::setup_logging("warn");
     auto file = pendular::SceneFile::load(argv[1]);
-    for (const auto& s : sets) file.set(s);
+    file.set(sets);
     auto scene = pendular::build_scene(file);
     auto& sim = *scene.simulation;
     sim.run(warmup);

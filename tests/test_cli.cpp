@@ -85,6 +85,27 @@ TEST(Cli, SetPassesModelParameters) {
   EXPECT_GT(j["points"][0]["iterations"].get<int>(), 10);
 }
 
+// --set gives a slot's parameters to its model: over a scene with no contact section
+// (the default model's), and before the model they belong to (session 29's audit,
+// items 2 and 3: the first was refused as "contact.model is required and missing", the
+// second ran with the parameter dropped).
+TEST(Cli, SetGivesParametersToTheModelOfTheirSlot) {
+  const std::string dir = std::string(PENDULAR_SOURCE_DIR) + "/tests/bad_inputs/";
+  const auto contact = run_pendular("run " + dir + "base.yaml --check --set contact.damping=liggghts");
+  ASSERT_EQ(contact.exit_code, 0) << contact.err;
+  EXPECT_NE(contact.out.find("contact:\n  model: hertz-mindlin\n  damping: liggghts\n"), std::string::npos) << contact.out;
+  const auto bridge =
+      run_pendular("run " + dir + "wet_base.yaml --check --set bridge.points=16 --set bridge.model=tabulated");
+  ASSERT_EQ(bridge.exit_code, 0) << bridge.err;
+  EXPECT_NE(bridge.out.find("  model: tabulated\n"), std::string::npos) << bridge.out;
+  EXPECT_NE(bridge.out.find("  points: 16\n"), std::string::npos) << bridge.out;
+  // A parameter the new model does not have is refused, not dropped.
+  const auto refused =
+      run_pendular("run " + dir + "wet_base.yaml --check --set bridge.solver=paper --set bridge.model=tabulated");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--set bridge.solver is not a known key"), std::string::npos) << refused.err;
+}
+
 TEST(Cli, BadInputIsOneSentenceAndExitCodeTwo) {
   struct Case {
     std::string args, needle;

@@ -213,6 +213,26 @@ TEST(SceneFileComposition, AnotherModelInASlotStartsFromItsDefaults) {
   (void)base;
 }
 
+// Overrides given together choose the models first: a parameter given before the model
+// it belongs to is that model's, not dropped by the model's reset (session 29's audit:
+// `--set bridge.points=16 --set bridge.model=tabulated` ran with points 0).
+TEST(SceneFileComposition, OverridesGivenTogetherSetTheModelBeforeItsParameters) {
+  const std::string text = "bridge:\n  model: toroidal\n  solver: paper\n";
+  auto a = SceneFile::load(write("together-a.yaml", text));
+  a.set(std::vector<std::string>{"bridge.points=16", "bridge.radius_points=4", "bridge.model=tabulated"});
+  EXPECT_EQ(a.section("bridge")["model"].as<std::string>(), "tabulated");
+  EXPECT_EQ(a.section("bridge")["points"].as<int>(), 16);
+  EXPECT_EQ(a.section("bridge")["radius_points"].as<int>(), 4);
+  EXPECT_FALSE(a.section("bridge")["solver"]);  // the file's toroidal parameter: reset
+  auto b = SceneFile::load(write("together-b.yaml", text));
+  b.set(std::vector<std::string>{"bridge.points=32", "bridge={model: tabulated, points: 16}"});
+  EXPECT_EQ(b.section("bridge")["points"].as<int>(), 32);  // the section first, then the key
+  auto c = SceneFile::load(write("together-c.yaml", "bridge: none\n"));
+  c.set(std::vector<std::string>{"bridge.solver=newton", "bridge=toroidal"});
+  EXPECT_EQ(c.section("bridge")["model"].as<std::string>(), "toroidal");
+  EXPECT_EQ(c.section("bridge")["solver"].as<std::string>(), "newton");
+}
+
 TEST(SceneFileComposition, SetFormsForAModelSlot) {
   const std::string text = "bridge:\n  model: tabulated\n  source: toroidal\n  points: 16\n";
   auto a = SceneFile::load(write("set-a.yaml", text));

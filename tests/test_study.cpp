@@ -85,6 +85,20 @@ TEST(StudyFile, OneKnobAtATimeFromTheReferenceKeepsEachCaseOnce) {
   EXPECT_NE(case_yaml(s, s.cases[4]).find("# Case bridge=tabulated-young-laplace-16+seed=1 of the study"), std::string::npos);
 }
 
+// A study's set: values for a model slot are kept when an axis chooses the slot's
+// model (session 29's audit: set: {bridge.points: 16} with an axis bridge.model:
+// [tabulated] ran with points 0, in silence).
+TEST(StudyFile, SetValuesForAModelAnAxisChoosesAreKept) {
+  const Study s = load_study(write("set-model.yaml", "base: " + tiny +
+                                                         "\nset: {bridge.points: 16, bridge.radius_points: 4}\n"
+                                                         "vary:\n  grid:\n    bridge.model: [tabulated]\nmetrics: [steps]\n"));
+  ASSERT_EQ(s.cases.size(), 1u);
+  const SceneFile f = compose_case(s, s.cases[0]);
+  EXPECT_EQ(f.section("bridge")["model"].as<std::string>(), "tabulated");
+  EXPECT_EQ(f.section("bridge")["points"].as<int>(), 16);
+  EXPECT_EQ(f.section("bridge")["radius_points"].as<int>(), 4);
+}
+
 TEST(StudyFile, BadStudyFilesNameFileLinePathValueAndWhatIsAllowed) {
   EXPECT_NE(error_of("vary:\n  grid:\n    bridge.model: none\n").find("bad.yaml:4: vary.grid.bridge.model = none is refused; "
                                                                     "allowed: a non-empty list of values"),

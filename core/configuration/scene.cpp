@@ -158,6 +158,14 @@ std::unique_ptr<Interface> create_plugin(const SceneFile& f, const std::string& 
     YAML::Node m(YAML::NodeType::Map);
     m["model"] = node.Scalar();
     node = m;
+  } else if (node.IsMap() && !static_cast<const YAML::Node&>(node)["model"] && !default_model.empty()) {
+    // Parameters without a model (`--set contact.damping=liggghts` over a scene with no
+    // contact section, or `contact: {damping: liggghts}`): the default model's. A fresh
+    // map, so that the scene file's own stays as written; the values keep their lines.
+    YAML::Node m(YAML::NodeType::Map);
+    m["model"] = default_model;
+    for (const auto& kv : node) m[kv.first.Scalar()] = kv.second;
+    node = m;
   }
   ParameterSet params;
   auto plugin = Registry::global().create_from_yaml<Interface>(node, f.path(), key, "model", &params);

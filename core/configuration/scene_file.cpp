@@ -1,5 +1,6 @@
 #include "pendular/scene_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,6 +12,7 @@
 #include "pendular/error.hpp"
 #include "pendular/node_origins.hpp"
 #include "pendular/plugin_loader.hpp"
+#include "pendular/registry.hpp"
 
 namespace pendular {
 namespace {
@@ -246,7 +248,28 @@ void SceneFile::require_known_keys(const std::vector<std::string>& allowed) cons
   }
 }
 
-void SceneFile::set(const std::string& assignment) {
+void SceneFile::set(const std::string& assignment) { set(std::vector<std::string>{assignment}); }
+
+void SceneFile::set(const std::vector<std::string>& assignments) {
+  std::vector<Assignment> parsed;
+  for (const auto& a : assignments) parsed.push_back(parse_assignment(a));
+  set_values(parsed);
+}
+
+void SceneFile::set_values(const std::vector<Assignment>& assignments) {
+  auto chooses_model = [&](const Assignment& a) {
+    if (a.path.size() > 6 && a.path.compare(a.path.size() - 6, 6, ".model") == 0) return true;
+    if (a.value.IsMap() && a.value["model"]) return true;
+    // `bridge=none`: a scalar for a key that holds a model slot.
+    const YAML::Node& root = root_;  // (a const look: no key made)
+    return a.path.find('.') == std::string::npos && a.value.IsScalar() && !model_of(root[a.path]).empty();
+  };
+  for (const bool models : {true, false})
+    for (const auto& a : assignments)
+      if (chooses_model(a) == models) set_value(a.path, a.value, a.origin);
+}
+
+SceneFile::Assignment SceneFile::parse_assignment(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set '" + assignment + "' is refused; expected path.to.key=value.");
@@ -267,7 +290,7 @@ void SceneFile::set(const std::string& assignment) {
   } else {
     value = YAML::Node(text);
   }
-  set_value(path, value, origin);
+  return {path, value, origin};
 }
 
 void SceneFile::set_value(const std::string& path, const YAML::Node& given, const std::string& origin) {
@@ -308,8 +331,11 @@ void SceneFile::set_value(const std::string& path, const YAML::Node& given, cons
     }
     if (last) break;
     YAML::Node next = here[keys[i]];
-    if (next && next.IsScalar() && keys[i + 1] == "model") {
-      // `bridge: none` given as a name: bridge.model=... turns it into a slot map.
+    const auto& kinds = Registry::kinds();
+    const bool model_slot = i == 0 && std::find(kinds.begin(), kinds.end(), keys[0]) != kinds.end();
+    if (next && next.IsScalar() && (keys[i + 1] == "model" || model_slot)) {
+      // `bridge: none` given as a name: bridge.model=... (or a parameter of the slot,
+      // bridge.solver=... after bridge=toroidal) turns it into a slot map.
       const std::string name = next.Scalar();
       here[keys[i]] = YAML::Node(YAML::NodeType::Map);
       next = here[keys[i]];

@@ -488,13 +488,17 @@ Study load_study(const std::string& path) {
 
 SceneFile compose_case(const Study& study, const StudyCase& c) {
   SceneFile f = SceneFile::load(study.base_path);
+  // set: then the case's axis values, as one batch: a model an axis chooses takes the
+  // parameters set: gives it (SceneFile::set_values), not a reset that drops them.
+  std::vector<SceneFile::Assignment> overrides;
   for (size_t i = 0; i < study.set.size(); ++i)
-    f.set_value(study.set[i].first, YAML::Clone(study.set[i].second), study.set_origins[i]);
+    overrides.push_back({study.set[i].first, YAML::Clone(study.set[i].second), study.set_origins[i]});
   for (size_t a = 0; a < study.axes.size(); ++a)
     if (!c.values[a].IsNull())
-      f.set_value(study.axes[a], YAML::Clone(c.values[a]),
-                  (a < c.origins.size() && !c.origins[a].empty() ? c.origins[a] : study.path + ": " + study.axes[a]) +
-                      " (case " + c.name + ")");
+      overrides.push_back({study.axes[a], YAML::Clone(c.values[a]),
+                           (a < c.origins.size() && !c.origins[a].empty() ? c.origins[a] : study.path + ": " + study.axes[a]) +
+                               " (case " + c.name + ")"});
+  f.set_values(overrides);
   if (c.seed) {
     // A seed is particles.generate.seed: over particles read from a data file it would
     // make a generate section beside data_file, which the scene then refuses for a

@@ -161,7 +161,7 @@ RunResult run_scene(const RunOptions& opt) {
     throw InputError("--force and --resume exclude each other: --resume continues the run in --out " + opt.out_dir +
                      ", --force deletes it and starts again.");
   SceneFile file = SceneFile::load(opt.config);
-  for (const auto& s : opt.sets) file.set(s);
+  file.set(opt.sets);  // models first, then their parameters (SceneFile::set_values)
   const OutputMode mode = opt.force ? OutputMode::force : opt.resume ? OutputMode::resume : OutputMode::fresh;
 
   // One process per output folder; the folder's run is never replaced unasked.

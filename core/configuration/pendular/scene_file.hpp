@@ -49,6 +49,20 @@ class SceneFile {
   // (e.g. "--set 'bridge=none'" or "study.yaml:4: set.bridge").
   void set_value(const std::string& path, const YAML::Node& value, const std::string& origin);
 
+  // Overrides given together (a run's --set flags; a study case's set: and axis
+  // values): those that choose a model (`bridge.model=...`, `bridge=none`,
+  // `bridge={model: ...}`) first, in their order, then the others in theirs. So a
+  // parameter given beside a model is the new model's whichever comes first, not
+  // dropped by the model's reset when it comes after (session 29's audit, item 2); one
+  // the new model does not have is refused as an unknown key.
+  struct Assignment {
+    std::string path;
+    YAML::Node value;
+    std::string origin;
+  };
+  void set_values(const std::vector<Assignment>& assignments);
+  void set(const std::vector<std::string>& assignments);
+
   // Rewrites the relative paths the scene holds (particles.data_file, plugins) as
   // absolute ones, so that root() can be written to a file in another folder.
   void make_paths_absolute();
@@ -58,6 +72,8 @@ class SceneFile {
   std::vector<std::string> load_plugins() const;
 
  private:
+  // One `path.to.key=value` of --set, parsed (a value starting with { or [ as YAML).
+  static Assignment parse_assignment(const std::string& assignment);
   static SceneFile load(const std::string& path, const std::vector<std::string>& chain);
   // Composition (see above): merges the `base:` chain under root_ and applies `set:`.
   void compose(std::vector<std::string> chain);
