@@ -490,6 +490,12 @@ TEST(RunFolder, ASecondShearingStageHasTheSummaryToItself) {
   EXPECT_LT(window["samples"].get<int>(), static_cast<int>(shearing_rows)) << "critical samples from both tests";
   EXPECT_LE(summary["axial_strain_at_peak"].get<double>(), window["axial_strain_to"].get<double>() + 1e-12);
   EXPECT_EQ(summary["critical_state_reached"], false);
+  // A test below 30 %: its means are said not to be a critical state, in the summary and
+  // the log (session 29's audit: the log said nothing).
+  ASSERT_TRUE(summary.contains("critical_state_note")) << summary;
+  EXPECT_NE(summary["critical_state_note"].get<std::string>().find("not a critical state"), std::string::npos);
+  EXPECT_NE(r.err.find("[info] the test ended at axial strain 0.001"), std::string::npos) << r.err;
+  EXPECT_NE(slurp(out / "log.txt").find("not a critical state"), std::string::npos);
 }
 
 // A servo consolidation prescribes no strain rate: its rows' inertial number is the

@@ -91,6 +91,17 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
                                 {"axial_strain_to", max_strain},
                                 {"samples", n}};
   summary["critical_state_reached"] = max_strain >= 0.3;
+  if (max_strain < 0.3) {
+    // The means are kept (a tool may want the end of a short test), but said not to be
+    // a critical state, in the summary and the log, as the study tables say it (session
+    // 29's audit: the log said nothing).
+    const std::string note = "the test ended at axial strain " + std::to_string(max_strain) +
+                             ", below the 0.30 a critical state needs: critical_q and critical_e are the means over "
+                             "its last " + std::to_string(max_strain - critical_from) +
+                             " of axial strain, not a critical state";
+    summary["critical_state_note"] = note;
+    spdlog::info("{}", note);  // (not a warning: a short test is often meant, and its study row says it too)
+  }
   return summary;
 }
 

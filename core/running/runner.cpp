@@ -725,10 +725,6 @@ RunResult run_scene(const RunOptions& opt) {
   // Everything written and logged before summary.json marks the run finished.
   csv->sync();
   const double wall_s = elapsed_wall_s();
-  spdlog::info("run finished: {} steps, {:.1f} s wall time{}; outputs in {}", sim.step_count(), wall_s,
-               opt.resume ? (prior_times_known ? " over all invocations" : " in this invocation") : "",
-               opt.out_dir);
-  check_log_files();
   RunSummaryInputs si;
   si.config = opt.config;
   si.stage_ends = stage_ends;
@@ -744,8 +740,13 @@ RunResult run_scene(const RunOptions& opt) {
   si.wall_time_s = wall_s;
   si.cpu_time_s = elapsed_cpu_s();
   si.times_cover_whole_run = prior_times_known;
+  const nlohmann::json summary = run_summary(sim, si);  // (its warnings logged before the run's last line)
+  spdlog::info("run finished: {} steps, {:.1f} s wall time{}; outputs in {}", sim.step_count(), wall_s,
+               opt.resume ? (prior_times_known ? " over all invocations" : " in this invocation") : "",
+               opt.out_dir);
+  check_log_files();
   if (resolved_pending) write_resolved();
-  write_file_atomically((out / "summary.json").string(), run_summary(sim, si).dump(2) + "\n", true);
+  write_file_atomically((out / "summary.json").string(), summary.dump(2) + "\n", true);
   return {RunEnd::finished, 0, sim.step_count()};
 }
 
