@@ -153,14 +153,29 @@ TEST(RunFolder, AnInterruptedRunIsRefusedAndAFolderOfInputsIsNot) {
   const fs::path out = dir / "interrupted";
   fs::create_directories(out);
   std::ofstream(out / "timeseries.csv") << "time [s],step\n";
+  // A run that stopped before its first checkpoint: refused, and said not to be
+  // resumable (session 29's audit: "--resume continues it", which --resume refused).
   const auto r = run_pendular("run " + q(cfg) + " --out " + q(out));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("holds an interrupted run"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
-  // --resume with no checkpoint: the sentence names it.
+  EXPECT_NE(r.err.find("holds a run that stopped before its first checkpoint"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("it cannot be resumed; --force deletes its outputs"), std::string::npos) << r.err;
+  // --resume with no checkpoint: the sentence names it, and what can be done.
   const auto nothing = run_pendular("run " + q(cfg) + " --out " + q(out) + " --resume");
   EXPECT_EQ(nothing.exit_code, 2);
-  EXPECT_NE(nothing.err.find("checkpoint.bin does not exist"), std::string::npos) << nothing.err;
+  EXPECT_NE(nothing.err.find("checkpoint.bin does not exist): it cannot be resumed; --force"), std::string::npos)
+      << nothing.err;
+  // With a checkpoint it is an interrupted run, which --resume continues.
+  std::ofstream(out / "checkpoint.bin") << "x";
+  const auto interrupted = run_pendular("run " + q(cfg) + " --out " + q(out));
+  EXPECT_EQ(interrupted.exit_code, 2);
+  EXPECT_NE(interrupted.err.find("holds an interrupted run (checkpoint.bin, no summary.json); --resume continues it"),
+            std::string::npos)
+      << interrupted.err;
+  // An empty folder and --resume: nothing to resume, start without it.
+  fs::create_directories(dir / "empty_resume");
+  const auto empty = run_pendular("run " + q(cfg) + " --out " + q(dir / "empty_resume") + " --resume");
+  EXPECT_EQ(empty.exit_code, 2);
+  EXPECT_NE(empty.err.find("does not exist; run without --resume"), std::string::npos) << empty.err;
 
   EXPECT_EQ(pendular::inspect_run_folder((dir / "none").string()), pendular::RunFolderState::no_run);
   fs::create_directories(dir / "inputs");

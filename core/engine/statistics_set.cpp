@@ -143,13 +143,11 @@ StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& fil
         if (text.empty() || *end != '\0' || every < 1)
           throw InputError(locate(file, item["every"], path + ".every").describe() + " = '" + text +
                            "' is refused; allowed: a whole number of rows >= 1.");
-        YAML::Node copy(YAML::NodeType::Map);
-        for (const auto& kv : item)
-          if (kv.first.Scalar() != "every") copy[kv.first.Scalar()] = kv.second;
-        item = copy;
       }
       ParameterSet params;
-      set.modules.push_back(Registry::global().create_from_yaml<StatisticsModule>(item, file, path, "type", &params));
+      // (`every` reserved: the schedule's, not the module's table; still an allowed key)
+      set.modules.push_back(
+          Registry::global().create_from_yaml<StatisticsModule>(item, file, path, "type", &params, {"every"}));
       set.every.push_back(every);
       set.names.push_back(item["type"].as<std::string>());
       for (const auto& other : std::vector<std::string>(set.names.begin(), set.names.end() - 1))

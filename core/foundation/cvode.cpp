@@ -7,7 +7,9 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <stdexcept>
 #include <utility>
 
@@ -164,7 +166,11 @@ CvodeIntegrator::Result CvodeIntegrator::advance(double t_out) {
     std::exception_ptr e = std::exchange(callback_error_, nullptr);
     std::rethrow_exception(e);
   }
-  if (flag < 0) fail(flag, "integration to t = " + std::to_string(t_out));
+  if (flag < 0) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.6g", t_out);  // (std::to_string: "0.000000" at a DEM step's 1e-13 s)
+    fail(flag, std::string("integration to t = ") + t);
+  }
   if (flag == CV_ROOT_RETURN) {
     r.root_found = true;
     check(CVodeGetRootInfo(h_->mem, root_info_.data()), "CVodeGetRootInfo");

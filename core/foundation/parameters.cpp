@@ -211,6 +211,10 @@ ParameterSet parse_parameters(const std::vector<ParameterSpec>& specs, const YAM
       if (!known.count(key)) {
         std::string list;
         for (const auto& s : specs) list += (list.empty() ? "" : ", ") + s.name;
+        // And the keys the caller takes (a stage's integrator, a statistics module's
+        // every), but not the one that chose the plugin (type, model): allowed too.
+        for (const auto& r : reserved)
+          if (r != "type" && r != "model") list += (list.empty() ? "" : ", ") + r;
         throw InputError(locate(file, kv.first, child_path(key)).describe() +
                          " is not a known key; allowed keys: " + (list.empty() ? "none" : list) + ".");
       }

@@ -46,15 +46,27 @@ bool refuse_run_folder(const std::string& dir, RunFolderState state, OutputMode 
       if (state == RunFolderState::finished)
         throw InputError("--out " + dir + " holds a finished run (summary.json); it is not overwritten: give another "
                          "--out, or --force to delete its outputs and run again.");
+      // A run that stopped before its first checkpoint (it failed, or was killed, early)
+      // has nothing to resume from: say so, not "--resume continues it", which --resume
+      // would then refuse (session 29's audit).
+      if (state == RunFolderState::interrupted && !present(fs::path(dir) / "checkpoint.bin"))
+        throw InputError("--out " + dir + " holds a run that stopped before its first checkpoint (timeseries.csv, "
+                         "no checkpoint.bin nor summary.json): it cannot be resumed; --force deletes its outputs and "
+                         "starts again, or give another --out.");
       if (state == RunFolderState::interrupted)
-        throw InputError("--out " + dir + " holds an interrupted run (timeseries.csv or checkpoint.bin, no "
-                         "summary.json); --resume continues it, --force deletes its outputs and starts again.");
+        throw InputError("--out " + dir + " holds an interrupted run (checkpoint.bin, no summary.json); --resume "
+                         "continues it, --force deletes its outputs and starts again.");
       return false;
     case OutputMode::resume:
       if (state == RunFolderState::finished) return true;
-      if (!present(fs::path(dir) / "checkpoint.bin"))
+      if (!present(fs::path(dir) / "checkpoint.bin")) {
+        if (state == RunFolderState::interrupted)
+          throw InputError("--resume: " + dir + " holds a run that stopped before its first checkpoint (" +
+                           (fs::path(dir) / "checkpoint.bin").string() +
+                           " does not exist): it cannot be resumed; --force deletes its outputs and starts again.");
         throw InputError("--resume: " + (fs::path(dir) / "checkpoint.bin").string() +
                          " does not exist; run without --resume to start the scene.");
+      }
       return false;
   }
   return false;
