@@ -170,6 +170,21 @@ void refuse_repeated_keys(const YAML::Node& node, const std::string& file, const
   }
 }
 
+YAML::Node load_yaml_document(std::istream& in, const std::string& path) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(in);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": the YAML is not well formed (" + e.msg + ").");
+  }
+  // A second document (after a `---`) would be dropped in silence (session 29's audit).
+  if (documents.size() > 1)
+    throw InputError(path + ":" + std::to_string(documents[1].Mark().line + 1) +
+                     ": a second YAML document (after ---) is refused; allowed: one document per file.");
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
 SceneFile SceneFile::load(const std::string& path) { return load(path, {}); }
 
 SceneFile SceneFile::load(const std::string& path, const std::vector<std::string>& chain) {
@@ -180,12 +195,7 @@ SceneFile SceneFile::load(const std::string& path, const std::vector<std::string
   if (!in) throw InputError("scene file '" + path + "' cannot be read; give the path of a YAML file.");
   SceneFile f;
   f.path_ = path;
-  try {
-    f.root_ = YAML::Load(in);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": the YAML is not well formed (" + e.msg + ").");
-  }
+  f.root_ = load_yaml_document(in, path);
   if (!f.root_.IsMap())
     throw InputError(path + ": the top level must be a map of sections (bridge:, capillary:, ...).");
   refuse_repeated_keys(f.root_, path, "");

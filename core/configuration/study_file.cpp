@@ -256,13 +256,7 @@ StudyMetric parse_metric(const std::string& text, const std::string& where) {
 Study load_study(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError("study file '" + path + "' cannot be read; give the path of a YAML study file.");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": the YAML is not well formed (" + e.msg + ").");
-  }
+  YAML::Node root = load_yaml_document(in, path);
   if (!root.IsMap()) throw InputError(path + ": the top level of a study must be a map (base:, vary:, metrics:, ...).");
   refuse_repeated_keys(root, path, "");
   require_keys(root, {"base", "set", "vary", "seeds", "reference", "metrics"}, path, "");

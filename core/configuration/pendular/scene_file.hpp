@@ -13,6 +13,7 @@
 // (e.g. into a list: `stages.0.friction: 0.9`). `base` and `set` are gone from root().
 #include <yaml-cpp/yaml.h>
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@
 #include "pendular/parameters.hpp"
 
 namespace pendular {
+
+// The one YAML document of a scene or study file: a syntax error names the file, line
+// and column; a second document (after `---`) is refused, not dropped.
+YAML::Node load_yaml_document(std::istream& in, const std::string& path);
 
 class SceneFile {
  public:
