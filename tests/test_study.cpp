@@ -108,6 +108,12 @@ TEST(StudyFile, BadStudyFilesNameFileLinePathValueAndWhatIsAllowed) {
             std::string::npos);
   EXPECT_NE(error_of("seeds: [1, x]\n").find("bad.yaml:2: seeds[1] = x is refused; allowed: an integer seed"),
             std::string::npos);
+  // A value or seed given twice made one case of both, in silence (session 29's audit).
+  EXPECT_NE(error_of("vary:\n  grid:\n    stages.2.strain_rate: [1000, 1000]\n")
+                .find("bad.yaml:4: vary.grid.stages.2.strain_rate[1] = 1000 is refused: it repeats [0]"),
+            std::string::npos)
+      << error_of("vary:\n  grid:\n    stages.2.strain_rate: [1000, 1000]\n");
+  EXPECT_NE(error_of("seeds: [1, 1]\n").find("bad.yaml:2: seeds[1] = 1 is refused: it repeats [0]"), std::string::npos);
   EXPECT_NE(error_of("vary: {grid: {a.b: [1]}}\nreference: {c.d: 1}\n")
                 .find("bad.yaml:3: reference.c.d is not a varied path; allowed: seed, a.b"),
             std::string::npos);

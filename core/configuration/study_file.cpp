@@ -92,7 +92,15 @@ std::vector<Axis> axes_of(const YAML::Node& block, const std::string& file, cons
     if (path.empty() || path.front() == '.' || path.back() == '.' || path.find("..") != std::string::npos)
       throw InputError(where + " is refused; allowed: a path.to.key of the scene.");
     Axis a{path, {}, yaml_path + "." + path};
-    for (const auto& v : kv.second) a.values.push_back(v);
+    for (const auto& v : kv.second) {
+      // A value given twice would make one case for both, in silence (session 29's audit).
+      for (size_t j = 0; j < a.values.size(); ++j)
+        if (value_text(a.values[j]) == value_text(v))
+          throw InputError(at_line(file, v) + ": " + where.substr(where.find(": ") + 2) + "[" +
+                           std::to_string(a.values.size()) + "] = " + flow(v) + " is refused: it repeats [" +
+                           std::to_string(j) + "] (one case would run for both); allowed: distinct values.");
+      a.values.push_back(v);
+    }
     axes.push_back(a);
   }
   return axes;
@@ -111,6 +119,11 @@ std::vector<long> seeds_of(const YAML::Node& n, const std::string& file, const s
       throw InputError(at_line(file, n[i]) + ": " + yaml_path + "[" + std::to_string(i) + "] = " + flow(n[i]) +
                        " is refused; allowed: an integer seed.");
     }
+    for (size_t j = 0; j < seeds.size(); ++j)
+      if (seeds[j] == s)
+        throw InputError(at_line(file, n[i]) + ": " + yaml_path + "[" + std::to_string(i) + "] = " + flow(n[i]) +
+                         " is refused: it repeats [" + std::to_string(j) +
+                         "] (one case would run for both); allowed: distinct seeds.");
     seeds.push_back(s);
   }
   return seeds;
