@@ -31,6 +31,7 @@
 #include "pendular/resolved_changes.hpp"
 #include "pendular/run_signals.hpp"
 #include "pendular/run_summary.hpp"
+#include "pendular/study_runner.hpp"
 #include "pendular/sample_schedule.hpp"
 #include "pendular/scene.hpp"
 #include "pendular/scene_file.hpp"
@@ -177,13 +178,35 @@ RunResult run_scene(const RunOptions& opt) {
 
   BuiltScene scene = build_scene(file, run_sections());
   Simulation& sim = *scene.simulation;
+  // A run never starts more threads than the CPUs it may use (DESIGN.md; a study
+  // refuses jobs x threads beyond them alike): threads: 100 on this 2-CPU machine ran
+  // 100 (session 29's audit). Its team is made, but no step has run.
+  if (const int cpus = usable_cpus(); sim.threads() > cpus) {
+    const long given = scene.resolved["threads"] ? scene.resolved["threads"].as<long>() : 0;
+    if (given > 0)
+      throw InputError("threads = " + std::to_string(given) + " asks for more threads than the " +
+                       std::to_string(cpus) + " CPUs this run may use (its CPU set and cgroup quota); allowed: 1 to " +
+                       std::to_string(cpus) + " (--set threads=N).");
+    // The default count is OpenMP's (OMP_NUM_THREADS, else the CPUs it sees, which a
+    // cgroup quota does not lower): not refused, since nothing asked for it, but loud.
+    spdlog::warn("threads = 0: OpenMP's default count here is {} (OMP_NUM_THREADS, or the CPUs it sees), more than "
+                 "the {} CPUs this run may use (its CPU set and cgroup quota): the run starts more threads than "
+                 "its CPUs; set threads (or OMP_NUM_THREADS) to at most {}",
+                 sim.threads(), cpus, cpus);
+  }
 
   // Stages.
   if (!file.has("stages") || !file.section("stages").IsSequence() || file.section("stages").size() == 0) {
     std::string types;
     for (const auto& n : Registry::global().names("stage")) types += (types.empty() ? "" : ", ") + n;
-    throw InputError(file.path() + ": stages is required and missing; allowed: a list of stages, each a map with "
-                     "type: (" + types + ") and its parameters.");
+    const std::string allowed = "allowed: a list of stages, each a map with type: (" + types + ") and its parameters.";
+    if (!file.has("stages")) throw InputError(file.path() + ": stages is required and missing; " + allowed);
+    // Present, but not a list of stages: where it was written (its file and line, or
+    // the --set that gave it) and what it is (session 29's audit: "required and missing").
+    const YAML::Node given = file.section("stages");
+    throw InputError(locate(file.path(), given, "stages").describe() + " = " +
+                     (given.IsScalar() ? "'" + given.Scalar() + "'" : given.IsMap() ? "a map" : "an empty list") +
+                     " is refused; " + allowed);
   }
   std::vector<std::unique_ptr<Stage>> stages;
   std::vector<std::string> stage_names;
