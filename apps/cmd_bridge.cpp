@@ -83,7 +83,8 @@ Command add_bridge_command(CLI::App& app) {
   cmd->add_option("--gap", a->gaps, "gap D [m] (repeatable; D < 0 is evaluated at D = 0)");
   cmd->add_option("--curve", a->curve, "add N gaps evenly spaced from 0 to 1.05 x the rupture distance");
   cmd->add_flag("--json", a->json, "print JSON");
-  cmd->add_option("--set", a->sets, "model parameter key=value (repeatable), e.g. solver=paper");
+  cmd->add_option("--set", a->sets, "model parameter key=value (repeatable), e.g. solver=paper")
+      ->allow_extra_args(false);  // one value per --set: `--set k=v CONFIG` leaves CONFIG positional
   return [a]() {
     const double r1 = flag_value("--r1", a->r1, radius_spec());
     const double r2 = flag_value("--r2", a->r2, radius_spec());

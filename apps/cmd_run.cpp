@@ -75,7 +75,8 @@ Command add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   cmd->add_option("config", o->config, "scene YAML file")->required();
   cmd->add_option("--out", o->out_dir, "output folder (default: out)");
-  cmd->add_option("--set", o->sets, "override a config value: path.to.key=value (repeatable)");
+  cmd->add_option("--set", o->sets, "override a config value: path.to.key=value (repeatable)")
+      ->allow_extra_args(false);  // one value per --set: `--set k=v CONFIG` leaves CONFIG positional
   auto* resume = cmd->add_flag("--resume", o->resume,
                                "continue the interrupted run in the output folder from its last checkpoint "
                                "(a finished run: nothing to do, exit 0)");

@@ -106,6 +106,19 @@ TEST(Cli, SetGivesParametersToTheModelOfTheirSlot) {
   EXPECT_NE(refused.err.find("--set bridge.solver is not a known key"), std::string::npos) << refused.err;
 }
 
+// --set takes one value each, wherever it stands, and its path may be written as the
+// errors print it (session 29's audit: `run --set threads=1 CONFIG` took CONFIG as a
+// second --set value; `stages[1].stress` was not a known section).
+TEST(Cli, SetTakesOneValueAndThePathAsErrorsPrintIt) {
+  const std::string base = std::string(PENDULAR_SOURCE_DIR) + "/tests/bad_inputs/base.yaml";
+  const auto before = run_pendular("run --set material.friction=0.3 " + base + " --check");
+  ASSERT_EQ(before.exit_code, 0) << before.err;
+  EXPECT_NE(before.out.find("  friction: 0.3\n"), std::string::npos) << before.out;
+  const auto indexed = run_pendular("run " + base + " --check --set 'stages[1].stress = 5 kPa'");
+  ASSERT_EQ(indexed.exit_code, 0) << indexed.err;
+  EXPECT_NE(indexed.out.find("stress: 5000"), std::string::npos) << indexed.out;
+}
+
 TEST(Cli, BadInputIsOneSentenceAndExitCodeTwo) {
   struct Case {
     std::string args, needle;

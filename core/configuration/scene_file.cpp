@@ -283,7 +283,18 @@ SceneFile::Assignment SceneFile::parse_assignment(const std::string& assignment)
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set '" + assignment + "' is refused; expected path.to.key=value.");
-  const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  // The path as errors print it is accepted too (stages[1].stress for stages.1.stress),
+  // and spaces around it are not part of a key (`--set 'stages.1.stress = 5 kPa'`
+  // refused an invisible "stress "; session 29's audit).
+  std::string path;
+  for (const char ch : assignment.substr(0, eq)) {
+    if (ch == '[') path += '.';
+    else if (ch != ']') path += ch;
+  }
+  const auto p0 = path.find_first_not_of(" \t"), p1 = path.find_last_not_of(" \t");
+  path = p0 == std::string::npos ? std::string() : path.substr(p0, p1 - p0 + 1);
+  const std::string text = assignment.substr(eq + 1);
+  if (path.empty()) throw InputError("--set '" + assignment + "' is refused; expected path.to.key=value.");
   const std::string origin = "--set '" + assignment + "'";
   YAML::Node value;
   const auto first = text.find_first_not_of(" \t");
