@@ -141,11 +141,13 @@ TEST(RunFolder, AFinishedRunIsRefusedUnlessForcedAndForceKeepsTheInputs) {
 
   // --force: the old run's outputs go (a stale snapshot too), the inputs stay.
   std::ofstream(out / "snapshots" / "step_0000009999_particles.vtu") << "old";
+  std::ofstream(out / "snapshots" / "my_notes.txt") << "the user's";  // not the run's: it stays (session 29's audit)
   const auto forced = run_pendular("run " + q(cfg) + " --out " + q(out) + " --force");
   ASSERT_EQ(forced.exit_code, 0) << forced.err;
   EXPECT_TRUE(fs::exists(out / "summary.json"));
   EXPECT_TRUE(fs::exists(out / "case.yaml"));
   EXPECT_FALSE(fs::exists(out / "snapshots" / "step_0000009999_particles.vtu"));
+  EXPECT_TRUE(fs::exists(out / "snapshots" / "my_notes.txt"));
 }
 
 TEST(RunFolder, AnInterruptedRunIsRefusedAndAFolderOfInputsIsNot) {

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 #include <fstream>
 #include <system_error>
 
@@ -86,8 +87,24 @@ void remove_stale_temporaries(const std::string& dir) {
 void clear_run_outputs(const std::string& dir) {
   const fs::path d(dir);
   for (const char* name : {"summary.json", "timeseries.csv", "checkpoint.bin", "stage_ends.json", "config.resolved.yaml",
-                           "log.txt", "snapshots.pvd", "snapshots"})
+                           "log.txt", "snapshots.pvd"})
     remove_path(d / name);
+  // snapshots/: the files a run writes there (SnapshotWriter: <tag>_<step> then one of
+  // these), and the folder once empty; a file of the user's stays (session 29's audit:
+  // --force deleted the whole folder).
+  const fs::path snaps = d / "snapshots";
+  std::error_code ec;
+  if (fs::is_directory(snaps, ec)) {
+    std::vector<fs::path> ours;
+    for (fs::directory_iterator it(snaps, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      for (const char* tail : {"_interactions.csv", "_statistics.json", "_particles.vtu", "_network.vtu"})
+        if (name.size() > std::strlen(tail) && name.compare(name.size() - std::strlen(tail), std::string::npos, tail) == 0)
+          ours.push_back(it->path());
+    }
+    for (const auto& p : ours) remove_path(p);
+    if (fs::is_empty(snaps, ec)) remove_path(snaps);
+  }
   // The state at the end of each stage, named for the stage (`<type>.data`).
   for (const auto& stage : Registry::global().names("stage")) remove_path(d / (stage + ".data"));
   remove_stale_temporaries(dir);
