@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // The first word that is not an option (nor an option's value) names the command:
     // say so when it is not one, instead of CLI11's "A subcommand is required".
-    std::string names;
+    std::string names, command;
     for (const auto* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -108,9 +108,15 @@ int main(int argc, char** argv) {
         pendular::say_to_stderr("error: '" + a + "' is not a pendular command; allowed: " + names + " (see pendular --help).");
         return 2;
       }
+      command = a;
       break;
     }
-    if (!another_ranks_bad_input()) pendular::say_to_stderr(std::string("error: ") + e.what() + " (see pendular --help)");
+    // CLI11's own sentence, and what is allowed: the command's options (session 29's
+    // audit: "The following argument was not expected: --bogus" said nothing more).
+    const std::string help = command.empty() ? "pendular --help" : "pendular " + command + " --help";
+    if (!another_ranks_bad_input())
+      pendular::say_to_stderr(std::string("error: ") + e.what() + "; allowed: the options and arguments `" + help +
+                              "` lists.");
     return 2;
   }
   try {
