@@ -119,8 +119,8 @@ StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& fil
   YAML::Node res(YAML::NodeType::Sequence);
   if (list) {
     if (!list.IsSequence())
-      throw InputError(file + ":" + std::to_string(list.Mark().line + 1) +
-                       ": statistics must be a list of modules (a name, or a map with type: and its parameters); "
+      throw InputError(locate(file, list, "statistics").describe() +
+                       " must be a list of modules (a name, or a map with type: and its parameters); "
                        "available: " + [] {
                          std::string s;
                          for (const auto& n : Registry::global().names("statistics")) s += (s.empty() ? "" : ", ") + n;
@@ -152,8 +152,8 @@ StatisticsSet make_statistics_set(const YAML::Node& list, const std::string& fil
       set.names.push_back(item["type"].as<std::string>());
       for (const auto& other : std::vector<std::string>(set.names.begin(), set.names.end() - 1))
         if (other == set.names.back())
-          throw InputError(file + ":" + std::to_string(list[i].Mark().line + 1) + ": " + path + ": the module '" +
-                           other + "' is named twice; allowed: each module once.");
+          throw InputError(locate(file, list[i], path).describe() + ": the module '" + other +
+                           "' is named twice; allowed: each module once.");
       YAML::Node n(YAML::NodeType::Map);
       n["type"] = set.names.back();
       for (const auto& [k, v] : params.values()) n[k] = params.to_text(k);
