@@ -153,6 +153,9 @@ std::unique_ptr<Interface> create_plugin(const SceneFile& f, const std::string& 
   // missing key of a const yaml-cpp map is an invalid node that cannot be assigned).
   YAML::Node node = f.has(key) ? f.section(key) : YAML::Node(YAML::NodeType::Map);
   if (!f.has(key)) node["model"] = default_model;
+  if (node.IsSequence())  // (`--set 'bridge=[toroidal]'` was refused as a model "required and missing")
+    throw InputError(locate(f.path(), node, key).describe() + " = a list is refused; allowed: a model name or a map "
+                     "with model: and its parameters.");
   if (node.IsScalar()) {
     // `bridge: none`, `contact: linear`: the model by name, with default parameters.
     YAML::Node m(YAML::NodeType::Map);
