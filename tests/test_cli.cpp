@@ -302,10 +302,12 @@ TEST(Cli, CheckRefusesABadStageParameterLikeTheRunWould) {
 TEST(Cli, TheRunSaysHowIdleThreadsWaitAndRefusesAnUnknownPolicy) {
   namespace fs = std::filesystem;
   const fs::path cfg = fs::path(PENDULAR_SOURCE_DIR) / "configs" / "quickstart.yaml";
-  const std::string args = "run " + cfg.string() + " --check --set threads=2";
+  // (one thread: a run may not ask for more than the machine's CPUs, and this test runs
+  // on any machine; the policy is read and said whatever the count)
+  const std::string args = "run " + cfg.string() + " --check --set threads=1";
   const auto plain = run_pendular(args, "env -u PENDULAR_WAIT_POLICY ");
   EXPECT_EQ(plain.exit_code, 0) << plain.err;
-  EXPECT_NE(plain.err.find("2 threads; idle threads wait: adaptive"), std::string::npos) << plain.err;
+  EXPECT_NE(plain.err.find("1 thread; idle threads wait: adaptive"), std::string::npos) << plain.err;
   const auto passive = run_pendular(args, "env PENDULAR_WAIT_POLICY=passive ");
   EXPECT_EQ(passive.exit_code, 0) << passive.err;
   EXPECT_NE(passive.err.find("idle threads wait: passive"), std::string::npos) << passive.err;
