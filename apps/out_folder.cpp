@@ -34,12 +34,4 @@ void refuse_unusable_out(const std::string& out) {
                      ")" + allowed);
 }
 
-void make_out_folder(const std::string& out) {
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec)
-    throw InputError("--out '" + out + "' cannot be created (" + ec.message() +
-                     "); allowed: a folder path that exists or can be created and written.");
-}
-
 }  // namespace pendular::app

@@ -2,6 +2,8 @@
 // The --out of run, verify and study: checked before anything runs or is written.
 #include <string>
 
+#include "pendular/output_directory.hpp"  // make_out_folder
+
 namespace pendular::app {
 
 // --out must name a folder that exists or can be made: refuse a file, or a path whose
@@ -10,9 +12,6 @@ namespace pendular::app {
 // so that --check still writes nothing.
 void refuse_unusable_out(const std::string& out);
 
-// --out made, where a command is about to write into it: a folder the checks above
-// could not see to be unusable (under /proc, say) is refused with a sentence (exit 2),
-// not a raw "filesystem error" (exit 1).
-void make_out_folder(const std::string& out);
+// (Making it: make_out_folder, pendular/output_directory.hpp.)
 
 }  // namespace pendular::app

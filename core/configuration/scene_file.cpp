@@ -334,6 +334,7 @@ void SceneFile::set_value(const std::string& path, const YAML::Node& given, cons
   // key that is a number indexes a list (stages.2.max_axial_strain=0.1).
   auto is_index = [](const std::string& k) { return k.find_first_not_of("0123456789") == std::string::npos; };
   std::vector<YAML::Node> chain{root_};
+  const auto& kinds = Registry::kinds();  // the model slots: bridge, contact, integrator, ...
   for (size_t i = 0; i < keys.size(); ++i) {
     YAML::Node here = chain.back();
     const bool last = i + 1 == keys.size();
@@ -352,7 +353,6 @@ void SceneFile::set_value(const std::string& path, const YAML::Node& given, cons
     }
     if (last) break;
     YAML::Node next = here[keys[i]];
-    const auto& kinds = Registry::kinds();
     const bool model_slot = i == 0 && std::find(kinds.begin(), kinds.end(), keys[0]) != kinds.end();
     if (next && next.IsScalar() && (keys[i + 1] == "model" || model_slot)) {
       // `bridge: none` given as a name: bridge.model=... (or a parameter of the slot,

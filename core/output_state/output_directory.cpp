@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "pendular/error.hpp"
+#include "pendular/snapshot_writer.hpp"
 #include "pendular/registry.hpp"
 
 namespace fs = std::filesystem;
@@ -89,16 +90,16 @@ void clear_run_outputs(const std::string& dir) {
   for (const char* name : {"summary.json", "timeseries.csv", "checkpoint.bin", "stage_ends.json", "config.resolved.yaml",
                            "log.txt", "snapshots.pvd"})
     remove_path(d / name);
-  // snapshots/: the files a run writes there (SnapshotWriter: <tag>_<step> then one of
-  // these), and the folder once empty; a file of the user's stays (session 29's audit:
-  // --force deleted the whole folder).
+  // snapshots/: the files a run writes there (kSnapshotFileSuffixes), and the folder once
+  // empty; a file of the user's stays (session 29's audit: --force deleted the whole
+  // folder).
   const fs::path snaps = d / "snapshots";
   std::error_code ec;
   if (fs::is_directory(snaps, ec)) {
     std::vector<fs::path> ours;
     for (fs::directory_iterator it(snaps, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string name = it->path().filename().string();
-      for (const char* tail : {"_interactions.csv", "_statistics.json", "_particles.vtu", "_network.vtu"})
+      for (const char* tail : kSnapshotFileSuffixes)
         if (name.size() > std::strlen(tail) && name.compare(name.size() - std::strlen(tail), std::string::npos, tail) == 0)
           ours.push_back(it->path());
     }
@@ -110,10 +111,16 @@ void clear_run_outputs(const std::string& dir) {
   remove_stale_temporaries(dir);
 }
 
-RunFolderLock::RunFolderLock(const std::string& dir) {
+void make_out_folder(const std::string& out) {
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError("--out " + dir + " cannot be created: " + ec.message() + "; allowed: a writable folder.");
+  fs::create_directories(out, ec);
+  if (ec)
+    throw InputError("--out '" + out + "' cannot be created (" + ec.message() +
+                     "); allowed: a folder path that exists or can be created and written.");
+}
+
+RunFolderLock::RunFolderLock(const std::string& dir) {
+  make_out_folder(dir);
   const std::string path = (fs::path(dir) / "pendular.lock").string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0)

@@ -90,8 +90,9 @@ nlohmann::json run_summary(const Simulation& sim, const RunSummaryInputs& in) {
   summary["critical_window"] = {{"axial_strain_from", critical_from},
                                 {"axial_strain_to", max_strain},
                                 {"samples", n}};
-  summary["critical_state_reached"] = max_strain >= 0.3;
-  if (max_strain < 0.3) {
+  constexpr double kCriticalStateStrain = 0.3;  // DESIGN.md: a test that reaches 30 %
+  summary["critical_state_reached"] = max_strain >= kCriticalStateStrain;
+  if (!(max_strain >= kCriticalStateStrain)) {
     // The means are kept (a tool may want the end of a short test), but said not to be
     // a critical state, in the summary and the log, as the study tables say it (session
     // 29's audit: the log said nothing).

@@ -41,18 +41,18 @@ void SnapshotWriter::write_evaluated(Simulation& sim, const std::string& tag) {
   const fs::path base = fs::path(out_dir_) / "snapshots" / name;
   // The saved state for `pendular sff`, and the modules' tensors beside it.
   InteractionState state = interaction_state(sim);
-  state.source = base.string() + "_interactions.csv";
+  state.source = base.string() + kInteractionsSuffix;
   write_interactions_csv(state.source, state);
   std::vector<NamedTensor> tensors;
   if (!statistics_.empty()) {
     const auto results = statistics_.compute(state);
-    write_file_atomically(base.string() + "_statistics.json", statistics_.json(state, results) + "\n", false);
+    write_file_atomically(base.string() + kStatisticsSuffix, statistics_.json(state, results) + "\n", false);
     tensors = statistics_.tensors(results);
   }
-  write_particles_vtu(base.string() + "_particles.vtu", sim, contact_coordination(recs, sim.particles().size()), tensors);
-  write_network_vtu(base.string() + "_network.vtu", sim, recs);
-  pvd_.add(sim.time(), "snapshots/" + std::string(name) + "_particles.vtu", 0);
-  pvd_.add(sim.time(), "snapshots/" + std::string(name) + "_network.vtu", 1);
+  write_particles_vtu(base.string() + kParticlesSuffix, sim, contact_coordination(recs, sim.particles().size()), tensors);
+  write_network_vtu(base.string() + kNetworkSuffix, sim, recs);
+  pvd_.add(sim.time(), "snapshots/" + std::string(name) + kParticlesSuffix, 0);
+  pvd_.add(sim.time(), "snapshots/" + std::string(name) + kNetworkSuffix, 1);
 }
 
 }  // namespace pendular

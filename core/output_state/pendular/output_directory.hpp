@@ -27,6 +27,11 @@ bool refuse_run_folder(const std::string& dir, RunFolderState state, OutputMode 
 // temporary files), leaving every other file (inputs) as it is.
 void clear_run_outputs(const std::string& dir);
 
+// --out made (with its parents), where a command is about to write into it: a folder
+// that cannot be made (under /proc, say) is an InputError naming --out (exit 2), not a
+// raw "filesystem error" (run's lock, verify, study).
+void make_out_folder(const std::string& out);
+
 // Removes temporary files (NAME.tmp.PID) that a killed process left in `dir`; call
 // while holding the lock (no other process writes there then).
 void remove_stale_temporaries(const std::string& dir);

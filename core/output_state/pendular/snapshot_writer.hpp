@@ -10,6 +10,16 @@
 
 namespace pendular {
 
+// The endings of the files a snapshot writes in snapshots/ after its TAG_STEP name (the
+// saved interactions, the statistics, particles and network): what --force removes
+// there, and nothing else (clear_run_outputs).
+inline constexpr const char* kInteractionsSuffix = "_interactions.csv";
+inline constexpr const char* kStatisticsSuffix = "_statistics.json";
+inline constexpr const char* kParticlesSuffix = "_particles.vtu";
+inline constexpr const char* kNetworkSuffix = "_network.vtu";
+inline constexpr const char* kSnapshotFileSuffixes[] = {kInteractionsSuffix, kStatisticsSuffix, kParticlesSuffix,
+                                                        kNetworkSuffix};
+
 class SnapshotWriter {
  public:
   // `resume_time`: a resumed run keeps the collection's entries up to this time.
