@@ -17,6 +17,7 @@
 #include "pendular/path_kind.hpp"
 #include "pendular/interaction_state.hpp"
 #include "pendular/registry.hpp"
+#include "pendular/snapshot_writer.hpp"
 #include "pendular/statistics_set.hpp"
 
 namespace fs = std::filesystem;
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 namespace pendular::app {
 namespace {
 
-const std::string kSuffix = "_interactions.csv";
+const std::string kSuffix = kInteractionsSuffix;  // (the snapshot writer's)
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -67,7 +68,7 @@ std::string resolve_state_file(const std::string& arg) {
     return best;
   }
   const std::string s = p.string();
-  for (const std::string tail : {"_particles.vtu", "_network.vtu", "_statistics.json"})
+  for (const std::string tail : {kParticlesSuffix, kNetworkSuffix, kStatisticsSuffix})
     if (ends_with(s, tail)) {
       const std::string csv = s.substr(0, s.size() - tail.size()) + kSuffix;
       if (!fs::exists(csv))
